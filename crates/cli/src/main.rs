@@ -1,0 +1,2 @@
+//! The empiq command line.
+fn main() {}

@@ -1,0 +1,1 @@
+//! empiq-emd (under construction).

@@ -1,0 +1,1 @@
+//! empiq-io (under construction).

@@ -1,0 +1,1 @@
+//! empiq-render (under construction).

@@ -1,0 +1,1 @@
+//! empiq-sphere (under construction).
