@@ -21,7 +21,10 @@ pub struct TriangleSoup {
 impl TriangleSoup {
     /// A soup from positions and triangles.
     pub fn new(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>) -> Self {
-        Self { positions, triangles }
+        Self {
+            positions,
+            triangles,
+        }
     }
 
     /// Number of vertices.

@@ -1,0 +1,196 @@
+//! Procedural shapes: icospheres, subdivision and the bundled "planet".
+//!
+//! Unit tests, `data/` and the million-vertex benchmarks all need closed
+//! genus-0 meshes that do not come from files. Everything here is
+//! deterministic: the same call gives bit-identical output on any run, since
+//! it uses only `+ − × ÷ √` and a fixed-seed integer generator.
+
+use std::collections::HashMap;
+
+use crate::soup::{TriangleSoup, Vec3};
+
+/// The regular icosahedron, inscribed in the unit sphere, faces counter-clockwise outward.
+pub fn icosahedron() -> TriangleSoup {
+    let t = (1.0 + 5f64.sqrt()) / 2.0;
+    let raw = [
+        [-1.0, t, 0.0],
+        [1.0, t, 0.0],
+        [-1.0, -t, 0.0],
+        [1.0, -t, 0.0],
+        [0.0, -1.0, t],
+        [0.0, 1.0, t],
+        [0.0, -1.0, -t],
+        [0.0, 1.0, -t],
+        [t, 0.0, -1.0],
+        [t, 0.0, 1.0],
+        [-t, 0.0, -1.0],
+        [-t, 0.0, 1.0],
+    ];
+    let positions = raw.iter().map(|p| Vec3::from(*p).normalize()).collect();
+    let triangles = vec![
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
+    ];
+    TriangleSoup::new(positions, triangles)
+}
+
+/// Splits every triangle into four at its edge midpoints (not projected).
+///
+/// The original vertices keep their ids; each edge's midpoint is appended in the
+/// order the edges are first met. Subdivision keeps a closed mesh closed and its
+/// genus unchanged: `V' = V + E`, `F' = 4F`.
+pub fn midpoint_subdivide(soup: &TriangleSoup) -> TriangleSoup {
+    let mut positions = soup.positions.clone();
+    let mut midpoint: HashMap<(u32, u32), u32> =
+        HashMap::with_capacity(soup.triangles.len() * 3 / 2);
+    let mut triangles = Vec::with_capacity(soup.triangles.len() * 4);
+    for t in &soup.triangles {
+        let mut m = [0u32; 3];
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            let key = (a.min(b), a.max(b));
+            m[k] = *midpoint.entry(key).or_insert_with(|| {
+                let p = (soup.positions[a as usize] + soup.positions[b as usize]) * 0.5;
+                positions.push(p);
+                positions.len() as u32 - 1
+            });
+        }
+        triangles.push([t[0], m[0], m[2]]);
+        triangles.push([t[1], m[1], m[0]]);
+        triangles.push([t[2], m[2], m[1]]);
+        triangles.push(m);
+    }
+    TriangleSoup::new(positions, triangles)
+}
+
+/// The icosphere of the given level: the icosahedron subdivided `level` times,
+/// every vertex projected onto the unit sphere. `V = 10·4^level + 2`
+/// (level 5: 10,242 vertices).
+pub fn icosphere(level: u32) -> TriangleSoup {
+    let mut soup = icosahedron();
+    for _ in 0..level {
+        soup = midpoint_subdivide(&soup);
+        for p in &mut soup.positions {
+            *p = p.normalize();
+        }
+    }
+    soup
+}
+
+/// SplitMix64: a tiny, fixed, well-mixed generator, so generated data never
+/// changes with a dependency's version.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// A uniform f64 in [0, 1).
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// A uniformly random unit vector.
+    pub fn unit_vector(&mut self) -> Vec3 {
+        loop {
+            let v = Vec3::new(
+                2.0 * self.next_f64() - 1.0,
+                2.0 * self.next_f64() - 1.0,
+                2.0 * self.next_f64() - 1.0,
+            );
+            let n2 = v.norm_squared();
+            if n2 > 1e-6 && n2 <= 1.0 {
+                return v / n2.sqrt();
+            }
+        }
+    }
+}
+
+/// One scale of the planet's relief: `count` bumps of angular radius `radius`
+/// (chord length) and height up to `amplitude` (signed at random).
+#[derive(Clone, Copy, Debug)]
+pub struct BumpScale {
+    /// Number of bumps.
+    pub count: usize,
+    /// Chord radius of each bump.
+    pub radius: f64,
+    /// Largest height of a bump, relative to the unit radius.
+    pub amplitude: f64,
+}
+
+/// The scales of [`planet`]: continents, hills and rough detail.
+pub const PLANET_SCALES: [BumpScale; 3] = [
+    BumpScale {
+        count: 12,
+        radius: 0.9,
+        amplitude: 0.12,
+    },
+    BumpScale {
+        count: 80,
+        radius: 0.3,
+        amplitude: 0.04,
+    },
+    BumpScale {
+        count: 400,
+        radius: 0.1,
+        amplitude: 0.012,
+    },
+];
+
+/// The bundled demo mesh: an icosphere whose radius is displaced by bumps at the
+/// [`PLANET_SCALES`], placed from a fixed seed. Its radius signal has a known
+/// multi-scale structure, which is what EMD should separate.
+///
+/// Each bump is the compactly supported `(1 − (d/r)²)³`, so every vertex
+/// moves along its own direction and the mesh stays star-shaped (fold-free).
+pub fn planet(level: u32, seed: u64) -> TriangleSoup {
+    let mut soup = icosphere(level);
+    let mut rng = SplitMix64::new(seed);
+    let mut bumps: Vec<(Vec3, f64, f64)> = Vec::new();
+    for scale in PLANET_SCALES {
+        for _ in 0..scale.count {
+            let centre = rng.unit_vector();
+            let height = scale.amplitude * (2.0 * rng.next_f64() - 1.0);
+            bumps.push((centre, scale.radius, height));
+        }
+    }
+    for p in &mut soup.positions {
+        let mut r = 1.0;
+        for (centre, radius, height) in &bumps {
+            let d2 = (*p - centre).norm_squared() / (radius * radius);
+            if d2 < 1.0 {
+                let s = 1.0 - d2;
+                r += height * s * s * s;
+            }
+        }
+        *p *= r;
+    }
+    soup
+}
