@@ -1,1 +1,673 @@
-//! empiq-sphere (under construction).
+//! empiq-sphere: bijective maps of closed genus-0 meshes onto the unit sphere.
+//!
+//! Every later step of empiquency measures distances and interpolates on the
+//! parameter sphere, so this crate turns a validated [`SphereMesh`] into one
+//! unit vector per vertex (same vertex order) and says how good the map is.
+//!
+//! Methods (see [`Method`]): `conformal` (FLASH after Choi, Lam & Lui 2015,
+//! the default, with a Tutte fallback), `relax` (the damped Laplacian
+//! relaxation of the mesh-EMD paper), `tutte` (fold-free Tutte embedding
+//! through stereographic projection) and `external` (a sphere mesh the user
+//! supplies). All report through one [`ParamReport`]; [`evaluate`] measures
+//! any candidate sphere the same way.
+//!
+//! Conventions: faces are counter-clockwise seen from outside; a face is
+//! flipped on the sphere when `a · (b × c) <= 0`; angles are in degrees in
+//! reports. The conformal and Tutte results are Möbius-balanced so that the
+//! vertex centroid is at the origin (to 1e-9, or as close as 100 Möbius maps
+//! get). Same input and options give bit-identical output whatever the
+//! number of threads.
+//!
+//! ```
+//! use empiq_mesh::{shapes, SphereMesh};
+//! use empiq_sphere::{parametrize, ParamOptions};
+//! let mesh = SphereMesh::from_soup(shapes::icosphere(2)).unwrap();
+//! let map = parametrize(&mesh, &ParamOptions::default()).unwrap();
+//! assert_eq!(map.positions.len(), mesh.vertex_count());
+//! assert_eq!(map.report.quality.flipped_triangles, 0);
+//! ```
+
+mod conformal;
+mod linear;
+#[cfg(test)]
+mod method_tests;
+mod pattern;
+mod planar;
+mod quality;
+mod relax;
+mod stereo;
+mod sums;
+#[cfg(test)]
+mod test_shapes;
+mod tutte;
+
+use std::sync::OnceLock;
+use std::time::Instant;
+
+use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
+
+use crate::conformal::SouthStep;
+use crate::linear::{PatternCholesky, SolveFailure};
+use crate::pattern::MeshPattern;
+use crate::planar::Problem;
+pub use crate::quality::Quality;
+
+/// Möbius balancing stops when the vertex centroid is this close to the origin.
+const BALANCE_TOLERANCE: f64 = 1e-9;
+/// At most this many Möbius maps are applied.
+const BALANCE_MAX_MAPS: usize = 100;
+
+/// Which parametrisation to compute.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// FLASH spherical conformal map (Choi, Lam & Lui 2015); falls back to
+    /// [`Method::Tutte`] when its result is not finite or has flips.
+    #[default]
+    Conformal,
+    /// Damped Laplacian relaxation on the sphere (the mesh-EMD paper's scheme).
+    Relax,
+    /// Tutte embedding (uniform symmetric weights) + inverse stereographic projection.
+    Tutte,
+    /// A sphere mesh supplied by the user ([`ParamOptions::external_sphere`]).
+    External,
+}
+
+impl Method {
+    /// The lower-case name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Conformal => "conformal",
+            Method::Relax => "relax",
+            Method::Tutte => "tutte",
+            Method::External => "external",
+        }
+    }
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = ParamError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "conformal" => Ok(Method::Conformal),
+            "relax" => Ok(Method::Relax),
+            "tutte" => Ok(Method::Tutte),
+            "external" => Ok(Method::External),
+            other => Err(ParamError::InvalidOption {
+                option: "method",
+                reason: format!(
+                    "unknown method `{other}` (expected conformal, relax, tutte or external)"
+                ),
+            }),
+        }
+    }
+}
+
+/// Update order of the `relax` method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Sweep {
+    /// In-place updates in vertex order (serial), as in the paper.
+    #[default]
+    GaussSeidel,
+    /// Every vertex from the previous iterate (parallel, deterministic).
+    Jacobi,
+}
+
+/// Options of [`parametrize`]. Fields that a method does not use are ignored.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamOptions {
+    /// The method (default `Conformal`).
+    pub method: Method,
+    /// `relax`: damping η in [0, 1] (default 0.5).
+    pub eta: f64,
+    /// `relax`: maximum number of sweeps (default 2000).
+    pub max_iters: usize,
+    /// `relax`: sweep order (default Gauss-Seidel).
+    pub sweep: Sweep,
+    /// `relax`: stop when the largest vertex displacement of a sweep is at
+    /// most this (on the unit sphere) and no face is flipped (default 1e-7).
+    pub tolerance: f64,
+    /// `conformal`: share of vertices (nearest the south pole) fixed in the
+    /// Beltrami step, in (0, 1] (default 0.1, as Choi et al.).
+    pub south_fraction: f64,
+    /// `conformal` and `tutte`: apply Möbius balancing (default true).
+    pub balance: bool,
+    /// `external`: the user's sphere mesh (same vertex count and faces).
+    pub external_sphere: Option<TriangleSoup>,
+}
+
+impl Default for ParamOptions {
+    fn default() -> Self {
+        Self {
+            method: Method::Conformal,
+            eta: 0.5,
+            max_iters: 2000,
+            sweep: Sweep::GaussSeidel,
+            tolerance: 1e-7,
+            south_fraction: 0.1,
+            balance: true,
+            external_sphere: None,
+        }
+    }
+}
+
+impl ParamOptions {
+    /// Default options with another method.
+    pub fn with_method(method: Method) -> Self {
+        Self {
+            method,
+            ..Self::default()
+        }
+    }
+
+    fn validate(&self) -> Result<(), ParamError> {
+        let bad = |option, reason: String| Err(ParamError::InvalidOption { option, reason });
+        if !(0.0..=1.0).contains(&self.eta) {
+            return bad("eta", format!("{} is not in [0, 1]", self.eta));
+        }
+        if !(self.tolerance >= 0.0 && self.tolerance.is_finite()) {
+            return bad(
+                "tolerance",
+                format!("{} is not a finite non-negative number", self.tolerance),
+            );
+        }
+        if !(self.south_fraction > 0.0 && self.south_fraction <= 1.0) {
+            return bad(
+                "south_fraction",
+                format!("{} is not in (0, 1]", self.south_fraction),
+            );
+        }
+        Ok(())
+    }
+}
+
+/// Why the conformal method handed over to Tutte.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FallbackReason {
+    /// A sparse solve failed or produced NaN/infinity.
+    SolveFailed(String),
+    /// The conformal map had this many flipped faces.
+    Flips(usize),
+}
+
+/// Method-specific observations. Fields that do not apply stay at their defaults.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Diagnostics {
+    /// `conformal`: why Tutte was tried instead, if it was.
+    pub fallback: Option<FallbackReason>,
+    /// `conformal`: the Tutte fallback was tried but kept the conformal map
+    /// because Tutte had at least as many flips (or failed).
+    pub fallback_rejected: bool,
+    /// `conformal`: vertices fixed in the south-pole Beltrami step.
+    pub south_fixed_vertices: Option<usize>,
+    /// `conformal`: why the south-pole step was skipped, if it was.
+    pub south_step_skipped: Option<String>,
+    /// `conformal`/`tutte`: the face used as the big (boundary) triangle.
+    pub big_face: Option<usize>,
+    /// `tutte` (also as fallback): faces folded in the plane (0 by Tutte's theorem).
+    pub planar_folds: usize,
+    /// Möbius maps applied while balancing.
+    pub mobius_maps: usize,
+    /// Stored values of the Cholesky factor (0 if nothing was factored).
+    pub factor_nonzeros: usize,
+    /// `relax`: the stopping rule was met (true for the direct methods).
+    pub converged: bool,
+    /// `relax`: largest vertex displacement in the last sweep.
+    pub final_change: f64,
+    /// `relax`: the spread was still shrinking at the end (see `spread`).
+    pub collapse_detected: bool,
+    /// Smallest eigenvalue of `Σ p pᵀ / n` over the sphere positions: 1/3 for
+    /// evenly spread points, near 0 for a collapse onto a point or a circle.
+    pub spread: f64,
+}
+
+/// What a parametrisation run did and how good its result is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamReport {
+    /// The method asked for.
+    pub requested: Method,
+    /// The method whose result was returned (differs after a fallback).
+    pub method: Method,
+    /// `relax`: sweeps; `conformal`/`tutte`: sparse solves; `external`: 0.
+    pub iterations: usize,
+    /// Wall-clock seconds of the map (not of the evaluation).
+    pub seconds: f64,
+    /// Flips, distortion and centroid of the result.
+    pub quality: Quality,
+    /// Method-specific observations.
+    pub diagnostics: Diagnostics,
+}
+
+/// The parameter sphere: one unit vector per vertex, in the mesh's vertex order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SphericalParametrization {
+    /// Unit vectors, `positions[v]` for vertex `v`.
+    pub positions: Vec<Vec3>,
+    /// How the map was made and how good it is.
+    pub report: ParamReport,
+}
+
+/// Errors of this crate. Messages name the offending option, vertex or face.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ParamError {
+    /// An option is out of range.
+    #[error("invalid option `{option}`: {reason}")]
+    InvalidOption {
+        /// The option's name.
+        option: &'static str,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// `Method::External` without `ParamOptions::external_sphere`.
+    #[error("method `external` needs a sphere mesh (ParamOptions::external_sphere)")]
+    MissingExternalSphere,
+    /// A sphere (external or evaluated) has another number of vertices.
+    #[error("the sphere has {found} vertices but the mesh has {expected}")]
+    VertexCountMismatch {
+        /// The mesh's vertex count.
+        expected: usize,
+        /// The sphere's vertex count.
+        found: usize,
+    },
+    /// The external sphere has another number of faces.
+    #[error("the sphere has {found} faces but the mesh has {expected}")]
+    FaceCountMismatch {
+        /// The mesh's face count.
+        expected: usize,
+        /// The sphere's face count.
+        found: usize,
+    },
+    /// The external sphere's faces differ from the mesh's.
+    #[error("face {face} of the sphere is {found:?} but the mesh's face {face} is {expected:?}")]
+    FaceMismatch {
+        /// First differing face.
+        face: usize,
+        /// The mesh's face.
+        expected: [u32; 3],
+        /// The sphere's face.
+        found: [u32; 3],
+    },
+    /// A sphere vertex cannot be normalised.
+    #[error("sphere vertex {vertex} {reason}")]
+    BadSphereVertex {
+        /// The vertex.
+        vertex: usize,
+        /// "is not finite" or "is at the origin".
+        reason: &'static str,
+    },
+    /// The connectivity is not that of a closed oriented manifold (only
+    /// reachable if a [`SphereMesh`] invariant was broken).
+    #[error("face {face}: {reason}")]
+    BadConnectivity {
+        /// A face involved.
+        face: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A [`SphericalParametrizer`] was used with a mesh of other connectivity.
+    #[error("the mesh's face {face} differs from the one the parametrizer was built for")]
+    ConnectivityChanged {
+        /// First differing face (or the face count if the counts differ).
+        face: usize,
+    },
+    /// The mesh is too large for 32-bit slot indices.
+    #[error("{what} has {count} entries, more than this crate supports")]
+    TooLarge {
+        /// Which structure.
+        what: &'static str,
+        /// Its size.
+        count: usize,
+    },
+    /// The method could not produce a map (both the conformal map and its
+    /// Tutte fallback failed, or Tutte alone failed).
+    #[error("{method} parametrisation failed: {reason}")]
+    SolveFailed {
+        /// The method that failed.
+        method: Method,
+        /// The solver's reason.
+        reason: String,
+    },
+}
+
+/// A parametriser bound to one connectivity. It keeps the sparsity pattern
+/// and the symbolic Cholesky analysis, so that parametrising several
+/// geometries of the same mesh (e.g. after `SphereMesh::with_positions`)
+/// skips the ordering and analysis.
+#[derive(Debug)]
+pub struct SphericalParametrizer {
+    triangles: Vec<[u32; 3]>,
+    pattern: MeshPattern,
+    cholesky: OnceLock<Result<PatternCholesky, SolveFailure>>,
+}
+
+impl SphericalParametrizer {
+    /// Prepares the pattern for `mesh`'s connectivity (the symbolic analysis
+    /// runs on the first solve).
+    pub fn new(mesh: &SphereMesh) -> Result<Self, ParamError> {
+        Ok(Self {
+            triangles: mesh.triangles().to_vec(),
+            pattern: MeshPattern::new(mesh.vertex_count(), mesh.triangles())?,
+            cholesky: OnceLock::new(),
+        })
+    }
+
+    /// Parametrises `mesh`, which must have the connectivity this
+    /// parametriser was built for.
+    pub fn parametrize(
+        &self,
+        mesh: &SphereMesh,
+        options: &ParamOptions,
+    ) -> Result<SphericalParametrization, ParamError> {
+        if mesh.vertex_count() != self.pattern.vertex_count()
+            || mesh.face_count() != self.triangles.len()
+        {
+            return Err(ParamError::ConnectivityChanged {
+                face: mesh.face_count().min(self.triangles.len()),
+            });
+        }
+        if let Some(face) = mesh
+            .triangles()
+            .iter()
+            .zip(&self.triangles)
+            .position(|(a, b)| a != b)
+        {
+            return Err(ParamError::ConnectivityChanged { face });
+        }
+        self.run(mesh.positions(), options)
+    }
+
+    fn problem<'a>(&'a self, positions: &'a [Vec3]) -> Problem<'a> {
+        Problem {
+            positions,
+            triangles: &self.triangles,
+            pattern: &self.pattern,
+            cholesky: &self.cholesky,
+        }
+    }
+
+    fn factor_nonzeros(&self) -> usize {
+        match self.cholesky.get() {
+            Some(Ok(c)) => c.factor_len(),
+            _ => 0,
+        }
+    }
+
+    fn run(
+        &self,
+        positions: &[Vec3],
+        options: &ParamOptions,
+    ) -> Result<SphericalParametrization, ParamError> {
+        options.validate()?;
+        let start = Instant::now();
+        let (sphere, iterations, mut diagnostics, method) = match options.method {
+            Method::Conformal => self.conformal(positions, options)?,
+            Method::Tutte => {
+                let mut diagnostics = Diagnostics::default();
+                let sphere = self
+                    .tutte(positions, options, &mut diagnostics)
+                    .map_err(|e| ParamError::SolveFailed {
+                        method: Method::Tutte,
+                        reason: e.to_string(),
+                    })?;
+                (sphere, 1, diagnostics, Method::Tutte)
+            }
+            Method::Relax => {
+                let out = relax::relax(
+                    positions,
+                    &self.triangles,
+                    &self.pattern,
+                    options.eta,
+                    options.sweep,
+                    options.max_iters,
+                    options.tolerance,
+                );
+                let diagnostics = Diagnostics {
+                    converged: out.converged,
+                    final_change: out.final_change,
+                    collapse_detected: out.collapse_detected,
+                    ..Diagnostics::default()
+                };
+                (out.sphere, out.iterations, diagnostics, Method::Relax)
+            }
+            Method::External => {
+                let soup = options
+                    .external_sphere
+                    .as_ref()
+                    .ok_or(ParamError::MissingExternalSphere)?;
+                let sphere = external_positions(positions.len(), &self.triangles, soup)?;
+                let diagnostics = Diagnostics {
+                    converged: true,
+                    ..Diagnostics::default()
+                };
+                (sphere, 0, diagnostics, Method::External)
+            }
+        };
+        let seconds = start.elapsed().as_secs_f64();
+        diagnostics.factor_nonzeros = self.factor_nonzeros();
+        let run = Run {
+            requested: options.method,
+            method,
+            iterations,
+            seconds,
+        };
+        Ok(run.finish(positions, &self.triangles, sphere, diagnostics))
+    }
+
+    fn balance(&self, sphere: &mut [Vec3], options: &ParamOptions, diagnostics: &mut Diagnostics) {
+        if options.balance {
+            diagnostics.mobius_maps +=
+                stereo::mobius_balance(sphere, BALANCE_TOLERANCE, BALANCE_MAX_MAPS);
+        }
+    }
+
+    fn tutte(
+        &self,
+        positions: &[Vec3],
+        options: &ParamOptions,
+        diagnostics: &mut Diagnostics,
+    ) -> Result<Vec<Vec3>, SolveFailure> {
+        let out = tutte::tutte(&self.problem(positions))?;
+        diagnostics.planar_folds = out.planar_folds;
+        diagnostics.big_face = Some(planar::most_regular_face(positions, &self.triangles));
+        let mut sphere = out.sphere;
+        self.balance(&mut sphere, options, diagnostics);
+        Ok(sphere)
+    }
+
+    fn conformal(
+        &self,
+        positions: &[Vec3],
+        options: &ParamOptions,
+    ) -> Result<(Vec<Vec3>, usize, Diagnostics, Method), ParamError> {
+        let mut diagnostics = Diagnostics {
+            converged: true,
+            ..Diagnostics::default()
+        };
+        let mut solves = 0;
+        let (candidate, reason) =
+            match conformal::flash(&self.problem(positions), options.south_fraction) {
+                Ok(out) => {
+                    solves += out.solves;
+                    diagnostics.big_face = Some(out.big_face);
+                    match out.south {
+                        SouthStep::Applied(count) => diagnostics.south_fixed_vertices = Some(count),
+                        SouthStep::Skipped(why) => diagnostics.south_step_skipped = Some(why),
+                    }
+                    let mut sphere = out.sphere;
+                    self.balance(&mut sphere, options, &mut diagnostics);
+                    let flips = quality::count_flips(&sphere, &self.triangles);
+                    if flips == 0 {
+                        return Ok((sphere, solves, diagnostics, Method::Conformal));
+                    }
+                    (Some((sphere, flips)), FallbackReason::Flips(flips))
+                }
+                Err(e) => {
+                    solves += 1;
+                    (None, FallbackReason::SolveFailed(e.to_string()))
+                }
+            };
+        diagnostics.fallback = Some(reason.clone());
+        let mut tutte_diagnostics = Diagnostics::default();
+        let tutte = self.tutte(positions, options, &mut tutte_diagnostics);
+        solves += 1;
+        match (tutte, candidate) {
+            (Ok(sphere), candidate) => {
+                let flips = quality::count_flips(&sphere, &self.triangles);
+                if let Some((conformal_sphere, conformal_flips)) = candidate
+                    && conformal_flips <= flips
+                {
+                    diagnostics.fallback_rejected = true;
+                    return Ok((conformal_sphere, solves, diagnostics, Method::Conformal));
+                }
+                diagnostics.planar_folds = tutte_diagnostics.planar_folds;
+                diagnostics.mobius_maps += tutte_diagnostics.mobius_maps;
+                Ok((sphere, solves, diagnostics, Method::Tutte))
+            }
+            (Err(_), Some((conformal_sphere, _))) => {
+                diagnostics.fallback_rejected = true;
+                Ok((conformal_sphere, solves, diagnostics, Method::Conformal))
+            }
+            (Err(e), None) => Err(ParamError::SolveFailed {
+                method: Method::Conformal,
+                reason: format!(
+                    "{}; Tutte fallback: {e}",
+                    match reason {
+                        FallbackReason::SolveFailed(s) => s,
+                        FallbackReason::Flips(f) => format!("{f} flips"),
+                    }
+                ),
+            }),
+        }
+    }
+}
+
+/// Normalises and checks a user-supplied sphere against the mesh.
+fn external_positions(
+    vertex_count: usize,
+    triangles: &[[u32; 3]],
+    soup: &TriangleSoup,
+) -> Result<Vec<Vec3>, ParamError> {
+    if soup.positions.len() != vertex_count {
+        return Err(ParamError::VertexCountMismatch {
+            expected: vertex_count,
+            found: soup.positions.len(),
+        });
+    }
+    if soup.triangles.len() != triangles.len() {
+        return Err(ParamError::FaceCountMismatch {
+            expected: triangles.len(),
+            found: soup.triangles.len(),
+        });
+    }
+    if let Some(face) = triangles
+        .iter()
+        .zip(&soup.triangles)
+        .position(|(a, b)| a != b)
+    {
+        return Err(ParamError::FaceMismatch {
+            face,
+            expected: triangles[face],
+            found: soup.triangles[face],
+        });
+    }
+    soup.positions
+        .iter()
+        .enumerate()
+        .map(|(vertex, p)| {
+            if !p.iter().all(|x| x.is_finite()) {
+                return Err(ParamError::BadSphereVertex {
+                    vertex,
+                    reason: "is not finite",
+                });
+            }
+            let norm = p.norm();
+            if norm == 0.0 || !norm.is_finite() {
+                return Err(ParamError::BadSphereVertex {
+                    vertex,
+                    reason: "is at the origin",
+                });
+            }
+            Ok(p / norm)
+        })
+        .collect()
+}
+
+/// Maps `mesh` onto the unit sphere with `options.method`.
+pub fn parametrize(
+    mesh: &SphereMesh,
+    options: &ParamOptions,
+) -> Result<SphericalParametrization, ParamError> {
+    SphericalParametrizer::new(mesh)?.run(mesh.positions(), options)
+}
+
+/// Uses a sphere mesh the user made (e.g. FreeSurfer's `?h.sphere`): same
+/// vertex count and identical faces; positions are normalised, flips counted.
+pub fn parametrize_external(
+    mesh: &SphereMesh,
+    sphere: &TriangleSoup,
+) -> Result<SphericalParametrization, ParamError> {
+    let start = Instant::now();
+    let positions = external_positions(mesh.vertex_count(), mesh.triangles(), sphere)?;
+    let run = Run {
+        requested: Method::External,
+        method: Method::External,
+        iterations: 0,
+        seconds: start.elapsed().as_secs_f64(),
+    };
+    let diagnostics = Diagnostics {
+        converged: true,
+        ..Diagnostics::default()
+    };
+    Ok(run.finish(mesh.positions(), mesh.triangles(), positions, diagnostics))
+}
+
+/// The method-independent part of a report.
+struct Run {
+    requested: Method,
+    method: Method,
+    iterations: usize,
+    seconds: f64,
+}
+
+impl Run {
+    /// Measures `sphere` and wraps everything into the result.
+    fn finish(
+        self,
+        surface: &[Vec3],
+        triangles: &[[u32; 3]],
+        sphere: Vec<Vec3>,
+        mut diagnostics: Diagnostics,
+    ) -> SphericalParametrization {
+        diagnostics.spread = relax::spread(&sphere);
+        let quality = quality::measure(surface, triangles, &sphere);
+        SphericalParametrization {
+            positions: sphere,
+            report: ParamReport {
+                requested: self.requested,
+                method: self.method,
+                iterations: self.iterations,
+                seconds: self.seconds,
+                quality,
+                diagnostics,
+            },
+        }
+    }
+}
+
+/// Measures a candidate sphere (one point per vertex; they are used as
+/// given, not normalised) against the mesh: flips, angle and area
+/// distortion, centroid (conventions in [`Quality`]'s module docs).
+pub fn evaluate(mesh: &SphereMesh, sphere: &[Vec3]) -> Result<Quality, ParamError> {
+    if sphere.len() != mesh.vertex_count() {
+        return Err(ParamError::VertexCountMismatch {
+            expected: mesh.vertex_count(),
+            found: sphere.len(),
+        });
+    }
+    Ok(quality::measure(mesh.positions(), mesh.triangles(), sphere))
+}

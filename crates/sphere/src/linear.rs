@@ -1,0 +1,220 @@
+//! Sparse SPD solves with faer's supernodal Cholesky on the mesh pattern.
+//!
+//! Why a wrapper: all systems of this crate share [`MeshPattern`], so the
+//! fill-reducing ordering and symbolic analysis (a large part of the cost) are
+//! computed once per mesh and reused for every numeric factorisation (Laplace,
+//! Beltrami, Tutte). Failures (not positive definite, out of memory) come back
+//! as values, never panics, so callers can fall back to another method.
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+
+use crate::pattern::MeshPattern;
+
+/// Why a linear solve failed.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum SolveFailure {
+    /// The numeric factorisation met a non-positive pivot.
+    NotPositiveDefinite,
+    /// Allocation failed or another faer error.
+    Faer(String),
+    /// The solution contains NaN or infinity.
+    NonFinite,
+}
+
+impl std::fmt::Display for SolveFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NotPositiveDefinite => write!(f, "matrix is not positive definite"),
+            Self::Faer(e) => write!(f, "sparse Cholesky failed: {e}"),
+            Self::NonFinite => write!(f, "solution is not finite"),
+        }
+    }
+}
+
+/// The symbolic Cholesky analysis (AMD ordering, supernodal structure) of a
+/// [`MeshPattern`], reusable for any values on that pattern.
+#[derive(Debug)]
+pub(crate) struct PatternCholesky {
+    symbolic: SymbolicCholesky<usize>,
+}
+
+/// Parallelism used by faer. faer's parallel dense kernels split work over a
+/// fixed block layout, so results do not depend on thread timing; the test
+/// `solves_are_bit_identical_serial_and_parallel` checks this.
+fn parallelism() -> Par {
+    Par::rayon(rayon::current_num_threads())
+}
+
+impl PatternCholesky {
+    /// Runs the symbolic analysis of `pattern` (upper triangle).
+    pub(crate) fn analyse(pattern: &MeshPattern) -> Result<Self, SolveFailure> {
+        let n = pattern.vertex_count();
+        let structure =
+            SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
+        let symbolic = factorize_symbolic_cholesky(
+            structure,
+            Side::Upper,
+            SymmetricOrdering::Amd,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| SolveFailure::Faer(format!("{e:?}")))?;
+        Ok(Self { symbolic })
+    }
+
+    /// Number of stored values of the Cholesky factor (a memory estimate).
+    pub(crate) fn factor_len(&self) -> usize {
+        self.symbolic.len_val()
+    }
+
+    /// Factors the SPD matrix with `values` on `pattern` and solves in place
+    /// for the column-major right-hand sides in `rhs` (`columns` columns).
+    pub(crate) fn solve(
+        &self,
+        pattern: &MeshPattern,
+        values: &[f64],
+        rhs: &mut [f64],
+        columns: usize,
+    ) -> Result<(), SolveFailure> {
+        self.solve_with(pattern, values, rhs, columns, parallelism())
+    }
+
+    fn solve_with(
+        &self,
+        pattern: &MeshPattern,
+        values: &[f64],
+        rhs: &mut [f64],
+        columns: usize,
+        par: Par,
+    ) -> Result<(), SolveFailure> {
+        let n = pattern.vertex_count();
+        debug_assert_eq!(rhs.len(), n * columns);
+        let structure =
+            SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
+        let matrix = SparseColMatRef::new(structure, values);
+        let mut factor = Vec::new();
+        factor
+            .try_reserve_exact(self.symbolic.len_val())
+            .map_err(|_| SolveFailure::Faer("out of memory for the Cholesky factor".into()))?;
+        factor.resize(self.symbolic.len_val(), 0.0f64);
+        let scratch = self
+            .symbolic
+            .factorize_numeric_llt_scratch::<f64>(par, Default::default())
+            .or(self.symbolic.solve_in_place_scratch::<f64>(columns, par));
+        let mut buffer = MemBuffer::try_new(scratch)
+            .map_err(|_| SolveFailure::Faer("out of memory for scratch".into()))?;
+        let stack = MemStack::new(&mut buffer);
+        let llt = self
+            .symbolic
+            .factorize_numeric_llt::<f64>(
+                &mut factor,
+                matrix,
+                Side::Upper,
+                LltRegularization::default(),
+                par,
+                stack,
+                Default::default(),
+            )
+            .map_err(|_| SolveFailure::NotPositiveDefinite)?;
+        let rhs_view = MatMut::from_column_major_slice_mut(rhs, n, columns);
+        llt.solve_in_place_with_conj(Conj::No, rhs_view, par, MemStack::new(&mut buffer));
+        if rhs.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(SolveFailure::NonFinite)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_shapes::icosphere;
+
+    /// Graph Laplacian + identity, a well-conditioned SPD system.
+    fn shifted_graph_laplacian(pattern: &MeshPattern, triangles: &[[u32; 3]]) -> Vec<f64> {
+        let couplings = vec![[-0.5; 3]; triangles.len()];
+        let mut values = pattern.assemble(triangles, &couplings);
+        for j in 0..pattern.vertex_count() {
+            values[pattern.col_ptr()[j + 1] - 1] += 1.0;
+        }
+        values
+    }
+
+    #[allow(clippy::needless_range_loop)]
+    fn multiply(pattern: &MeshPattern, values: &[f64], x: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; x.len()];
+        for j in 0..pattern.vertex_count() {
+            for slot in pattern.col_ptr()[j]..pattern.col_ptr()[j + 1] {
+                let i = pattern.row_idx()[slot];
+                y[i] += values[slot] * x[j];
+                if i != j {
+                    y[j] += values[slot] * x[i];
+                }
+            }
+        }
+        y
+    }
+
+    #[test]
+    fn solve_reproduces_known_solution() {
+        let (positions, triangles) = icosphere(3);
+        let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
+        let values = shifted_graph_laplacian(&pattern, &triangles);
+        let exact: Vec<f64> = positions.iter().map(|p| p.x + 2.0 * p.y * p.z).collect();
+        let mut rhs = multiply(&pattern, &values, &exact);
+        let solver = PatternCholesky::analyse(&pattern).unwrap();
+        solver.solve(&pattern, &values, &mut rhs, 1).unwrap();
+        let err = rhs
+            .iter()
+            .zip(&exact)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-10, "max error {err}");
+    }
+
+    #[test]
+    fn indefinite_matrix_is_reported() {
+        let (positions, triangles) = icosphere(1);
+        let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
+        // The bare graph Laplacian is singular; its negative is negative semi-definite.
+        let values: Vec<f64> = shifted_graph_laplacian(&pattern, &triangles)
+            .iter()
+            .map(|v| -v)
+            .collect();
+        let solver = PatternCholesky::analyse(&pattern).unwrap();
+        let mut rhs = vec![1.0; positions.len()];
+        assert_eq!(
+            solver.solve(&pattern, &values, &mut rhs, 1),
+            Err(SolveFailure::NotPositiveDefinite)
+        );
+    }
+
+    #[test]
+    fn solves_are_bit_identical_serial_and_parallel() {
+        let (positions, triangles) = icosphere(4);
+        let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
+        let values = shifted_graph_laplacian(&pattern, &triangles);
+        let rhs: Vec<f64> = positions.iter().flat_map(|p| [p.x, p.y]).collect();
+        let solver = PatternCholesky::analyse(&pattern).unwrap();
+        let mut serial = rhs.clone();
+        solver
+            .solve_with(&pattern, &values, &mut serial, 2, Par::Seq)
+            .unwrap();
+        let mut parallel = rhs.clone();
+        solver
+            .solve_with(&pattern, &values, &mut parallel, 2, Par::rayon(2))
+            .unwrap();
+        assert!(
+            serial
+                .iter()
+                .zip(&parallel)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        );
+    }
+}

@@ -1,0 +1,40 @@
+//! Procedural test meshes (unit tests only): icospheres and deformations of
+//! them that stress a parametrisation (stretch, bumps, a dumbbell neck).
+
+use empiq_mesh::{SphereMesh, Vec3, shapes};
+
+/// Positions and triangles of the unit icosphere of `level`.
+pub(crate) fn icosphere(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>) {
+    let soup = shapes::icosphere(level);
+    (soup.positions, soup.triangles)
+}
+
+/// The icosphere of `level` with every vertex moved by `f`.
+pub(crate) fn deformed(level: u32, f: impl Fn(&Vec3) -> Vec3) -> SphereMesh {
+    let mut soup = shapes::icosphere(level);
+    for p in &mut soup.positions {
+        *p = f(p);
+    }
+    SphereMesh::from_soup(soup).expect("deformed icosphere is a sphere")
+}
+
+/// Ellipsoid with semi-axes 3, 1, 0.5.
+pub(crate) fn ellipsoid(level: u32) -> SphereMesh {
+    deformed(level, |p| Vec3::new(3.0 * p.x, p.y, 0.5 * p.z))
+}
+
+/// Icosphere stretched 2x along x with radial bumps.
+pub(crate) fn bumpy(level: u32) -> SphereMesh {
+    deformed(level, |p| {
+        let r = 1.0 + 0.25 * (5.0 * p.x).sin() * (4.0 * p.y).cos() + 0.1 * (9.0 * p.z).sin();
+        Vec3::new(2.0 * p.x * r, p.y * r, p.z * r)
+    })
+}
+
+/// Two lobes joined by a neck of radius 0.25 (a dumbbell).
+pub(crate) fn dumbbell(level: u32) -> SphereMesh {
+    deformed(level, |p| {
+        let neck = 0.25 + 0.75 * (p.x * p.x).powf(0.5);
+        Vec3::new(2.5 * p.x, p.y * neck, p.z * neck)
+    })
+}
