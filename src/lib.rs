@@ -1,6 +1,11 @@
 //! empiquency: empirical mode decomposition of closed genus-0 triangle meshes.
 //!
-//! This crate only re-exports the layers, from the bottom up.
+//! This crate re-exports the layers, from the bottom up, and defines the
+//! meshes bundled in `data/` and the manifest-driven test corpora. Its `tests/` folder holds the end-to-end tests.
+
+pub mod bundled;
+pub mod corpus;
+
 pub use empiq_emd as emd;
 pub use empiq_io as io;
 pub use empiq_mesh as mesh;

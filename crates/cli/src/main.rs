@@ -1,2 +1,51 @@
-//! The empiq command line.
-fn main() {}
+//! The `empiq` command line: parse arguments, run one subcommand, map the
+//! outcome to an exit code (0 success, 2 invalid input, 1 any other failure).
+
+mod commands;
+mod failure;
+mod load;
+mod output;
+
+use clap::{Parser, Subcommand};
+
+/// Empirical mode decomposition of closed genus-0 triangle meshes.
+#[derive(Parser)]
+#[command(name = "empiq", version, about, long_about = None, propagate_version = true)]
+struct Cli {
+    /// Worker threads for parallel steps (default: all cores). Results do not depend on it.
+    #[arg(long, global = true, value_name = "N")]
+    threads: Option<usize>,
+    /// Print nothing but errors (and --json output); no progress bars.
+    #[arg(short, long, global = true)]
+    quiet: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    Info(commands::info::Args),
+    Check(commands::check::Args),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    if let Some(threads) = cli.threads {
+        if let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.max(1))
+            .build_global()
+        {
+            eprintln!("empiq: cannot start {threads} threads: {e}");
+            std::process::exit(1);
+        }
+    }
+    let context = commands::Context { quiet: cli.quiet };
+    let outcome = match cli.command {
+        Command::Info(args) => commands::info::run(&args, &context),
+        Command::Check(args) => commands::check::run(&args, &context),
+    };
+    std::process::exit(match outcome {
+        Ok(code) => code,
+        Err(failure) => failure.report(),
+    });
+}

@@ -121,6 +121,13 @@ fn list<T: fmt::Display>(e: &Examples<T>) -> String {
     format!("{}{more}", items.join(", "))
 }
 
+/// The first [`MAX_EXAMPLES`] numbers of a list, with an ellipsis if there are more.
+fn head(values: &[usize]) -> String {
+    let shown: Vec<String> = values.iter().take(MAX_EXAMPLES).map(|x| x.to_string()).collect();
+    let more = if values.len() > MAX_EXAMPLES { ", …" } else { "" };
+    format!("{}{more}", shown.join(", "))
+}
+
 fn plural(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
 }
@@ -229,22 +236,20 @@ impl fmt::Display for Problem {
                 loop_lengths,
                 edges,
             } => {
-                let lens: Vec<String> = loop_lengths.iter().map(|x| x.to_string()).collect();
                 write!(
                     f,
                     "the mesh is open: {} ({} in all; lengths {})",
                     plural(loop_lengths.len(), "boundary loop", "boundary loops"),
                     plural(*edges, "boundary edge", "boundary edges"),
-                    lens.join(", ")
+                    head(loop_lengths)
                 )
             }
             Problem::SeveralComponents { face_counts } => {
-                let sizes: Vec<String> = face_counts.iter().map(|x| x.to_string()).collect();
                 write!(
                     f,
                     "the mesh has {} connected components (faces per component: {})",
                     face_counts.len(),
-                    sizes.join(", ")
+                    head(face_counts)
                 )
             }
             Problem::Genus(g) => write!(

@@ -1,0 +1,181 @@
+//! `empiq info MESH`: what a mesh file holds and whether it is a closed genus-0 surface.
+
+use std::path::PathBuf;
+
+use serde::Serialize;
+
+use super::Context;
+use crate::failure::Outcome;
+use crate::load::MeshInput;
+use crate::output::{print_fields, print_json};
+
+/// Describe a mesh: counts, bounding box, components, boundary loops, Euler characteristic, genus and verdict.
+#[derive(clap::Args)]
+#[command(after_help = "Example:\n  empiq info data/planet.obj --json")]
+pub struct Args {
+    /// The mesh (.obj, .ply, .off, .stl).
+    pub mesh: PathBuf,
+    #[command(flatten)]
+    pub input: MeshInput,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The `--json` shape of `info` and `check` (documented in docs/CLI.md).
+#[derive(Serialize)]
+pub struct MeshSummary {
+    pub file: String,
+    pub format: String,
+    pub vertices: usize,
+    pub faces: usize,
+    pub edges: usize,
+    pub referenced_vertices: usize,
+    pub bounding_box: Option<[[f64; 3]; 2]>,
+    pub components: usize,
+    pub boundary_loops: Vec<usize>,
+    pub euler_characteristic: i64,
+    pub genus: Option<i64>,
+    pub welded: Option<WeldSummary>,
+    pub vertex_properties: Vec<String>,
+    pub valid: bool,
+    pub problems: Vec<String>,
+    pub warnings: Vec<String>,
+}
+
+/// What `--weld` did.
+#[derive(Serialize)]
+pub struct WeldSummary {
+    pub vertices_before: usize,
+    pub vertices_after: usize,
+    pub collapsed_faces: usize,
+}
+
+/// Reads and analyses a mesh file.
+pub fn summarise(
+    path: &std::path::Path,
+    input: &MeshInput,
+) -> Result<MeshSummary, crate::failure::Failure> {
+    let read = input.read(path)?;
+    let report = empiq_mesh::analyze(&read.loaded.soup);
+    Ok(MeshSummary {
+        file: path.display().to_string(),
+        format: read.loaded.format.extension().to_owned(),
+        vertices: report.vertices,
+        faces: report.faces,
+        edges: report.edges,
+        referenced_vertices: report.referenced_vertices,
+        bounding_box: report
+            .bounding_box
+            .map(|(lo, hi)| [[lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z]]),
+        components: report.components,
+        boundary_loops: report.boundary_loops.clone(),
+        euler_characteristic: report.euler_characteristic,
+        genus: report.genus,
+        welded: read.weld.map(|w| WeldSummary {
+            vertices_before: w.vertices_before,
+            vertices_after: w.vertices_after,
+            collapsed_faces: w.collapsed_faces,
+        }),
+        vertex_properties: read
+            .loaded
+            .vertex_properties
+            .iter()
+            .map(|p| p.name.clone())
+            .collect(),
+        valid: report.is_sphere(),
+        problems: report.problems.iter().map(|p| p.to_string()).collect(),
+        warnings: report.warnings.iter().map(|w| w.to_string()).collect(),
+    })
+}
+
+/// Prints a summary as text.
+pub fn print_summary(s: &MeshSummary) {
+    let bbox = s.bounding_box.map_or("none".to_owned(), |[lo, hi]| {
+        format!(
+            "[{:.6}, {:.6}, {:.6}] .. [{:.6}, {:.6}, {:.6}]",
+            lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]
+        )
+    });
+    let loops = if s.boundary_loops.is_empty() {
+        "none (closed)".to_owned()
+    } else {
+        {
+            let shown: Vec<String> = s
+                .boundary_loops
+                .iter()
+                .take(8)
+                .map(|l| l.to_string())
+                .collect();
+            let more = if s.boundary_loops.len() > 8 {
+                ", …"
+            } else {
+                ""
+            };
+            format!(
+                "{} (lengths {}{more})",
+                s.boundary_loops.len(),
+                shown.join(", ")
+            )
+        }
+    };
+    let mut fields = vec![
+        ("file", s.file.clone()),
+        ("format", s.format.clone()),
+        ("vertices", s.vertices.to_string()),
+        ("faces", s.faces.to_string()),
+        ("edges", s.edges.to_string()),
+        ("bounding box", bbox),
+        ("components", s.components.to_string()),
+        ("boundary loops", loops),
+        ("euler characteristic", s.euler_characteristic.to_string()),
+        (
+            "genus",
+            s.genus
+                .map_or("undefined (not a manifold surface)".to_owned(), |g| {
+                    g.to_string()
+                }),
+        ),
+    ];
+    if let Some(w) = &s.welded {
+        fields.push((
+            "welded",
+            format!(
+                "{} -> {} vertices, {} collapsed faces removed",
+                w.vertices_before, w.vertices_after, w.collapsed_faces
+            ),
+        ));
+    }
+    if !s.vertex_properties.is_empty() {
+        fields.push(("vertex properties", s.vertex_properties.join(", ")));
+    }
+    fields.push((
+        "verdict",
+        if s.valid {
+            "valid closed genus-0 surface".to_owned()
+        } else {
+            format!(
+                "not a closed genus-0 surface ({} problems)",
+                s.problems.len()
+            )
+        },
+    ));
+    print_fields(&fields);
+    for p in &s.problems {
+        println!("  problem: {p}");
+    }
+    for w in &s.warnings {
+        println!("  warning: {w}");
+    }
+}
+
+/// Runs `empiq info`.
+pub fn run(args: &Args, _context: &Context) -> Outcome {
+    let summary = summarise(&args.mesh, &args.input)?;
+    if args.json {
+        print_json(&summary);
+    } else {
+        print_summary(&summary);
+    }
+    Ok(0)
+}

@@ -1,0 +1,11 @@
+//! One module per subcommand; each has an `Args` struct (clap derive, with an
+//! example in its help) and a `run` function returning an exit code.
+
+pub mod check;
+pub mod info;
+
+/// Settings shared by every subcommand.
+pub struct Context {
+    /// No progress bars, no chatter.
+    pub quiet: bool,
+}

@@ -1,0 +1,51 @@
+//! How a subcommand fails: a message for a person and the exit code it maps to.
+//!
+//! Invalid input (a malformed file, a mesh that is not closed genus 0, a
+//! corrupted `.emq`, bad option values) exits with 2; anything else (a missing
+//! file, a full disk) with 1. Messages are `Display` text, never debug dumps.
+
+use std::fmt::Display;
+
+/// A subcommand's failure.
+pub struct Failure {
+    /// 2 for invalid input, 1 otherwise.
+    pub code: i32,
+    /// The message, which names the file and the problem.
+    pub message: String,
+}
+
+impl Failure {
+    /// Invalid input: exit code 2.
+    pub fn invalid(message: impl Display) -> Self {
+        Self {
+            code: 2,
+            message: message.to_string(),
+        }
+    }
+
+    /// Any other failure: exit code 1.
+    pub fn other(message: impl Display) -> Self {
+        Self {
+            code: 1,
+            message: message.to_string(),
+        }
+    }
+
+    /// Prints the message on stderr and returns the exit code.
+    pub fn report(self) -> i32 {
+        eprintln!("empiq: {}", self.message);
+        self.code
+    }
+}
+
+impl From<empiq_io::IoError> for Failure {
+    fn from(e: empiq_io::IoError) -> Self {
+        match e {
+            empiq_io::IoError::Io { .. } => Failure::other(e),
+            _ => Failure::invalid(e),
+        }
+    }
+}
+
+/// What every subcommand returns: an exit code, or a failure to report.
+pub type Outcome = Result<i32, Failure>;

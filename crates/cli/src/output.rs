@@ -1,0 +1,19 @@
+//! Printing results: one JSON object on stdout with `--json`, or aligned text.
+
+use serde::Serialize;
+
+/// Prints `value` as one JSON object on stdout.
+pub fn print_json<T: Serialize>(value: &T) {
+    match serde_json::to_string_pretty(value) {
+        Ok(text) => println!("{text}"),
+        Err(e) => eprintln!("empiq: cannot encode JSON: {e}"),
+    }
+}
+
+/// Prints `label: value` lines with the labels aligned.
+pub fn print_fields(fields: &[(&str, String)]) {
+    let width = fields.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
+    for (key, value) in fields {
+        println!("{key:<width$}  {value}");
+    }
+}
