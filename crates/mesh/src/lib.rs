@@ -20,6 +20,7 @@ mod halfedge;
 mod ids;
 pub mod laplacian;
 pub mod shapes;
+pub mod smoothing;
 mod soup;
 mod validate;
 mod weld;

@@ -123,8 +123,16 @@ fn list<T: fmt::Display>(e: &Examples<T>) -> String {
 
 /// The first [`MAX_EXAMPLES`] numbers of a list, with an ellipsis if there are more.
 fn head(values: &[usize]) -> String {
-    let shown: Vec<String> = values.iter().take(MAX_EXAMPLES).map(|x| x.to_string()).collect();
-    let more = if values.len() > MAX_EXAMPLES { ", …" } else { "" };
+    let shown: Vec<String> = values
+        .iter()
+        .take(MAX_EXAMPLES)
+        .map(|x| x.to_string())
+        .collect();
+    let more = if values.len() > MAX_EXAMPLES {
+        ", …"
+    } else {
+        ""
+    };
     format!("{}{more}", shown.join(", "))
 }
 

@@ -208,3 +208,20 @@ fn zero_area_faces_are_a_warning_not_a_problem() {
     assert!(report.is_sphere());
     assert!(!report.warnings.is_empty());
 }
+
+#[test]
+fn smoothing_lowers_roughness_and_keeps_constants() {
+    use empiq_mesh::smoothing::{rms_laplacian, smooth_positions, smooth_scalar};
+    let mesh = SphereMesh::from_soup(shapes::planet(3, 7)).unwrap();
+    let smoothed = smooth_positions(&mesh, mesh.positions(), 5, 0.5);
+    assert!(rms_laplacian(&mesh, &smoothed) < 0.9 * rms_laplacian(&mesh, mesh.positions()));
+    let constant = vec![2.5; mesh.vertex_count()];
+    assert_eq!(smooth_scalar(&mesh, &constant, 3, 0.5), constant);
+    // Maximum principle: values stay within the original range.
+    let x: Vec<f64> = mesh.positions().iter().map(|p| p.x).collect();
+    let s = smooth_scalar(&mesh, &x, 4, 1.0);
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), &v| (l.min(v), h.max(v)));
+    assert!(s.iter().all(|&v| v >= lo && v <= hi));
+}
