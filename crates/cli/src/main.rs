@@ -5,6 +5,7 @@ mod commands;
 mod failure;
 mod load;
 mod output;
+mod wire;
 
 use clap::{Parser, Subcommand};
 
@@ -26,6 +27,7 @@ struct Cli {
 enum Command {
     Info(commands::info::Args),
     Check(commands::check::Args),
+    Param(commands::param::Args),
 }
 
 fn main() {
@@ -43,6 +45,7 @@ fn main() {
     let outcome = match cli.command {
         Command::Info(args) => commands::info::run(&args, &context),
         Command::Check(args) => commands::check::run(&args, &context),
+        Command::Param(args) => commands::param::run(&args, &context),
     };
     std::process::exit(match outcome {
         Ok(code) => code,

@@ -3,6 +3,7 @@
 
 pub mod check;
 pub mod info;
+pub mod param;
 
 /// Settings shared by every subcommand.
 pub struct Context {

@@ -1,0 +1,132 @@
+//! `empiq param MESH -o SPHERE`: map a mesh onto the unit sphere and report the
+//! map's quality. The sphere mesh keeps the input's vertex order and faces.
+
+use std::path::PathBuf;
+
+use empiq_io::WriteOptions;
+use empiq_sphere::{Method, ParamOptions, ParamReport, Sweep};
+
+use super::Context;
+use crate::failure::{Failure, Outcome};
+use crate::load::MeshInput;
+use crate::output::{print_fields, print_json};
+
+/// Map a closed genus-0 mesh onto the unit sphere without flipped triangles.
+#[derive(clap::Args)]
+#[command(
+    after_help = "Example:\n  empiq param bunny.obj -o bunny-sphere.ply\n  empiq param bunny.obj -o s.ply --method relax --eta 0.5 --max-iters 5000 --json"
+)]
+pub struct Args {
+    /// The mesh (.obj, .ply, .off, .stl).
+    pub mesh: PathBuf,
+    /// Where to write the sphere mesh (.ply, .obj or .off), same vertex order and faces.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub input: MeshInput,
+    #[command(flatten)]
+    pub param: ParamArgs,
+    /// Print the report as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Parametrisation options, shared with `decompose`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct ParamArgs {
+    /// conformal (default: fast FLASH map, Tutte fallback), relax (the paper's), tutte, external.
+    #[arg(long, default_value = "conformal")]
+    pub method: Method,
+    /// relax: damping eta in [0, 1].
+    #[arg(long, default_value_t = 0.5)]
+    pub eta: f64,
+    /// relax: maximum number of sweeps.
+    #[arg(long, default_value_t = 2000)]
+    pub max_iters: usize,
+    /// relax: parallel Jacobi sweeps instead of the paper's Gauss-Seidel.
+    #[arg(long)]
+    pub jacobi: bool,
+    /// external: the sphere mesh to use (same vertex count and faces).
+    #[arg(long, value_name = "SPHERE")]
+    pub sphere: Option<PathBuf>,
+}
+
+impl ParamArgs {
+    /// Validated parametrisation options.
+    pub fn options(&self) -> Result<ParamOptions, Failure> {
+        let mut options = ParamOptions::with_method(self.method);
+        options.eta = self.eta;
+        options.max_iters = self.max_iters;
+        options.sweep = if self.jacobi {
+            Sweep::Jacobi
+        } else {
+            Sweep::GaussSeidel
+        };
+        if let Some(path) = &self.sphere {
+            options.method = Method::External;
+            options.external_sphere = Some(empiq_io::read_mesh(path)?.soup);
+        } else if self.method == Method::External {
+            return Err(Failure::invalid("--method external needs --sphere SPHERE"));
+        }
+        Ok(options)
+    }
+}
+
+/// The report as text lines.
+pub fn report_fields(report: &ParamReport) -> Vec<(&'static str, String)> {
+    let q = &report.quality;
+    let mut fields = vec![
+        ("method", report.method.to_string()),
+        ("iterations", report.iterations.to_string()),
+        ("seconds", format!("{:.3}", report.seconds)),
+        ("flipped triangles", q.flipped_triangles.to_string()),
+        (
+            "angle distortion",
+            format!(
+                "mean {:.3}°, max {:.3}°",
+                q.mean_angle_distortion_deg, q.max_angle_distortion_deg
+            ),
+        ),
+        (
+            "mean |log area ratio|",
+            format!("{:.4}", q.mean_log_area_ratio),
+        ),
+        ("centroid distance", format!("{:.2e}", q.centroid_distance)),
+    ];
+    if report.method != report.requested {
+        fields.push((
+            "fallback",
+            format!(
+                "{} was asked for; {} was used ({:?})",
+                report.requested, report.method, report.diagnostics.fallback
+            ),
+        ));
+    }
+    if report.diagnostics.collapse_detected {
+        fields.push((
+            "warning",
+            format!(
+                "the relaxation is collapsing (spread {:.3e}; 1/3 is even)",
+                report.diagnostics.spread
+            ),
+        ));
+    }
+    fields
+}
+
+/// Runs `empiq param`.
+pub fn run(args: &Args, context: &Context) -> Outcome {
+    let options = args.param.options()?;
+    let (mesh, _) = args.input.read_sphere_mesh(&args.mesh)?;
+    let param = empiq_sphere::parametrize(&mesh, &options)
+        .map_err(|e| Failure::invalid(format!("{}: {e}", args.mesh.display())))?;
+    let soup = empiq_mesh::TriangleSoup::new(param.positions.clone(), mesh.triangles().to_vec());
+    empiq_io::write_mesh(&args.output, &soup, &WriteOptions::default())?;
+    if args.json {
+        print_json(&crate::wire::param_report(&param.report));
+    } else if !context.quiet {
+        print_fields(&report_fields(&param.report));
+        println!("wrote {}", args.output.display());
+    }
+    Ok(0)
+}
