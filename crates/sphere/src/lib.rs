@@ -31,6 +31,7 @@ mod conformal;
 mod linear;
 #[cfg(test)]
 mod method_tests;
+mod ordering;
 mod pattern;
 mod planar;
 mod quality;
@@ -118,6 +119,16 @@ pub enum Sweep {
     Jacobi,
 }
 
+/// Fill-reducing ordering of the sparse Cholesky factorisations.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum FillOrdering {
+    /// Geometric nested dissection (recursive coordinate bisection); the default.
+    #[default]
+    NestedDissection,
+    /// faer's approximate minimum degree.
+    Amd,
+}
+
 /// Options of [`parametrize`]. Fields that a method does not use are ignored.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamOptions {
@@ -137,6 +148,9 @@ pub struct ParamOptions {
     pub south_fraction: f64,
     /// `conformal` and `tutte`: apply Möbius balancing (default true).
     pub balance: bool,
+    /// `conformal` and `tutte`: fill-reducing ordering of the Cholesky
+    /// factor (a [`SphericalParametrizer`] keeps the one of its first solve).
+    pub ordering: FillOrdering,
     /// `external`: the user's sphere mesh (same vertex count and faces).
     pub external_sphere: Option<TriangleSoup>,
 }
@@ -151,6 +165,7 @@ impl Default for ParamOptions {
             tolerance: 1e-7,
             south_fraction: 0.1,
             balance: true,
+            ordering: FillOrdering::NestedDissection,
             external_sphere: None,
         }
     }
@@ -381,9 +396,10 @@ impl SphericalParametrizer {
         self.run(mesh.positions(), options)
     }
 
-    fn problem<'a>(&'a self, positions: &'a [Vec3]) -> Problem<'a> {
+    fn problem<'a>(&'a self, positions: &'a [Vec3], options: &ParamOptions) -> Problem<'a> {
         Problem {
             positions,
+            ordering: options.ordering,
             triangles: &self.triangles,
             pattern: &self.pattern,
             cholesky: &self.cholesky,
@@ -471,7 +487,7 @@ impl SphericalParametrizer {
         options: &ParamOptions,
         diagnostics: &mut Diagnostics,
     ) -> Result<Vec<Vec3>, SolveFailure> {
-        let out = tutte::tutte(&self.problem(positions))?;
+        let out = tutte::tutte(&self.problem(positions, options))?;
         diagnostics.planar_folds = out.planar_folds;
         diagnostics.big_face = Some(planar::most_regular_face(positions, &self.triangles));
         let mut sphere = out.sphere;
@@ -490,7 +506,7 @@ impl SphericalParametrizer {
         };
         let mut solves = 0;
         let (candidate, reason) =
-            match conformal::flash(&self.problem(positions), options.south_fraction) {
+            match conformal::flash(&self.problem(positions, options), options.south_fraction) {
                 Ok(out) => {
                     solves += out.solves;
                     diagnostics.big_face = Some(out.big_face);

@@ -14,7 +14,11 @@ use faer::sparse::linalg::cholesky::{
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 
+use crate::FillOrdering;
+use crate::ordering::nested_dissection;
 use crate::pattern::MeshPattern;
+use empiq_mesh::Vec3;
+use faer::perm::PermRef;
 
 /// Why a linear solve failed.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,18 +56,40 @@ fn parallelism() -> Par {
 }
 
 impl PatternCholesky {
-    /// Runs the symbolic analysis of `pattern` (upper triangle).
-    pub(crate) fn analyse(pattern: &MeshPattern) -> Result<Self, SolveFailure> {
+    /// Runs the symbolic analysis of `pattern` (upper triangle) with the
+    /// given fill-reducing ordering (`positions` guide nested dissection).
+    pub(crate) fn analyse(
+        pattern: &MeshPattern,
+        positions: &[Vec3],
+        ordering: FillOrdering,
+    ) -> Result<Self, SolveFailure> {
         let n = pattern.vertex_count();
         let structure =
             SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
-        let symbolic = factorize_symbolic_cholesky(
-            structure,
-            Side::Upper,
-            SymmetricOrdering::Amd,
-            CholeskySymbolicParams::default(),
-        )
-        .map_err(|e| SolveFailure::Faer(format!("{e:?}")))?;
+        let faer_error = |e| SolveFailure::Faer(format!("{e:?}"));
+        let symbolic = match ordering {
+            FillOrdering::Amd => factorize_symbolic_cholesky(
+                structure,
+                Side::Upper,
+                SymmetricOrdering::Amd,
+                CholeskySymbolicParams::default(),
+            ),
+            FillOrdering::NestedDissection => {
+                let forward = nested_dissection(positions, pattern);
+                let mut inverse = vec![0usize; n];
+                for (k, &v) in forward.iter().enumerate() {
+                    inverse[v] = k;
+                }
+                let perm = PermRef::new_checked(&forward, &inverse, n);
+                factorize_symbolic_cholesky(
+                    structure,
+                    Side::Upper,
+                    SymmetricOrdering::Custom(perm),
+                    CholeskySymbolicParams::default(),
+                )
+            }
+        }
+        .map_err(faer_error)?;
         Ok(Self { symbolic })
     }
 
@@ -168,7 +194,8 @@ mod tests {
         let values = shifted_graph_laplacian(&pattern, &triangles);
         let exact: Vec<f64> = positions.iter().map(|p| p.x + 2.0 * p.y * p.z).collect();
         let mut rhs = multiply(&pattern, &values, &exact);
-        let solver = PatternCholesky::analyse(&pattern).unwrap();
+        let solver =
+            PatternCholesky::analyse(&pattern, &positions, FillOrdering::NestedDissection).unwrap();
         solver.solve(&pattern, &values, &mut rhs, 1).unwrap();
         let err = rhs
             .iter()
@@ -176,6 +203,34 @@ mod tests {
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
         assert!(err < 1e-10, "max error {err}");
+    }
+
+    #[test]
+    fn both_orderings_solve_and_nested_dissection_fills_less() {
+        let (positions, triangles) = icosphere(5);
+        let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
+        let values = shifted_graph_laplacian(&pattern, &triangles);
+        let exact: Vec<f64> = positions.iter().map(|p| p.y - p.z * p.z).collect();
+        let rhs = multiply(&pattern, &values, &exact);
+        let mut fill = Vec::new();
+        for ordering in [FillOrdering::Amd, FillOrdering::NestedDissection] {
+            let solver = PatternCholesky::analyse(&pattern, &positions, ordering).unwrap();
+            let mut x = rhs.clone();
+            solver.solve(&pattern, &values, &mut x, 1).unwrap();
+            let err = x
+                .iter()
+                .zip(&exact)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(err < 1e-10, "{ordering:?}: max error {err}");
+            fill.push(solver.factor_len());
+        }
+        assert!(
+            fill[1] < fill[0],
+            "nested dissection {} vs AMD {}",
+            fill[1],
+            fill[0]
+        );
     }
 
     #[test]
@@ -187,7 +242,8 @@ mod tests {
             .iter()
             .map(|v| -v)
             .collect();
-        let solver = PatternCholesky::analyse(&pattern).unwrap();
+        let solver =
+            PatternCholesky::analyse(&pattern, &positions, FillOrdering::NestedDissection).unwrap();
         let mut rhs = vec![1.0; positions.len()];
         assert_eq!(
             solver.solve(&pattern, &values, &mut rhs, 1),
@@ -201,7 +257,8 @@ mod tests {
         let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
         let values = shifted_graph_laplacian(&pattern, &triangles);
         let rhs: Vec<f64> = positions.iter().flat_map(|p| [p.x, p.y]).collect();
-        let solver = PatternCholesky::analyse(&pattern).unwrap();
+        let solver =
+            PatternCholesky::analyse(&pattern, &positions, FillOrdering::NestedDissection).unwrap();
         let mut serial = rhs.clone();
         solver
             .solve_with(&pattern, &values, &mut serial, 2, Par::Seq)

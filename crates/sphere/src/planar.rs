@@ -16,6 +16,7 @@ use std::sync::OnceLock;
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
+use crate::FillOrdering;
 use crate::linear::{PatternCholesky, SolveFailure};
 use crate::pattern::MeshPattern;
 use crate::stereo::centre_plane;
@@ -26,6 +27,8 @@ pub(crate) struct Problem<'a> {
     pub positions: &'a [Vec3],
     /// Faces, counter-clockwise seen from outside.
     pub triangles: &'a [[u32; 3]],
+    /// Fill-reducing ordering for the first analysis.
+    pub ordering: FillOrdering,
     /// Shared sparsity pattern.
     pub pattern: &'a MeshPattern,
     /// Lazily computed symbolic Cholesky of the pattern.
@@ -36,7 +39,7 @@ impl Problem<'_> {
     /// The symbolic analysis, computed on first use.
     pub(crate) fn cholesky(&self) -> Result<&PatternCholesky, SolveFailure> {
         self.cholesky
-            .get_or_init(|| PatternCholesky::analyse(self.pattern))
+            .get_or_init(|| PatternCholesky::analyse(self.pattern, self.positions, self.ordering))
             .as_ref()
             .map_err(Clone::clone)
     }
