@@ -1,53 +1,53 @@
 //! Project automation, run as `cargo xtask <task>`.
 //!
-//! - `data`: regenerate the bundled meshes in `data/`.
+//! - `data`: regenerate the bundled meshes in `data/` ([`data`]);
+//! - `verify`: the whole pipeline over the datasets, checking what must hold ([`verify`]);
+//! - `bench`: the benchmarks the issues name, recorded in `docs/PERFORMANCE.md` ([`bench`]).
 //!
 //! xtask links the project's crates directly instead of shelling out to the
-//! CLI, and keeps its own dependencies to a minimum.
+//! CLI, and keeps its own dependencies to anyhow and serde_json.
 
-use std::path::{Path, PathBuf};
+mod args;
+mod bench;
+mod data;
+mod dataset;
+mod machine;
+mod reason;
+mod table;
+mod verify;
 
-use anyhow::{Context, Result, bail};
+use std::process::ExitCode;
 
-fn main() -> Result<()> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.first().map(String::as_str) {
-        Some("data") => data(),
-        Some(other) => bail!("unknown task {other:?}\n\n{USAGE}"),
-        None => {
-            println!("{USAGE}");
-            Ok(())
-        }
-    }
-}
+use anyhow::{Result, bail};
 
-const USAGE: &str = "usage: cargo xtask <task>
+use crate::args::Args;
+
+const USAGE: &str = "usage: cargo xtask <task> [options]
 
 tasks:
-  data      regenerate the bundled meshes in data/";
+  data      regenerate the bundled meshes in data/
+  verify    run the pipeline over the datasets and check it ([--data DIR]... [--quick] [--json REPORT])
+  bench     run the benchmarks and rewrite docs/PERFORMANCE.md ([--filter NAME] [--runs N] [--no-write])
 
-/// The workspace root (the folder holding `Cargo.lock`).
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives one level below the workspace root")
-        .to_path_buf()
-}
+`cargo xtask <task> --help` describes a task's options.";
 
-fn data() -> Result<()> {
-    let dir = workspace_root().join("data");
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    for mesh in &empiquency::bundled::BUNDLED {
-        let bytes = empiquency::bundled::bundled_bytes(mesh)?;
-        let path = dir.join(mesh.file_name);
-        empiquency::io::atomic::write_atomic(&path, |w| std::io::Write::write_all(w, &bytes))
-            .with_context(|| format!("writing {}", path.display()))?;
-        println!(
-            "wrote {} ({} bytes): {}",
-            path.display(),
-            bytes.len(),
-            mesh.description
-        );
+fn main() -> Result<ExitCode> {
+    let mut args = std::env::args().skip(1);
+    let task = args.next();
+    let rest = Args::new(args.collect());
+    match task.as_deref() {
+        Some("data") => {
+            rest.finish(USAGE)?;
+            data::run()?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some("verify") => verify::run(rest),
+        Some("bench") => bench::run(rest),
+        Some(bench::CASE_TASK) => bench::run_case(rest),
+        Some("--help" | "-h" | "help") | None => {
+            println!("{USAGE}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(other) => bail!("unknown task {other:?}\n\n{USAGE}"),
     }
-    Ok(())
 }

@@ -1,0 +1,624 @@
+//! The benchmark cases the issues name, each with its target.
+//!
+//! A case runs in its own child process (see [`super`]): it does its set-up
+//! untimed, then times `runs` repetitions of the work the issue names, and
+//! reports the seconds of each run, figures such as flips or sifts, and any
+//! non-time target it missed. Peak memory (`VmHWM`) is read by the child at
+//! the end, so it covers set-up and work, the honest process-wide figure.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail, ensure};
+use empiquency::emd::{EmdOptions, EnvelopeKind, Signal, StopRule, decompose};
+use empiquency::mesh::{SphereMesh, Vec3};
+use empiquency::render::{Colouring, Panel, RenderOptions, render_panel};
+use empiquency::sphere::{ParamOptions, SphericalParametrization, parametrize};
+use serde_json::{Map, Value, json};
+
+use super::meshes::{corpus_soup, subdivided, validated, with_noise};
+
+const GB: u64 = 1_000_000_000;
+
+const IGEA: &str = "genus0/common-3d-test-models/igea_triangles.ply";
+const LION: &str = "genus0/spherical-conformal-map/lion.obj";
+const BRAIN: &str = "genus0/spherical-conformal-map/brain.obj";
+const DAVID: &str = "genus0/spherical-conformal-map/david.obj";
+const TURBINE: &str = "genus0/vtk-data/turbineblade.ply";
+
+/// A benchmark: what it measures and what the issue asks of it.
+pub struct Case {
+    /// Unique name; `--filter` matches a substring of it.
+    pub id: &'static str,
+    /// The issue that names the figure.
+    pub issue: u32,
+    /// What is measured.
+    pub what: &'static str,
+    /// Largest median time the issue allows, if it sets one.
+    pub target_seconds: Option<f64>,
+    /// Largest peak memory the issue allows, in bytes.
+    pub target_peak_bytes: Option<u64>,
+    /// Targets other than time and memory, as text (checked by the case).
+    pub target_note: &'static str,
+    /// Timed repetitions by default.
+    pub runs: usize,
+    /// Address-space limit of the child process, so a runaway case fails
+    /// instead of exhausting the shared machine.
+    pub memory_cap_bytes: u64,
+    /// The work.
+    pub run: fn(usize) -> Result<Sample>,
+}
+
+/// What a case measured.
+#[derive(Default)]
+pub struct Sample {
+    /// Seconds of each timed run.
+    pub seconds: Vec<f64>,
+    /// Figures for the report, in order (name, value, human form).
+    pub figures: Vec<(String, Value, String)>,
+    /// Targets other than time and memory that were missed.
+    pub misses: Vec<String>,
+    /// Why the case could not run, if it could not (the step is not implemented).
+    pub skipped: Option<String>,
+}
+
+impl Sample {
+    fn figure(&mut self, name: &str, value: impl Into<Value>, human: impl Into<String>) {
+        self.figures
+            .push((name.to_owned(), value.into(), human.into()));
+    }
+
+    /// The figures as a JSON object.
+    pub fn figures_json(&self) -> Map<String, Value> {
+        self.figures
+            .iter()
+            .map(|(k, v, _)| (k.clone(), v.clone()))
+            .collect()
+    }
+}
+
+/// Every case, in report order.
+pub fn all() -> Vec<Case> {
+    let case = |id, issue, what, target_seconds, target_peak_bytes, target_note, runs, run| Case {
+        id,
+        issue,
+        what,
+        target_seconds,
+        target_peak_bytes,
+        target_note,
+        runs,
+        memory_cap_bytes: 8 * GB,
+        run,
+    };
+    vec![
+        case(
+            "io-load-igea",
+            2,
+            "read + validate igea_triangles.ply (134,345 V, binary PLY)",
+            Some(0.1),
+            None,
+            "",
+            10,
+            io_load_igea,
+        ),
+        case(
+            "io-load-lion",
+            2,
+            "read + validate lion.obj (50,002 V, 4.5 MB OBJ)",
+            Some(0.15),
+            None,
+            "",
+            10,
+            io_load_lion,
+        ),
+        case(
+            "param-david",
+            3,
+            "read + validate + conformal map, david (10,671 V)",
+            Some(0.8),
+            None,
+            "0 flips, mean angle ≤ 0.91°",
+            5,
+            param_david,
+        ),
+        case(
+            "param-brain",
+            3,
+            "read + validate + conformal map, brain (48,487 V)",
+            Some(0.8),
+            None,
+            "0 flips, mean angle ≤ 1.26°",
+            5,
+            param_brain,
+        ),
+        case(
+            "param-lion",
+            3,
+            "read + validate + conformal map, lion (50,002 V)",
+            Some(0.8),
+            None,
+            "0 flips, mean angle ≤ 1.30°",
+            5,
+            param_lion,
+        ),
+        case(
+            "param-igea",
+            3,
+            "read + validate + conformal map, igea (134,345 V)",
+            Some(2.0),
+            None,
+            "0 flips",
+            3,
+            param_igea,
+        ),
+        Case {
+            memory_cap_bytes: 10 * GB,
+            ..case(
+                "param-1m",
+                3,
+                "conformal map of turbineblade midpoint-subdivided twice (≈1.59M V)",
+                Some(15.0),
+                Some(3 * GB),
+                "0 flips",
+                1,
+                param_1m,
+            )
+        },
+        case(
+            "decompose-paper-david",
+            4,
+            "decompose david radius: kriging-linear, fixed:10, max-imfs 11, sphere from param",
+            Some(0.37),
+            None,
+            "",
+            3,
+            decompose_paper_david,
+        ),
+        case(
+            "decompose-default-lion",
+            4,
+            "decompose lion radius with the default options, sphere from param",
+            Some(10.0),
+            Some(GB),
+            "",
+            2,
+            decompose_default_lion,
+        ),
+        case(
+            "emq-write",
+            5,
+            ".emq write, 1M vertices, 12 IMFs",
+            None,
+            None,
+            "near disk speed",
+            3,
+            emq_write,
+        ),
+        case(
+            "emq-read",
+            5,
+            ".emq read + validate, 1M vertices, 12 IMFs",
+            None,
+            None,
+            "near disk speed",
+            3,
+            emq_read,
+        ),
+        case(
+            "render-lion",
+            6,
+            "render a 1024×1024 IMF panel of lion (50,002 V)",
+            Some(0.3),
+            None,
+            "",
+            5,
+            render_lion,
+        ),
+        Case {
+            memory_cap_bytes: 12 * GB,
+            ..case(
+                "scale-1m",
+                8,
+                "turbineblade ×2 subdivided + noise (≈1.59M V): validate + param + full default decomposition",
+                Some(120.0),
+                Some(4 * GB),
+                "",
+                1,
+                scale_1m,
+            )
+        },
+        case(
+            "scale-sift-134k",
+            8,
+            "time per sift, igea + noise (134,345 V), default options, 2 IMFs",
+            None,
+            None,
+            "",
+            1,
+            scale_sift_134k,
+        ),
+        Case {
+            memory_cap_bytes: 10 * GB,
+            ..case(
+                "scale-sift-537k",
+                8,
+                "time per sift, igea ×1 subdivided + noise (≈537k V), default options, 2 IMFs",
+                None,
+                None,
+                "",
+                1,
+                scale_sift_537k,
+            )
+        },
+        Case {
+            memory_cap_bytes: 12 * GB,
+            ..case(
+                "scale-sift-2.1m",
+                8,
+                "time per sift, igea ×2 subdivided + noise (≈2.15M V), default options, 2 IMFs",
+                None,
+                None,
+                "",
+                1,
+                scale_sift_2m,
+            )
+        },
+    ]
+}
+
+/// Times `runs` calls of `work`, returning each run's seconds and the last output.
+fn timed<T>(runs: usize, mut work: impl FnMut() -> Result<T>) -> Result<(Vec<f64>, T)> {
+    ensure!(runs >= 1, "at least one run");
+    let mut seconds = Vec::with_capacity(runs);
+    let mut last = None;
+    for _ in 0..runs {
+        let start = Instant::now();
+        let out = black_box(work()?);
+        seconds.push(start.elapsed().as_secs_f64());
+        last = Some(out);
+    }
+    Ok((seconds, last.expect("runs >= 1")))
+}
+
+fn load_validated(relative: &str) -> Result<SphereMesh> {
+    validated(corpus_soup(relative)?)
+}
+
+fn io_load(relative: &str, runs: usize) -> Result<Sample> {
+    let (seconds, mesh) = timed(runs, || load_validated(relative))?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    s.figure(
+        "vertices",
+        mesh.vertex_count(),
+        format!("{} V", mesh.vertex_count()),
+    );
+    Ok(s)
+}
+
+fn io_load_igea(runs: usize) -> Result<Sample> {
+    io_load(IGEA, runs)
+}
+
+fn io_load_lion(runs: usize) -> Result<Sample> {
+    io_load(LION, runs)
+}
+
+/// Records the map's quality; flips and (optionally) mean angle distortion are targets.
+fn param_figures(s: &mut Sample, map: &SphericalParametrization, max_mean_angle: Option<f64>) {
+    let q = &map.report.quality;
+    s.figure(
+        "flips",
+        q.flipped_triangles,
+        format!("{} flips", q.flipped_triangles),
+    );
+    s.figure(
+        "mean_angle_distortion_deg",
+        q.mean_angle_distortion_deg,
+        format!("mean angle {:.2}°", q.mean_angle_distortion_deg),
+    );
+    s.figure("method", map.report.method.name(), map.report.method.name());
+    if q.flipped_triangles > 0 {
+        s.misses
+            .push(format!("{} flipped triangles", q.flipped_triangles));
+    }
+    if let Some(limit) = max_mean_angle
+        && q.mean_angle_distortion_deg > limit
+    {
+        s.misses.push(format!(
+            "mean angle distortion {:.2}° > {limit}°",
+            q.mean_angle_distortion_deg
+        ));
+    }
+}
+
+fn param_file(relative: &str, runs: usize, max_mean_angle: Option<f64>) -> Result<Sample> {
+    let (seconds, map) = timed(runs, || {
+        let mesh = load_validated(relative)?;
+        Ok(parametrize(&mesh, &ParamOptions::default())?)
+    })?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    param_figures(&mut s, &map, max_mean_angle);
+    Ok(s)
+}
+
+fn param_david(runs: usize) -> Result<Sample> {
+    param_file(DAVID, runs, Some(0.91))
+}
+
+fn param_brain(runs: usize) -> Result<Sample> {
+    param_file(BRAIN, runs, Some(1.26))
+}
+
+fn param_lion(runs: usize) -> Result<Sample> {
+    param_file(LION, runs, Some(1.30))
+}
+
+fn param_igea(runs: usize) -> Result<Sample> {
+    param_file(IGEA, runs, None)
+}
+
+fn param_1m(runs: usize) -> Result<Sample> {
+    let mesh = validated(subdivided(corpus_soup(TURBINE)?, 2))?;
+    let (seconds, map) = timed(runs, || Ok(parametrize(&mesh, &ParamOptions::default())?))?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    s.figure(
+        "vertices",
+        mesh.vertex_count(),
+        format!("{} V", mesh.vertex_count()),
+    );
+    param_figures(&mut s, &map, None);
+    Ok(s)
+}
+
+/// The mesh, its default sphere and its radius signal: the set-up of the decomposition cases.
+fn decomposition_input(mesh: SphereMesh) -> Result<(SphereMesh, Vec<Vec3>, Vec<f64>)> {
+    let sphere = parametrize(&mesh, &ParamOptions::default())?.positions;
+    let mut signal = Signal::radius(&mesh, None)?;
+    let x = signal.channels.swap_remove(0).values;
+    Ok((mesh, sphere, x))
+}
+
+fn decomposition_figures(s: &mut Sample, d: &empiquency::emd::Decomposition) {
+    let sifts: u64 = d.diagnostics.iter().map(|g| u64::from(g.sifts)).sum();
+    s.figure("imfs", d.imf_count(), format!("{} IMFs", d.imf_count()));
+    s.figure("sifts", sifts, format!("{sifts} sifts"));
+    let relative = d.reconstruction_error / d.signal_max_abs.max(f64::MIN_POSITIVE);
+    if relative > 1e-12 {
+        s.misses
+            .push(format!("reconstruction error {relative:.2e} × max|x|"));
+    }
+}
+
+fn decompose_paper_david(runs: usize) -> Result<Sample> {
+    let (mesh, sphere, x) = decomposition_input(load_validated(DAVID)?)?;
+    let options = EmdOptions {
+        envelope: EnvelopeKind::KrigingLinear,
+        stop: StopRule::Fixed(10),
+        max_imfs: 11,
+        ..EmdOptions::default()
+    };
+    let (seconds, d) = timed(runs, || {
+        Ok(decompose(&mesh, &sphere, &x, &options, &mut |_| {})?)
+    })?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    decomposition_figures(&mut s, &d);
+    Ok(s)
+}
+
+fn decompose_default_lion(runs: usize) -> Result<Sample> {
+    let (mesh, sphere, x) = decomposition_input(load_validated(LION)?)?;
+    let options = EmdOptions::default();
+    let (seconds, d) = timed(runs, || {
+        Ok(decompose(&mesh, &sphere, &x, &options, &mut |_| {})?)
+    })?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    s.figure(
+        "envelope",
+        d.options.envelope.name(),
+        d.options.envelope.name(),
+    );
+    decomposition_figures(&mut s, &d);
+    Ok(s)
+}
+
+fn not_implemented(what: &str) -> Result<Sample> {
+    Ok(Sample {
+        skipped: Some(format!("SKIPPED (not implemented): {what}")),
+        ..Sample::default()
+    })
+}
+
+fn emq_write(_runs: usize) -> Result<Sample> {
+    not_implemented("empiq_io::emq does not exist yet")
+}
+
+fn emq_read(_runs: usize) -> Result<Sample> {
+    not_implemented("empiq_io::emq does not exist yet")
+}
+
+fn render_lion(runs: usize) -> Result<Sample> {
+    let mesh = load_validated(LION)?;
+    // An IMF-like field: a smooth oscillation over the shape, zero-mean.
+    let (lo, hi) =
+        empiquency::mesh::geometry::bounding_box(mesh.positions()).context("lion has vertices")?;
+    let size = (hi - lo).norm();
+    let field: Vec<f64> = mesh
+        .positions()
+        .iter()
+        .map(|p| (9.0 * p.x / size).sin() * (7.0 * p.z / size).cos())
+        .collect();
+    let colouring = Colouring::diverging(&field, None)?;
+    let panel = Panel::new(
+        mesh.positions(),
+        mesh.triangles(),
+        colouring,
+        "IMF 3 of lion",
+    );
+    let options = RenderOptions::default();
+    let (seconds, image) = timed(runs, || Ok(render_panel(&panel, 1024, 1024, &options)?))?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    s.figure(
+        "pixels",
+        u64::from(image.width()) * u64::from(image.height()),
+        format!(
+            "{}×{} px, supersample {}",
+            image.width(),
+            image.height(),
+            options.supersample
+        ),
+    );
+    Ok(s)
+}
+
+fn scale_1m(runs: usize) -> Result<Sample> {
+    let soup = with_noise(subdivided(corpus_soup(TURBINE)?, 2));
+    let mut phases = (0.0, 0.0, 0.0);
+    let (seconds, (v, d)) = timed(runs, || {
+        let start = Instant::now();
+        let mesh = validated(soup.clone())?;
+        let validated_at = start.elapsed().as_secs_f64();
+        let sphere = parametrize(&mesh, &ParamOptions::default())?;
+        let param_at = start.elapsed().as_secs_f64();
+        let mut signal = Signal::radius(&mesh, None)?;
+        let x = signal.channels.swap_remove(0).values;
+        let d = decompose(
+            &mesh,
+            &sphere.positions,
+            &x,
+            &EmdOptions::default(),
+            &mut |_| {},
+        )?;
+        phases = (
+            validated_at,
+            param_at - validated_at,
+            start.elapsed().as_secs_f64() - param_at,
+        );
+        Ok((mesh.vertex_count(), d))
+    })?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    s.figure("vertices", v, format!("{v} V"));
+    s.figure(
+        "phases",
+        json!({"validate": phases.0, "param": phases.1, "decompose": phases.2}),
+        format!(
+            "validate {:.1} s, param {:.1} s, decompose {:.1} s",
+            phases.0, phases.1, phases.2
+        ),
+    );
+    decomposition_figures(&mut s, &d);
+    Ok(s)
+}
+
+/// Seconds per sift of the first two IMFs with the default options, set-up excluded.
+fn sift_rate(subdivisions: u32) -> Result<Sample> {
+    let mesh = validated(with_noise(subdivided(corpus_soup(IGEA)?, subdivisions)))?;
+    let (mesh, sphere, x) = decomposition_input(mesh)?;
+    let options = EmdOptions {
+        max_imfs: 2,
+        ..EmdOptions::default()
+    };
+    let (seconds, d) = timed(1, || {
+        Ok(decompose(&mesh, &sphere, &x, &options, &mut |_| {})?)
+    })?;
+    let sifts: u64 = d.diagnostics.iter().map(|g| u64::from(g.sifts)).sum();
+    if sifts == 0 {
+        bail!("no sift was performed");
+    }
+    let per_sift = (d.timings.total - d.timings.setup) / sifts as f64;
+    let v = mesh.vertex_count();
+    let extrema = d
+        .diagnostics
+        .first()
+        .map_or(0, |g| g.first_sift.maxima + g.first_sift.minima);
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    s.figure("vertices", v, format!("{v} V"));
+    s.figure(
+        "seconds_per_sift",
+        per_sift,
+        format!("{per_sift:.3} s/sift"),
+    );
+    s.figure(
+        "setup_seconds",
+        d.timings.setup,
+        format!("setup {:.2} s", d.timings.setup),
+    );
+    s.figure("sifts", sifts, format!("{sifts} sifts"));
+    s.figure(
+        "extrema_imf1",
+        extrema,
+        format!("{extrema} extrema at IMF 1"),
+    );
+    Ok(s)
+}
+
+fn scale_sift_134k(_runs: usize) -> Result<Sample> {
+    sift_rate(0)
+}
+
+fn scale_sift_537k(_runs: usize) -> Result<Sample> {
+    sift_rate(1)
+}
+
+fn scale_sift_2m(_runs: usize) -> Result<Sample> {
+    sift_rate(2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn case_ids_are_unique_and_every_case_has_a_target_or_is_a_scaling_point() {
+        let cases = all();
+        let mut ids: Vec<&str> = cases.iter().map(|c| c.id).collect();
+        ids.sort();
+        ids.dedup();
+        assert_eq!(ids.len(), cases.len());
+        for c in &cases {
+            assert!(
+                c.target_seconds.is_some()
+                    || !c.target_note.is_empty()
+                    || c.id.starts_with("scale-sift"),
+                "{} has no target",
+                c.id
+            );
+            assert!(c.runs >= 1 && c.memory_cap_bytes >= GB);
+        }
+    }
+
+    #[test]
+    fn timed_runs_the_work_the_requested_number_of_times() {
+        let mut calls = 0;
+        let (seconds, last) = timed(3, || {
+            calls += 1;
+            Ok(calls)
+        })
+        .unwrap();
+        assert_eq!((seconds.len(), last, calls), (3, 3, 3));
+        assert!(timed(0, || Ok(())).is_err());
+    }
+}

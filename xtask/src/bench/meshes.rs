@@ -1,0 +1,82 @@
+//! The benchmark meshes that no file holds: midpoint subdivisions of corpus
+//! meshes, with small fixed-seed noise for the scaling cases.
+//!
+//! The largest real mesh has 134k vertices, so million-vertex figures come from
+//! subdividing one (midpoint subdivision keeps a mesh closed and genus 0;
+//! `V' = V + E`). Subdivided faces are flat, which leaves the radius signal with
+//! few extrema; issue 8 asks for noise "so that the first IMFs have many
+//! extrema": every vertex moves along its direction from the surface centroid
+//! by up to ±[`NOISE_AMPLITUDE`] × the mean edge length, from a fixed seed.
+
+use anyhow::{Context, Result};
+use empiquency::mesh::{SphereMesh, TriangleSoup, geometry::surface_centroid, shapes};
+
+/// Largest radial displacement, as a fraction of the mean edge length.
+pub const NOISE_AMPLITUDE: f64 = 0.01;
+/// The seed of the noise.
+pub const NOISE_SEED: u64 = 0x00E3_B1C0_2026;
+
+/// Reads and validates a shared-corpus mesh (a path below `../shared/data`).
+pub fn corpus_soup(relative: &str) -> Result<TriangleSoup> {
+    let path = empiquency::corpus::shared_data_dir().join(relative);
+    Ok(empiquency::io::read_mesh(&path)
+        .with_context(|| format!("benchmark mesh {}", path.display()))?
+        .soup)
+}
+
+/// `soup` midpoint-subdivided `times` times.
+pub fn subdivided(soup: TriangleSoup, times: u32) -> TriangleSoup {
+    (0..times).fold(soup, |s, _| shapes::midpoint_subdivide(&s))
+}
+
+/// `soup` with radial noise of [`NOISE_AMPLITUDE`] mean edge lengths from [`NOISE_SEED`].
+pub fn with_noise(mut soup: TriangleSoup) -> TriangleSoup {
+    let centre = surface_centroid(&soup.positions, &soup.triangles);
+    let mut total = 0.0;
+    for t in &soup.triangles {
+        for k in 0..3 {
+            total +=
+                (soup.positions[t[k] as usize] - soup.positions[t[(k + 1) % 3] as usize]).norm();
+        }
+    }
+    let mean_edge = total / (3 * soup.triangles.len().max(1)) as f64;
+    let mut rng = shapes::SplitMix64::new(NOISE_SEED);
+    for p in &mut soup.positions {
+        let d = *p - centre;
+        let r = d.norm();
+        if r > 0.0 {
+            *p += d / r * (NOISE_AMPLITUDE * mean_edge * (2.0 * rng.next_f64() - 1.0));
+        }
+    }
+    soup
+}
+
+/// Validates a generated mesh.
+pub fn validated(soup: TriangleSoup) -> Result<SphereMesh> {
+    SphereMesh::from_soup(soup).context("a generated benchmark mesh failed validation")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn subdivision_and_noise_keep_a_closed_genus_0_mesh() {
+        let base = shapes::icosphere(1);
+        let fine = subdivided(base.clone(), 2);
+        // V' = V + E twice: 42 -> 162 -> 642.
+        assert_eq!(fine.vertex_count(), 642);
+        let noisy = with_noise(fine.clone());
+        assert_eq!(noisy.triangles, fine.triangles);
+        let moved = noisy
+            .positions
+            .iter()
+            .zip(&fine.positions)
+            .filter(|(a, b)| a != b)
+            .count();
+        assert!(moved > 600, "{moved} vertices moved");
+        let mesh = validated(noisy.clone()).unwrap();
+        assert_eq!(mesh.vertex_count(), 642);
+        assert_eq!(with_noise(fine).positions, noisy.positions, "fixed seed");
+    }
+}

@@ -1,0 +1,627 @@
+//! `cargo xtask bench [--filter NAME]… [--runs N] [--no-write] [--list]`: the
+//! benchmarks the issues name, and the performance record.
+//!
+//! Why xtask's own harness rather than the crates' criterion benches: the
+//! targets are end-to-end figures on real corpus meshes (load included where
+//! the issue says so) with peak-memory limits, several need million-vertex
+//! meshes generated in set-up, and a bounded number of runs keeps a full run
+//! within minutes on the shared 2-core machine. The criterion benches in
+//! `crates/*/benches` stay the tool for studying one function.
+//!
+//! How it measures:
+//! - `cargo xtask` runs in the dev profile, so the task first builds xtask in
+//!   release and runs that binary;
+//! - every case runs in a fresh child process (this binary with the hidden
+//!   task [`CASE_TASK`]) under an address-space limit (`ulimit -v`), so peak
+//!   memory (`VmHWM`, read by the child at its end) belongs to that case alone
+//!   and a runaway case fails instead of exhausting the machine;
+//! - set-up is untimed; each case times `runs` repetitions and reports the
+//!   median, min and max;
+//! - million-vertex meshes are midpoint subdivisions of corpus meshes, with
+//!   small fixed-seed radial noise for the scaling cases ([`meshes`]).
+//!
+//! It prints a table and rewrites the generated region of `docs/PERFORMANCE.md`
+//! ([`record`]) with each issue's target beside the measurement.
+
+mod cases;
+mod meshes;
+mod record;
+
+use std::collections::BTreeMap;
+use std::io::BufRead;
+use std::os::unix::process::ExitStatusExt;
+use std::path::PathBuf;
+use std::process::{Command, ExitCode, Stdio};
+
+use anyhow::{Context, Result, anyhow, bail};
+use empiquency::corpus::workspace_root;
+use serde_json::{Value, json};
+
+use crate::args::Args;
+use crate::machine;
+use crate::table::{Table, sig3};
+use cases::Case;
+
+/// The hidden task that runs one case in a child process.
+pub const CASE_TASK: &str = "__bench-case";
+/// Marks the child's result line on its stdout.
+const RESULT_PREFIX: &str = "BENCH-RESULT ";
+/// The id of the derived row: growth of the time per sift.
+const GROWTH_ID: &str = "scale-growth";
+
+const USAGE: &str = "usage: cargo xtask bench [--filter NAME]... [--runs N] [--no-write] [--list]
+
+  --filter NAME  only cases whose id contains NAME (repeatable; e.g. io, param, scale)
+  --runs N       timed repetitions per case instead of each case's default
+  --no-write     do not rewrite docs/PERFORMANCE.md
+  --list         list the cases and their targets";
+
+/// How a case ended.
+#[derive(Clone, Debug, PartialEq)]
+enum Verdict {
+    Pass,
+    Miss(Vec<String>),
+    Skipped(String),
+    Error(String),
+}
+
+/// One case's outcome as the parent sees it.
+struct Measured<'a> {
+    case: &'a Case,
+    verdict: Verdict,
+    seconds: Vec<f64>,
+    peak_bytes: Option<u64>,
+    threads: Option<u64>,
+    figures: serde_json::Map<String, Value>,
+    details: Vec<String>,
+}
+
+/// The parent task.
+pub fn run(mut args: Args) -> Result<ExitCode> {
+    let raw = args.remaining();
+    let filters = args.values("--filter")?;
+    let runs = match args.value("--runs")? {
+        Some(n) => Some(
+            n.parse::<usize>()
+                .ok()
+                .filter(|&n| n >= 1)
+                .ok_or_else(|| anyhow!("--runs takes a positive count, not {n:?}"))?,
+        ),
+        None => None,
+    };
+    let no_write = args.flag("--no-write");
+    let list = args.flag("--list");
+    if args.flag("--help") {
+        println!("{USAGE}");
+        return Ok(ExitCode::SUCCESS);
+    }
+    args.finish(USAGE)?;
+
+    let all = cases::all();
+    let selected: Vec<&Case> = all
+        .iter()
+        .filter(|c| filters.is_empty() || filters.iter().any(|f| c.id.contains(f.as_str())))
+        .collect();
+    if list {
+        let mut t = Table::new(&["case", "issue", "target", ">runs", "measures"]);
+        for c in &selected {
+            t.push(vec![
+                c.id.into(),
+                c.issue.to_string(),
+                target(c),
+                c.runs.to_string(),
+                c.what.into(),
+            ]);
+        }
+        print!("{}", t.to_text());
+        return Ok(ExitCode::SUCCESS);
+    }
+    if selected.is_empty() {
+        bail!("no case matches {filters:?}; see `cargo xtask bench --list`");
+    }
+    if cfg!(debug_assertions) {
+        return rerun_in_release(&raw);
+    }
+
+    let machine_line = machine::description();
+    println!("machine: {machine_line}");
+    let mut measured = Vec::new();
+    for case in &selected {
+        eprintln!("== {} ({})", case.id, case.what);
+        let m = measure(case, runs.unwrap_or(case.runs));
+        eprintln!("   {}", summary(&m));
+        measured.push(m);
+    }
+    let growth = growth_row(&measured);
+
+    let mut t = Table::new(&[
+        "case",
+        "target",
+        ">median",
+        ">min–max",
+        ">runs",
+        ">peak RSS",
+        "result",
+        "details",
+    ]);
+    for m in &measured {
+        t.push(vec![
+            m.case.id.into(),
+            target(m.case),
+            median_cell(m),
+            spread_cell(m),
+            m.seconds.len().to_string(),
+            m.peak_bytes.map_or_else(|| "-".into(), bytes),
+            verdict_cell(&m.verdict),
+            m.details.join(", "),
+        ]);
+    }
+    if let Some(g) = &growth {
+        t.push(vec![
+            GROWTH_ID.into(),
+            g.target.clone(),
+            g.measured.clone(),
+            "-".into(),
+            "-".into(),
+            "-".into(),
+            verdict_cell(&g.verdict),
+            g.details.clone(),
+        ]);
+    }
+    print!("\n{}", t.to_text());
+    let threads = measured.iter().find_map(|m| m.threads).unwrap_or(0);
+    println!("threads per case: {threads} (rayon default: one per core)");
+
+    if !no_write {
+        let path = write_record(&all, &measured, growth.as_ref(), &machine_line, threads)?;
+        println!("rewrote {}", path.display());
+    }
+    let bad = measured
+        .iter()
+        .any(|m| matches!(m.verdict, Verdict::Miss(_) | Verdict::Error(_)))
+        || growth.as_ref().is_some_and(|g| g.verdict != Verdict::Pass);
+    Ok(if bad {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+/// `cargo xtask` is a dev build: build xtask in release and run that binary.
+fn rerun_in_release(raw: &[String]) -> Result<ExitCode> {
+    let root = workspace_root();
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    eprintln!("building xtask in release (cargo build --release -p xtask)");
+    let status = Command::new(&cargo)
+        .args(["build", "--release", "-p", "xtask"])
+        .current_dir(&root)
+        .status()
+        .with_context(|| format!("running {cargo}"))?;
+    if !status.success() {
+        bail!("the release build of xtask failed ({status})");
+    }
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let exe = target.join("release").join("xtask");
+    let status = Command::new(&exe)
+        .arg("bench")
+        .args(raw)
+        .current_dir(&root)
+        .status()
+        .with_context(|| format!("running {}", exe.display()))?;
+    Ok(match status.code() {
+        Some(0) => ExitCode::SUCCESS,
+        _ => ExitCode::FAILURE,
+    })
+}
+
+/// Runs one case in a child process under its memory cap.
+fn measure(case: &Case, runs: usize) -> Measured<'_> {
+    let mut m = Measured {
+        case,
+        verdict: Verdict::Error("no result".into()),
+        seconds: Vec::new(),
+        peak_bytes: None,
+        threads: None,
+        figures: serde_json::Map::new(),
+        details: Vec::new(),
+    };
+    match spawn_case(case, runs) {
+        Ok(result) => absorb(&mut m, &result),
+        Err(e) => m.verdict = Verdict::Error(format!("{e:#}")),
+    }
+    m
+}
+
+fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
+    let exe = std::env::current_exe().context("locating the xtask binary")?;
+    let cap_kib = case.memory_cap_bytes / 1024;
+    let mut child = Command::new("sh")
+        .arg("-c")
+        .arg(r#"ulimit -v "$1" && shift && exec "$@""#)
+        .arg("sh")
+        .arg(cap_kib.to_string())
+        .arg(&exe)
+        .arg(CASE_TASK)
+        .arg(case.id)
+        .arg("--runs")
+        .arg(runs.to_string())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .context("starting the case's process")?;
+    let stdout = child.stdout.take().context("the child's stdout")?;
+    let mut result = None;
+    for line in std::io::BufReader::new(stdout).lines() {
+        let line = line.context("reading the child's output")?;
+        match line.strip_prefix(RESULT_PREFIX) {
+            Some(json) => result = Some(serde_json::from_str::<Value>(json)?),
+            None => println!("   {line}"),
+        }
+    }
+    let status = child.wait()?;
+    if let Some(result) = result {
+        return Ok(result);
+    }
+    let cap = format!("{:.0} GB", case.memory_cap_bytes as f64 / 1e9);
+    match status.signal() {
+        Some(signal) => bail!(
+            "the case's process died of signal {signal} (6 = abort, as on an allocation beyond the {cap} address-space cap)"
+        ),
+        None => bail!("the case's process exited with {status} without a result"),
+    }
+}
+
+/// Fills a [`Measured`] from the child's JSON.
+fn absorb(m: &mut Measured<'_>, result: &Value) {
+    m.peak_bytes = result["peak_rss_bytes"].as_u64();
+    m.threads = result["threads"].as_u64();
+    m.seconds = result["seconds"]
+        .as_array()
+        .map(|a| a.iter().filter_map(Value::as_f64).collect())
+        .unwrap_or_default();
+    if let Some(f) = result["figures"].as_object() {
+        m.figures = f.clone();
+    }
+    m.details = result["details"]
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .filter_map(|v| v.as_str().map(String::from))
+                .collect()
+        })
+        .unwrap_or_default();
+    if let Some(e) = result["error"].as_str() {
+        m.verdict = Verdict::Error(e.to_owned());
+        return;
+    }
+    if let Some(s) = result["skipped"].as_str() {
+        m.verdict = Verdict::Skipped(s.to_owned());
+        return;
+    }
+    let mut misses: Vec<String> = result["misses"]
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .filter_map(|v| v.as_str().map(String::from))
+                .collect()
+        })
+        .unwrap_or_default();
+    if let (Some(limit), Some(median)) = (m.case.target_seconds, median(&m.seconds))
+        && median > limit
+    {
+        misses.push(format!("median {} s > {limit} s", sig3(median)));
+    }
+    if let Some(limit) = m.case.target_peak_bytes {
+        match m.peak_bytes {
+            Some(peak) if peak > limit => {
+                misses.push(format!("peak {} > {}", bytes(peak), bytes(limit)))
+            }
+            Some(_) => {}
+            None => misses.push("peak memory unknown".into()),
+        }
+    }
+    m.verdict = if misses.is_empty() {
+        Verdict::Pass
+    } else {
+        Verdict::Miss(misses)
+    };
+}
+
+/// The child task: runs one case and prints its result line.
+pub fn run_case(mut args: Args) -> Result<ExitCode> {
+    let runs = args
+        .value("--runs")?
+        .and_then(|n| n.parse::<usize>().ok())
+        .unwrap_or(1);
+    let id = args.positional().context("the case id")?;
+    args.finish(USAGE)?;
+    let all = cases::all();
+    let case = all
+        .iter()
+        .find(|c| c.id == id)
+        .ok_or_else(|| anyhow!("no case {id:?}"))?;
+    let result = match (case.run)(runs) {
+        Ok(sample) => json!({
+            "id": id,
+            "seconds": sample.seconds,
+            "figures": sample.figures_json(),
+            "details": sample.figures.iter().map(|(_, _, h)| h.clone()).collect::<Vec<_>>(),
+            "misses": sample.misses,
+            "skipped": sample.skipped,
+        }),
+        Err(e) => json!({"id": id, "error": format!("{e:#}")}),
+    };
+    let mut result = result;
+    result["peak_rss_bytes"] = json!(machine::peak_rss_bytes());
+    result["threads"] = json!(machine::threads());
+    println!("{RESULT_PREFIX}{result}");
+    Ok(ExitCode::SUCCESS)
+}
+
+fn median(seconds: &[f64]) -> Option<f64> {
+    if seconds.is_empty() {
+        return None;
+    }
+    let mut s = seconds.to_vec();
+    s.sort_by(f64::total_cmp);
+    let n = s.len();
+    Some(if n % 2 == 1 {
+        s[n / 2]
+    } else {
+        (s[n / 2 - 1] + s[n / 2]) / 2.0
+    })
+}
+
+fn bytes(b: u64) -> String {
+    if b >= 1_000_000_000 {
+        format!("{:.2} GB", b as f64 / 1e9)
+    } else {
+        format!("{:.0} MB", b as f64 / 1e6)
+    }
+}
+
+fn target(case: &Case) -> String {
+    let mut parts = Vec::new();
+    if let Some(s) = case.target_seconds {
+        parts.push(format!("≤ {s} s"));
+    }
+    if let Some(b) = case.target_peak_bytes {
+        parts.push(format!("< {}", bytes(b)));
+    }
+    if !case.target_note.is_empty() {
+        parts.push(case.target_note.to_owned());
+    }
+    if parts.is_empty() {
+        "(scaling point)".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
+fn median_cell(m: &Measured<'_>) -> String {
+    median(&m.seconds).map_or_else(|| "-".into(), |s| format!("{} s", sig3(s)))
+}
+
+fn spread_cell(m: &Measured<'_>) -> String {
+    let min = m.seconds.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = m.seconds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if m.seconds.is_empty() {
+        "-".into()
+    } else {
+        format!("{}–{}", sig3(min), sig3(max))
+    }
+}
+
+fn verdict_cell(v: &Verdict) -> String {
+    match v {
+        Verdict::Pass => "PASS".into(),
+        Verdict::Miss(why) => format!("MISS ({})", why.join("; ")),
+        Verdict::Skipped(why) => why.clone(),
+        Verdict::Error(why) => format!("ERROR: {why}"),
+    }
+}
+
+fn summary(m: &Measured<'_>) -> String {
+    format!(
+        "{} median {} [{}] peak {} {}",
+        verdict_cell(&m.verdict),
+        median_cell(m),
+        spread_cell(m),
+        m.peak_bytes.map_or_else(|| "-".into(), bytes),
+        m.details.join(", ")
+    )
+}
+
+/// The derived scaling row.
+struct Growth {
+    target: String,
+    measured: String,
+    verdict: Verdict,
+    details: String,
+}
+
+/// Least-squares slope of `ln y` against `ln x`.
+fn log_slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    let (sx, sy) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x.ln(), b + y.ln()));
+    let (mx, my) = (sx / n, sy / n);
+    let (num, den) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
+        let dx = x.ln() - mx;
+        (a + dx * (y.ln() - my), b + dx * dx)
+    });
+    num / den
+}
+
+/// The growth exponent of the time per sift over the scale-sift cases of this
+/// run, against that of V log V over the same sizes (issue 8).
+fn growth_row(measured: &[Measured<'_>]) -> Option<Growth> {
+    let mut points: Vec<(f64, f64)> = measured
+        .iter()
+        .filter(|m| m.case.id.starts_with("scale-sift") && m.verdict == Verdict::Pass)
+        .filter_map(|m| {
+            Some((
+                m.figures.get("vertices")?.as_f64()?,
+                m.figures.get("seconds_per_sift")?.as_f64()?,
+            ))
+        })
+        .collect();
+    if points.len() < 2 {
+        return None;
+    }
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let exponent = log_slope(&points);
+    let reference: Vec<(f64, f64)> = points.iter().map(|&(v, _)| (v, v * v.ln())).collect();
+    let limit = log_slope(&reference);
+    let sizes: Vec<String> = points
+        .iter()
+        .map(|(v, t)| format!("{:.0}k V: {} s", v / 1000.0, sig3(*t)))
+        .collect();
+    Some(Growth {
+        target: format!("exponent ≤ V log V's ({limit:.3})"),
+        measured: format!("exponent {exponent:.3}"),
+        verdict: if exponent <= limit {
+            Verdict::Pass
+        } else {
+            Verdict::Miss(vec![format!("{exponent:.3} > {limit:.3}")])
+        },
+        details: format!("time per sift, {}", sizes.join("; ")),
+    })
+}
+
+/// Rewrites the generated region of `docs/PERFORMANCE.md`.
+fn write_record(
+    all: &[Case],
+    measured: &[Measured<'_>],
+    growth: Option<&Growth>,
+    machine_line: &str,
+    threads: u64,
+) -> Result<PathBuf> {
+    let path = workspace_root().join("docs").join("PERFORMANCE.md");
+    let old = std::fs::read_to_string(&path).ok();
+    let date = machine::today();
+    let mut rows = BTreeMap::new();
+    for m in measured {
+        let c = m.case;
+        rows.insert(
+            c.id.to_owned(),
+            record::row(&[
+                format!("#{}", c.issue),
+                format!("`{}`", c.id),
+                c.what.to_owned(),
+                target(c),
+                median_cell(m),
+                spread_cell(m),
+                m.seconds.len().to_string(),
+                m.peak_bytes.map_or_else(|| "-".into(), bytes),
+                verdict_cell(&m.verdict),
+                m.details.join(", "),
+                date.clone(),
+            ]),
+        );
+    }
+    if let Some(g) = growth {
+        rows.insert(
+            GROWTH_ID.to_owned(),
+            record::row(&[
+                "#8".into(),
+                format!("`{GROWTH_ID}`"),
+                "growth of the time per sift with V (least-squares slope of ln t against ln V)"
+                    .into(),
+                g.target.clone(),
+                g.measured.clone(),
+                "-".into(),
+                "-".into(),
+                "-".into(),
+                verdict_cell(&g.verdict),
+                g.details.clone(),
+                date.clone(),
+            ]),
+        );
+    }
+    let mut order: Vec<String> = all.iter().map(|c| c.id.to_owned()).collect();
+    order.push(GROWTH_ID.to_owned());
+    let preamble = format!(
+        "Last run {date} on {machine_line}; {threads} threads per case; release build, \
+         one process per case, set-up untimed; peak RSS is the process's VmHWM. \
+         Million-vertex meshes are midpoint subdivisions of corpus meshes \
+         (the scaling cases add radial noise of ±{} mean edge lengths, seed {:#x}).",
+        meshes::NOISE_AMPLITUDE,
+        meshes::NOISE_SEED
+    );
+    let text = record::rewrite(old.as_deref(), &preamble, &rows, &order);
+    empiquency::io::atomic::write_atomic(&path, |w| std::io::Write::write_all(w, text.as_bytes()))
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn medians_of_odd_and_even_counts() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
+        assert_eq!(median(&[]), None);
+    }
+
+    #[test]
+    fn log_slopes_recover_power_laws() {
+        let cube: Vec<(f64, f64)> = [1e3, 1e4, 1e5]
+            .iter()
+            .map(|&v| (v, 2.0 * v * v * v))
+            .collect();
+        assert!((log_slope(&cube) - 3.0).abs() < 1e-12);
+        // V log V from 134k to 2.1M grows a little faster than V.
+        let vlogv: Vec<(f64, f64)> = [134e3, 537e3, 2.1e6]
+            .iter()
+            .map(|&v| (v, v * f64::ln(v)))
+            .collect();
+        let e = log_slope(&vlogv);
+        assert!(e > 1.0 && e < 1.1, "{e}");
+    }
+
+    #[test]
+    fn a_case_over_its_time_or_memory_target_is_a_miss() {
+        let all = cases::all();
+        let case = all.iter().find(|c| c.id == "param-1m").unwrap();
+        let mut m = measure_from(
+            case,
+            json!({"seconds": [1.0], "peak_rss_bytes": 1_000_000u64}),
+        );
+        assert_eq!(m.verdict, Verdict::Pass);
+        m = measure_from(
+            case,
+            json!({"seconds": [20.0, 30.0, 16.0], "peak_rss_bytes": 4_000_000_000u64}),
+        );
+        let Verdict::Miss(why) = &m.verdict else {
+            panic!("{:?}", m.verdict)
+        };
+        assert_eq!(why.len(), 2, "{why:?}");
+        m = measure_from(case, json!({"skipped": "SKIPPED (not implemented): x"}));
+        assert!(matches!(m.verdict, Verdict::Skipped(_)));
+        m = measure_from(
+            case,
+            json!({"seconds": [1.0], "peak_rss_bytes": 1u64, "misses": ["3 flipped triangles"]}),
+        );
+        assert!(matches!(m.verdict, Verdict::Miss(_)));
+    }
+
+    fn measure_from(case: &Case, result: Value) -> Measured<'_> {
+        let mut m = Measured {
+            case,
+            verdict: Verdict::Error(String::new()),
+            seconds: Vec::new(),
+            peak_bytes: None,
+            threads: None,
+            figures: serde_json::Map::new(),
+            details: Vec::new(),
+        };
+        absorb(&mut m, &result);
+        m
+    }
+}

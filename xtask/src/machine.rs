@@ -1,0 +1,93 @@
+//! Facts about the machine and the process that the reports record.
+//!
+//! Benchmarks are only comparable on the same hardware, so every performance
+//! record names the CPU, the cores and the memory; peak memory is read from the
+//! kernel (`VmHWM` in `/proc/self/status`) rather than estimated.
+
+use std::time::{SystemTime, UNIX_EPOCH};
+
+/// The CPU model, logical cores and total memory, as one line.
+pub fn description() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|text| {
+            text.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split_once(':'))
+                .map(|(_, v)| v.trim().to_owned())
+        })
+        .unwrap_or_else(|| "unknown CPU".to_owned());
+    let memory = proc_kib("/proc/meminfo", "MemTotal:")
+        .map(|kib| format!(", {:.1} GiB RAM", kib as f64 / (1024.0 * 1024.0)))
+        .unwrap_or_default();
+    format!("{cpu}, {} logical cores{memory}", cores())
+}
+
+/// Logical cores available to this process.
+pub fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// The worker threads the libraries' rayon pool uses: `RAYON_NUM_THREADS` if
+/// set to a positive number, else one per logical core (rayon's default).
+pub fn threads() -> usize {
+    std::env::var("RAYON_NUM_THREADS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|&n: &usize| n > 0)
+        .unwrap_or_else(cores)
+}
+
+/// Peak resident memory of this process so far, in bytes (`VmHWM`).
+pub fn peak_rss_bytes() -> Option<u64> {
+    proc_kib("/proc/self/status", "VmHWM:").map(|kib| kib * 1024)
+}
+
+/// A `kB` field of a `/proc` file.
+fn proc_kib(file: &str, field: &str) -> Option<u64> {
+    let text = std::fs::read_to_string(file).ok()?;
+    let line = text.lines().find(|l| l.starts_with(field))?;
+    line[field.len()..].split_whitespace().next()?.parse().ok()
+}
+
+/// Today's date in UTC, `YYYY-MM-DD`.
+pub fn today() -> String {
+    let days = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs() / 86_400) as i64;
+    let (y, m, d) = civil_from_days(days);
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+/// The proleptic Gregorian date of a day count since 1970-01-01 (H. Hinnant's algorithm).
+fn civil_from_days(z: i64) -> (i64, u32, u32) {
+    let z = z + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    (y, m, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dates_from_day_counts() {
+        assert_eq!(civil_from_days(0), (1970, 1, 1));
+        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
+        assert_eq!(civil_from_days(20_800), (2026, 12, 13));
+        assert_eq!(civil_from_days(-1), (1969, 12, 31));
+    }
+
+    #[test]
+    fn this_process_has_a_peak_resident_size() {
+        let peak = peak_rss_bytes().expect("Linux reports VmHWM");
+        assert!(peak > 100_000, "{peak}");
+    }
+}
