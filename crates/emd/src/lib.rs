@@ -1,1 +1,32 @@
-//! empiq-emd (under construction).
+//! empiq-emd: empirical mode decomposition of per-vertex signals on meshes
+//! parametrised over the unit sphere, without resampling.
+//!
+//! The pipeline (see `docs/EMD.md` for conventions, references and measured defaults):
+//! a [`Signal`] gives channels (radius, xyz or arbitrary values); each channel is
+//! sifted: local [`Extrema`] on the 1-ring graph with an exact (value, index)
+//! tie-break, upper and lower [`Envelope`]s interpolating them, h ← h − mean, until a
+//! [`StopRule`] holds; IMFs are extracted until the remainder has too few extrema.
+//! The result, a [`Decomposition`], is lossless (Σ IMFs + residual = signal to
+//! ≤ 1e-12·max|x|), deterministic (bit-identical for any rayon pool size) and
+//! invariant under rotations of mesh and sphere.
+//!
+//! This crate does no IO and defines no wire format; the io crate converts.
+
+mod decompose;
+pub mod envelope;
+mod error;
+mod extrema;
+mod numeric;
+mod options;
+mod signal;
+
+pub use decompose::{
+    Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, StopReason,
+    decompose, decompose_signal, envelope_pair, find_extrema,
+};
+pub use envelope::{Envelope, EnvelopeFit};
+pub use error::{EmdError, ParseOptionError};
+pub use extrema::{Extrema, ExtremaCount};
+pub use numeric::acos_fast;
+pub use options::{DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind, RillingThresholds, StopRule};
+pub use signal::{Channel, Signal, SignalGeometry};

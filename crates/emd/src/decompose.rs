@@ -1,0 +1,630 @@
+//! Sifting and IMF extraction: the loop that turns a signal into IMFs and a residual.
+//!
+//! One sift maps h to h − (upper + lower)/2, where the envelopes interpolate h at its
+//! maxima and minima ([`crate::extrema`]). Sifting stops by the chosen
+//! [`StopRule`], capped by `max_sifts`, or when h runs out of extrema (fewer than two
+//! maxima or minima); h is then an IMF and is subtracted from the remainder. IMFs are
+//! extracted until `max_imfs`, or until the remainder has fewer than two maxima or
+//! fewer than two minima: that remainder is the residual.
+//!
+//! The residual is recomputed at the end as x − Σ_k c_k with a compensated
+//! (Neumaier) sum of the IMFs, so that summing the IMFs in order and then the residual
+//! reproduces x up to one rounding per term, ≤ (k+1)·ε·max|partial sum|, far inside
+//! the 1e-12·max|x| the project promises (checked and reported as
+//! `reconstruction_error`).
+//!
+//! Determinism: every reduction runs over fixed chunks ([`crate::numeric`]); envelopes
+//! are deterministic by contract; so output bits do not depend on the rayon pool.
+
+use std::time::Instant;
+
+use empiq_mesh::{SphereMesh, Vec3};
+use rayon::prelude::*;
+
+use crate::envelope::{
+    Biharmonic, BiharmonicOperator, CubicChordKernel, DenseEnvelope, Envelope, GreatCircleKernel,
+};
+use crate::error::EmdError;
+use crate::extrema::{Adjacency, ExtremaCount};
+use crate::numeric::{CHUNK, dot, max_abs, rms, sum_squares, two_sum};
+use crate::options::{Domain, EmdOptions, EnvelopeKind, StopRule};
+use crate::signal::{Signal, check_signal};
+
+/// Why sifting of one IMF stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopReason {
+    /// The stopping rule was met.
+    Converged,
+    /// `fixed:N` performed its N sifts.
+    FixedCount,
+    /// `max_sifts` was reached first (a diagnostic, not an error).
+    MaxSifts,
+    /// The sifted h had fewer than two maxima or two minima, so no further envelope.
+    TooFewExtrema,
+}
+
+impl std::fmt::Display for StopReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Converged => "converged",
+            Self::FixedCount => "fixed-count",
+            Self::MaxSifts => "max-sifts",
+            Self::TooFewExtrema => "too-few-extrema",
+        })
+    }
+}
+
+/// What happened while sifting one IMF.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImfDiagnostics {
+    /// Sifts performed.
+    pub sifts: u32,
+    /// Why sifting stopped.
+    pub stop: StopReason,
+    /// Extrema of h at the first sift (those of the remainder).
+    pub first_sift: ExtremaCount,
+    /// Extrema of h at the last sift.
+    pub last_sift: ExtremaCount,
+    /// Extrema of the IMF itself.
+    pub imf_extrema: ExtremaCount,
+    /// RMS of the IMF over vertices.
+    pub rms: f64,
+    /// Energy Σ_v c(v)² of the IMF.
+    pub energy: f64,
+    /// True when some envelope of this IMF needed a nugget (singular dense system).
+    pub regularised: bool,
+    /// Largest nugget used (0 when not regularised).
+    pub max_nugget: f64,
+    /// Largest |e(v) − h(v)| at the extrema over all envelope fits of this IMF.
+    pub max_interpolation_error: f64,
+}
+
+/// Wall-clock seconds per phase.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PhaseTimes {
+    /// Operators, symbolic analysis, engines (paid once per [`Decomposer`]).
+    pub setup: f64,
+    /// Extrema detection (and zero crossings).
+    pub extrema: f64,
+    /// Envelope fits.
+    pub envelopes: f64,
+    /// Mean subtraction, stop rules, bookkeeping.
+    pub update: f64,
+    /// Total of this decomposition, setup included.
+    pub total: f64,
+}
+
+/// The result: IMFs, residual and diagnostics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Decomposition {
+    /// Vertices per IMF.
+    pub vertex_count: usize,
+    /// The IMFs, k × V row-major: IMF i occupies `imfs[i*V..(i+1)*V]`, finest first.
+    pub imfs: Vec<f64>,
+    /// x − Σ IMFs (compensated), length V.
+    pub residual: Vec<f64>,
+    /// One entry per IMF.
+    pub diagnostics: Vec<ImfDiagnostics>,
+    /// Huang's orthogonality index Σ_{j≠k} ⟨C_j, C_k⟩ / ⟨x, x⟩ over the IMFs and the
+    /// residual (vertex sums, unweighted; 0 for a zero signal).
+    pub orthogonality_index: f64,
+    /// max_v |Σ_k c_k(v) + r(v) − x(v)|, summed in IMF order then the residual.
+    pub reconstruction_error: f64,
+    /// max_v |x(v)|, the scale of `reconstruction_error`.
+    pub signal_max_abs: f64,
+    /// The options used.
+    pub options: EmdOptions,
+    /// Seconds per phase.
+    pub timings: PhaseTimes,
+}
+
+impl Decomposition {
+    /// Number of IMFs.
+    pub fn imf_count(&self) -> usize {
+        self.diagnostics.len()
+    }
+
+    /// IMF `k` (0 = finest).
+    pub fn imf(&self, k: usize) -> &[f64] {
+        &self.imfs[k * self.vertex_count..(k + 1) * self.vertex_count]
+    }
+
+    /// Σ IMFs + residual, in that order.
+    pub fn reconstruct(&self) -> Vec<f64> {
+        let mut x = vec![0.0; self.vertex_count];
+        for k in 0..self.imf_count() {
+            for (a, c) in x.iter_mut().zip(self.imf(k)) {
+                *a += c;
+            }
+        }
+        for (a, r) in x.iter_mut().zip(&self.residual) {
+            *a += r;
+        }
+        x
+    }
+}
+
+/// What the progress callback sees once per sift.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Progress {
+    /// Channel index (0 for single-channel signals).
+    pub channel: usize,
+    /// IMF being sifted, from 1.
+    pub imf: usize,
+    /// Sift about to run, from 1.
+    pub sift: u32,
+    /// Maxima of the current h.
+    pub maxima: usize,
+    /// Minima of the current h.
+    pub minima: usize,
+    /// Sifts completed so far in this decomposition.
+    pub sifts_done: u64,
+    /// Seconds since this decomposition started.
+    pub elapsed: f64,
+    /// Sifts per second so far (0 before the first sift completes).
+    pub sift_rate: f64,
+}
+
+/// A reusable decomposer: holds the mesh graph, the envelope engines and their
+/// factorisations, so several signals (xyz channels) share the setup cost.
+pub struct Decomposer {
+    adjacency: Adjacency,
+    options: EmdOptions,
+    upper: Box<dyn Envelope>,
+    lower: Box<dyn Envelope>,
+    setup_seconds: f64,
+}
+
+/// Normalised copies of the sphere positions, checked finite and nonzero.
+fn unit_sphere(sphere: &[Vec3], vertex_count: usize) -> Result<Vec<Vec3>, EmdError> {
+    if sphere.len() != vertex_count {
+        return Err(EmdError::LengthMismatch {
+            what: "sphere positions",
+            expected: vertex_count,
+            found: sphere.len(),
+        });
+    }
+    sphere
+        .iter()
+        .enumerate()
+        .map(|(index, p)| {
+            let length = p.norm();
+            if length.is_finite() && length > 1e-12 {
+                Ok(p / length)
+            } else {
+                Err(EmdError::NotADirection { index, length })
+            }
+        })
+        .collect()
+}
+
+/// The upper and lower envelope engines of one decomposition.
+pub type EnvelopePair = (Box<dyn Envelope>, Box<dyn Envelope>);
+
+/// Builds the upper and lower engines of `options.envelope` for a mesh and its sphere.
+pub fn envelope_pair(
+    mesh: &SphereMesh,
+    sphere: &[Vec3],
+    options: &EmdOptions,
+) -> Result<EnvelopePair, EmdError> {
+    let unit = unit_sphere(sphere, mesh.vertex_count())?;
+    let tasks = options.solver_tasks;
+    let limit = options.max_dense_extrema;
+    Ok(match options.envelope {
+        EnvelopeKind::KrigingLinear => (
+            Box::new(DenseEnvelope::<GreatCircleKernel>::new(&unit, limit, tasks)),
+            Box::new(DenseEnvelope::<GreatCircleKernel>::new(&unit, limit, tasks)),
+        ),
+        EnvelopeKind::RbfCubic => (
+            Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
+            Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
+        ),
+        EnvelopeKind::Biharmonic => {
+            let op = match options.domain {
+                Domain::Sphere => BiharmonicOperator::new(&unit, mesh.triangles(), "sphere")?,
+                Domain::Surface => {
+                    BiharmonicOperator::new(mesh.positions(), mesh.triangles(), "surface")?
+                }
+            };
+            let op = std::sync::Arc::new(op);
+            (
+                Box::new(Biharmonic::new(op.clone(), tasks)),
+                Box::new(Biharmonic::new(op, tasks)),
+            )
+        }
+    })
+}
+
+/// Per-chunk statistics of one sift's update.
+#[derive(Clone, Copy, Default)]
+struct SiftStats {
+    mean_sq: f64,
+    h_sq: f64,
+    above_theta1: usize,
+    above_theta2: usize,
+}
+
+impl Decomposer {
+    /// Prepares a decomposer: validates the options and the sphere, builds the 1-ring
+    /// graph and the envelope engines (for biharmonic: Q and its symbolic Cholesky).
+    pub fn new(mesh: &SphereMesh, sphere: &[Vec3], options: &EmdOptions) -> Result<Self, EmdError> {
+        let start = Instant::now();
+        options.validate()?;
+        let (upper, lower) = envelope_pair(mesh, sphere, options)?;
+        let mut this = Self::with_envelopes(mesh, options, upper, lower)?;
+        this.setup_seconds = start.elapsed().as_secs_f64();
+        Ok(this)
+    }
+
+    /// A decomposer with caller-provided engines (for example a custom [`Envelope`]);
+    /// `options.envelope` and `options.domain` are then only recorded.
+    pub fn with_envelopes(
+        mesh: &SphereMesh,
+        options: &EmdOptions,
+        upper: Box<dyn Envelope>,
+        lower: Box<dyn Envelope>,
+    ) -> Result<Self, EmdError> {
+        let start = Instant::now();
+        options.validate()?;
+        let adjacency = Adjacency::from_mesh(mesh);
+        Ok(Self {
+            adjacency,
+            options: options.clone(),
+            upper,
+            lower,
+            setup_seconds: start.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The options this decomposer runs with.
+    pub fn options(&self) -> &EmdOptions {
+        &self.options
+    }
+
+    /// Decomposes every channel of a signal, in order.
+    pub fn decompose_signal(
+        &mut self,
+        signal: &Signal,
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<Vec<Decomposition>, EmdError> {
+        signal
+            .channels
+            .iter()
+            .enumerate()
+            .map(|(c, ch)| {
+                self.run(&ch.values, &mut |p: &Progress| {
+                    progress(&Progress { channel: c, ..*p })
+                })
+            })
+            .collect()
+    }
+
+    /// Decomposes one per-vertex signal.
+    pub fn decompose(
+        &mut self,
+        signal: &[f64],
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<Decomposition, EmdError> {
+        self.run(signal, progress)
+    }
+
+    fn run(
+        &mut self,
+        x: &[f64],
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<Decomposition, EmdError> {
+        let start = Instant::now();
+        let n = self.adjacency.vertex_count();
+        check_signal(x, n, "signal")?;
+        let opts = self.options.clone();
+        let mut times = PhaseTimes {
+            setup: self.setup_seconds,
+            ..Default::default()
+        };
+
+        let mut remainder = x.to_vec();
+        let mut imfs: Vec<f64> = Vec::new();
+        let mut diagnostics = Vec::new();
+        let mut h = vec![0.0; n];
+        let mut upper = vec![0.0; n];
+        let mut lower = vec![0.0; n];
+        let (mut flags, mut maxima, mut minima) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut max_values, mut min_values) = (Vec::new(), Vec::new());
+        let mut partials: Vec<SiftStats> = Vec::new();
+        let mut sifts_done = 0u64;
+
+        'imfs: for imf_index in 0..opts.max_imfs as usize {
+            h.copy_from_slice(&remainder);
+            let t = Instant::now();
+            self.adjacency
+                .find_extrema_into(&h, &mut flags, &mut maxima, &mut minima);
+            times.extrema += t.elapsed().as_secs_f64();
+            if maxima.len() < 2 || minima.len() < 2 {
+                break 'imfs;
+            }
+            let first = ExtremaCount {
+                maxima: maxima.len(),
+                minima: minima.len(),
+            };
+            let mut counts = (maxima.len(), minima.len(), 0usize);
+            if matches!(opts.stop, StopRule::SNumber(_)) {
+                counts.2 = self.adjacency.zero_crossings(&h);
+            }
+            let mut diag = ImfDiagnostics {
+                sifts: 0,
+                stop: StopReason::MaxSifts,
+                first_sift: first,
+                last_sift: first,
+                imf_extrema: first,
+                rms: 0.0,
+                energy: 0.0,
+                regularised: false,
+                max_nugget: 0.0,
+                max_interpolation_error: 0.0,
+            };
+            let mut streak = 0u32;
+            loop {
+                diag.sifts += 1;
+                diag.last_sift = ExtremaCount {
+                    maxima: maxima.len(),
+                    minima: minima.len(),
+                };
+                let elapsed = start.elapsed().as_secs_f64();
+                progress(&Progress {
+                    channel: 0,
+                    imf: imf_index + 1,
+                    sift: diag.sifts,
+                    maxima: maxima.len(),
+                    minima: minima.len(),
+                    sifts_done,
+                    elapsed,
+                    sift_rate: if elapsed > 0.0 {
+                        sifts_done as f64 / elapsed
+                    } else {
+                        0.0
+                    },
+                });
+
+                let t = Instant::now();
+                max_values.clear();
+                max_values.extend(maxima.iter().map(|&v| h[v as usize]));
+                min_values.clear();
+                min_values.extend(minima.iter().map(|&v| h[v as usize]));
+                let (up, lo) = (&mut *self.upper, &mut *self.lower);
+                let (fit_u, fit_l) = rayon::join(
+                    || up.fit(&maxima, &max_values, &mut upper),
+                    || lo.fit(&minima, &min_values, &mut lower),
+                );
+                for fit in [fit_u?, fit_l?] {
+                    diag.regularised |= fit.regularised;
+                    diag.max_nugget = diag.max_nugget.max(fit.nugget);
+                    diag.max_interpolation_error = diag
+                        .max_interpolation_error
+                        .max(fit.max_interpolation_error);
+                }
+                times.envelopes += t.elapsed().as_secs_f64();
+
+                let t = Instant::now();
+                let stats = sift_update(&mut h, &upper, &lower, &opts.stop, &mut partials);
+                times.update += t.elapsed().as_secs_f64();
+                sifts_done += 1;
+
+                let t = Instant::now();
+                self.adjacency
+                    .find_extrema_into(&h, &mut flags, &mut maxima, &mut minima);
+                let mut new_counts = (maxima.len(), minima.len(), 0usize);
+                if matches!(opts.stop, StopRule::SNumber(_)) {
+                    new_counts.2 = self.adjacency.zero_crossings(&h);
+                }
+                times.extrema += t.elapsed().as_secs_f64();
+
+                let close = |a: usize, b: usize| a.abs_diff(b) <= 1;
+                streak = if close(counts.0, new_counts.0)
+                    && close(counts.1, new_counts.1)
+                    && close(counts.2, new_counts.2)
+                {
+                    streak + 1
+                } else {
+                    0
+                };
+                counts = new_counts;
+                let mean_rms = (stats.mean_sq / n as f64).sqrt();
+                let met = match opts.stop {
+                    StopRule::Rms(t) => mean_rms < t,
+                    StopRule::RmsRel(t) => mean_rms < t * (stats.h_sq / n as f64).sqrt(),
+                    StopRule::Cauchy(t) => stats.h_sq == 0.0 || stats.mean_sq / stats.h_sq < t,
+                    StopRule::SNumber(s) => streak >= s,
+                    StopRule::Rilling(r) => {
+                        stats.above_theta2 == 0 && (stats.above_theta1 as f64) < r.alpha * n as f64
+                    }
+                    StopRule::Fixed(k) => diag.sifts >= k,
+                };
+                let stop = if met {
+                    Some(if matches!(opts.stop, StopRule::Fixed(_)) {
+                        StopReason::FixedCount
+                    } else {
+                        StopReason::Converged
+                    })
+                } else if maxima.len() < 2 || minima.len() < 2 {
+                    Some(StopReason::TooFewExtrema)
+                } else if diag.sifts >= opts.max_sifts {
+                    Some(StopReason::MaxSifts)
+                } else {
+                    None
+                };
+                if let Some(reason) = stop {
+                    diag.stop = reason;
+                    break;
+                }
+            }
+            let t = Instant::now();
+            diag.imf_extrema = ExtremaCount {
+                maxima: maxima.len(),
+                minima: minima.len(),
+            };
+            diag.energy = sum_squares(&h);
+            diag.rms = rms(&h);
+            remainder
+                .par_iter_mut()
+                .zip(h.par_iter())
+                .with_min_len(CHUNK)
+                .for_each(|(r, c)| *r -= c);
+            imfs.extend_from_slice(&h);
+            diagnostics.push(diag);
+            times.update += t.elapsed().as_secs_f64();
+        }
+
+        let t = Instant::now();
+        let k = diagnostics.len();
+        let residual = compensated_residual(x, &imfs, k);
+        let reconstruction_error = {
+            let mut worst = 0.0_f64;
+            for v in 0..n {
+                let mut s = 0.0;
+                for i in 0..k {
+                    s += imfs[i * n + v];
+                }
+                s += residual[v];
+                worst = worst.max((s - x[v]).abs());
+            }
+            worst
+        };
+        let orthogonality_index = orthogonality_index(x, &imfs, &residual, k);
+        times.update += t.elapsed().as_secs_f64();
+        times.total = start.elapsed().as_secs_f64() + self.setup_seconds;
+        Ok(Decomposition {
+            vertex_count: n,
+            imfs,
+            residual,
+            diagnostics,
+            orthogonality_index,
+            reconstruction_error,
+            signal_max_abs: max_abs(x),
+            options: opts,
+            timings: times,
+        })
+    }
+}
+
+/// h ← h − (upper + lower)/2 in one parallel pass, returning the statistics the stop
+/// rules need (summed over fixed chunks, in chunk order).
+fn sift_update(
+    h: &mut [f64],
+    upper: &[f64],
+    lower: &[f64],
+    rule: &StopRule,
+    partials: &mut Vec<SiftStats>,
+) -> SiftStats {
+    let (theta1, theta2) = match rule {
+        StopRule::Rilling(r) => (r.theta1, r.theta2),
+        _ => (f64::INFINITY, f64::INFINITY),
+    };
+    h.par_chunks_mut(CHUNK)
+        .zip(upper.par_chunks(CHUNK))
+        .zip(lower.par_chunks(CHUNK))
+        .map(|((hc, uc), lc)| {
+            let mut s = SiftStats::default();
+            for ((hv, &u), &l) in hc.iter_mut().zip(uc).zip(lc) {
+                let mean = 0.5 * (u + l);
+                s.mean_sq += mean * mean;
+                s.h_sq += *hv * *hv;
+                *hv -= mean;
+                if theta1.is_finite() {
+                    let amplitude = 0.5 * (u - l).abs();
+                    let sigma = if mean == 0.0 {
+                        0.0
+                    } else {
+                        mean.abs() / amplitude
+                    };
+                    s.above_theta1 += usize::from(sigma > theta1);
+                    s.above_theta2 += usize::from(sigma > theta2);
+                }
+            }
+            s
+        })
+        .collect_into_vec(partials);
+    partials
+        .iter()
+        .fold(SiftStats::default(), |a, b| SiftStats {
+            mean_sq: a.mean_sq + b.mean_sq,
+            h_sq: a.h_sq + b.h_sq,
+            above_theta1: a.above_theta1 + b.above_theta1,
+            above_theta2: a.above_theta2 + b.above_theta2,
+        })
+}
+
+/// r = x − Σ_k c_k per vertex with Neumaier's compensated sum of the IMFs.
+fn compensated_residual(x: &[f64], imfs: &[f64], k: usize) -> Vec<f64> {
+    let n = x.len();
+    let mut residual = vec![0.0; n];
+    residual
+        .par_iter_mut()
+        .enumerate()
+        .with_min_len(CHUNK)
+        .for_each(|(v, r)| {
+            let (mut s, mut e) = (0.0, 0.0);
+            for i in 0..k {
+                let (s2, e2) = two_sum(s, imfs[i * n + v]);
+                s = s2;
+                e += e2;
+            }
+            let (d, de) = two_sum(x[v], -s);
+            *r = d + (de - e);
+        });
+    residual
+}
+
+/// Huang (1998): IO = Σ_{j≠k} ⟨C_j, C_k⟩ / ⟨x, x⟩ over IMFs and residual.
+fn orthogonality_index(x: &[f64], imfs: &[f64], residual: &[f64], k: usize) -> f64 {
+    let n = x.len();
+    let denom = sum_squares(x);
+    if denom == 0.0 {
+        return 0.0;
+    }
+    let component = |i: usize| {
+        if i < k {
+            &imfs[i * n..(i + 1) * n]
+        } else {
+            residual
+        }
+    };
+    let mut cross = 0.0;
+    for i in 0..=k {
+        for j in i + 1..=k {
+            cross += 2.0 * dot(component(i), component(j));
+        }
+    }
+    cross / denom
+}
+
+/// One-shot decomposition of a per-vertex signal; see [`Decomposer`] to reuse the setup.
+pub fn decompose(
+    mesh: &SphereMesh,
+    sphere: &[Vec3],
+    signal: &[f64],
+    options: &EmdOptions,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<Decomposition, EmdError> {
+    Decomposer::new(mesh, sphere, options)?.decompose(signal, progress)
+}
+
+/// Finds the maxima and minima of a per-vertex signal on the mesh (tie-break by
+/// vertex index, see [`crate::extrema`]).
+pub fn find_extrema(mesh: &SphereMesh, h: &[f64]) -> Result<crate::Extrema, EmdError> {
+    check_signal(h, mesh.vertex_count(), "signal")?;
+    let adjacency = Adjacency::from_mesh(mesh);
+    let mut e = crate::Extrema::default();
+    adjacency.find_extrema_into(h, &mut Vec::new(), &mut e.maxima, &mut e.minima);
+    Ok(e)
+}
+
+/// Decomposes a signal's channels with one shared setup.
+pub fn decompose_signal(
+    mesh: &SphereMesh,
+    sphere: &[Vec3],
+    signal: &Signal,
+    options: &EmdOptions,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<Vec<Decomposition>, EmdError> {
+    Decomposer::new(mesh, sphere, options)?.decompose_signal(signal, progress)
+}

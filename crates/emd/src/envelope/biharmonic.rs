@@ -1,0 +1,430 @@
+//! The sparse biharmonic envelope, after Wang, Su et al., "Empirical mode decomposition
+//! on surfaces" (Graphical Models 74, 2012).
+//!
+//! The envelope minimises the discrete biharmonic energy E(f) = (Lf)ᵀ M⁻¹ (Lf) subject
+//! to f = z at the extrema, with the cotangent Laplacian L (negative semi-definite,
+//! (Lf)_i = Σ_j w_ij (f_j − f_i), w_ij = (cot α + cot β)/2) and the lumped (barycentric)
+//! mass M of the parameter sphere mesh, or of the original surface with
+//! [`crate::Domain::Surface`]. E is invariant to scaling the mesh (L is dimensionless,
+//! M scales by s², which only scales E) and to rotations.
+//!
+//! With Q = Lᵀ M⁻¹ L and the free vertices F, the minimiser solves
+//! Q_FF f_F = −Q_FC z. To factor every sift with the *same* symbolic analysis the
+//! system is kept at full size with a fixed pattern (that of Q): rows and columns of
+//! constrained vertices are replaced by the identity and their right-hand side by z.
+//! Q_FF is positive definite as soon as one vertex is constrained (Q's kernel is the
+//! constants on a connected mesh), so a plain sparse Cholesky (faer, AMD ordering)
+//! applies. The symbolic factorisation is computed once per operator and shared by the
+//! upper and lower engines and by every channel; each fit then costs one numeric
+//! factorisation (skipped when the constraint set is unchanged) and one solve, into
+//! buffers allocated once.
+
+use std::sync::Arc;
+
+use empiq_mesh::Vec3;
+use faer::Par;
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Side};
+use rayon::prelude::*;
+
+use super::dense::par_of;
+use super::{Envelope, EnvelopeFit};
+use crate::error::EmdError;
+
+/// Q = Lᵀ M⁻¹ L of one mesh geometry with its symbolic Cholesky analysis.
+pub struct BiharmonicOperator {
+    n: usize,
+    /// Full symmetric Q in compressed rows (= compressed columns).
+    offsets: Vec<usize>,
+    cols: Vec<u32>,
+    vals: Vec<f64>,
+    /// Lower triangle of the fixed pattern in compressed columns, for faer.
+    col_ptr: Vec<u32>,
+    row_idx: Vec<u32>,
+    /// For each lower entry: its column and its value in Q.
+    entry_col: Vec<u32>,
+    entry_q: Vec<f64>,
+    symbolic: SymbolicCholesky<u32>,
+}
+
+impl std::fmt::Debug for BiharmonicOperator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("BiharmonicOperator")
+            .field("n", &self.n)
+            .field("nnz", &self.vals.len())
+            .field("factor_len", &self.symbolic.len_val())
+            .finish()
+    }
+}
+
+/// A row-compressed sparse matrix (internal assembly format).
+struct Csr {
+    offsets: Vec<usize>,
+    cols: Vec<u32>,
+    vals: Vec<f64>,
+}
+
+impl Csr {
+    fn from_sprs(m: &sprs::CsMat<f64>) -> Self {
+        let m = if m.is_csr() { m.clone() } else { m.to_csr() };
+        let mut offsets = Vec::with_capacity(m.rows() + 1);
+        let mut cols = Vec::with_capacity(m.nnz());
+        let mut vals = Vec::with_capacity(m.nnz());
+        offsets.push(0);
+        for row in m.outer_iterator() {
+            let mut entries: Vec<(usize, f64)> = row.iter().map(|(c, v)| (c, *v)).collect();
+            entries.sort_unstable_by_key(|e| e.0);
+            for (c, v) in entries {
+                cols.push(c as u32);
+                vals.push(v);
+            }
+            offsets.push(cols.len());
+        }
+        Self {
+            offsets,
+            cols,
+            vals,
+        }
+    }
+
+    fn row(&self, i: usize) -> (&[u32], &[f64]) {
+        let r = self.offsets[i]..self.offsets[i + 1];
+        (&self.cols[r.clone()], &self.vals[r])
+    }
+}
+
+impl BiharmonicOperator {
+    /// Assembles Q from the cotangent Laplacian and lumped mass of `positions` with the
+    /// given triangles, and analyses its pattern. `domain` names the geometry in errors.
+    pub fn new(
+        positions: &[Vec3],
+        triangles: &[[u32; 3]],
+        domain: &'static str,
+    ) -> Result<Self, EmdError> {
+        let n = positions.len();
+        let laplacian = empiq_mesh::laplacian::cotangent_laplacian(positions, triangles);
+        let mass = empiq_mesh::laplacian::lumped_mass(positions, triangles);
+        Self::from_operators(n, &laplacian, &mass, domain)
+    }
+
+    /// Q = Lᵀ M⁻¹ L from an assembled Laplacian and lumped mass.
+    pub fn from_operators(
+        n: usize,
+        laplacian: &sprs::CsMat<f64>,
+        mass: &[f64],
+        domain: &'static str,
+    ) -> Result<Self, EmdError> {
+        let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
+            domain,
+            index,
+            detail,
+        };
+        if laplacian.rows() != n || laplacian.cols() != n || mass.len() != n {
+            return Err(degenerate(
+                0,
+                format!(
+                    "operator shapes {}x{} and {} do not match {n} vertices",
+                    laplacian.rows(),
+                    laplacian.cols(),
+                    mass.len()
+                ),
+            ));
+        }
+        if let Some(i) = mass.iter().position(|m| !(m.is_finite() && *m > 0.0)) {
+            return Err(degenerate(
+                i,
+                format!("lumped mass {} (zero-area triangles around it?)", mass[i]),
+            ));
+        }
+        let l = Csr::from_sprs(laplacian);
+        if let Some(e) = l.vals.iter().position(|v| !v.is_finite()) {
+            let row = l.offsets.partition_point(|&o| o <= e) - 1;
+            return Err(degenerate(
+                row,
+                format!("Laplacian weight {} (degenerate triangle?)", l.vals[e]),
+            ));
+        }
+        let lt = Csr::from_sprs(&laplacian.transpose_view().to_owned());
+        let q = multiply_lt_minv_l(n, &lt, &l, mass);
+        // Lower triangle in compressed columns: column j = row j of symmetric Q, rows ≥ j.
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::new();
+        let mut entry_col = Vec::new();
+        let mut entry_q = Vec::new();
+        col_ptr.push(0u32);
+        for j in 0..n {
+            let (cols, vals) = q.row(j);
+            let mut has_diagonal = false;
+            for (&i, &v) in cols.iter().zip(vals) {
+                if i as usize >= j {
+                    has_diagonal |= i as usize == j;
+                    row_idx.push(i);
+                    entry_col.push(j as u32);
+                    entry_q.push(v);
+                }
+            }
+            if !has_diagonal {
+                return Err(degenerate(
+                    j,
+                    "no diagonal entry in Q (isolated vertex?)".to_owned(),
+                ));
+            }
+            col_ptr.push(u32::try_from(row_idx.len()).map_err(|_| {
+                degenerate(
+                    j,
+                    "more than 2^32 nonzeros in the biharmonic operator".to_owned(),
+                )
+            })?);
+        }
+        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern,
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| EmdError::SolverFailed {
+            envelope: "biharmonic",
+            detail: format!("symbolic Cholesky analysis: {e:?}"),
+        })?;
+        Ok(Self {
+            n,
+            offsets: q.offsets,
+            cols: q.cols,
+            vals: q.vals,
+            col_ptr,
+            row_idx,
+            entry_col,
+            entry_q,
+            symbolic,
+        })
+    }
+
+    /// Number of vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.n
+    }
+
+    /// Nonzeros of the lower triangle of Q (the factorised pattern).
+    pub fn pattern_nnz(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    /// Nonzeros of the Cholesky factor.
+    pub fn factor_nnz(&self) -> usize {
+        self.symbolic.len_val()
+    }
+
+    /// Row i of the full symmetric Q.
+    fn row(&self, i: usize) -> (&[u32], &[f64]) {
+        let r = self.offsets[i]..self.offsets[i + 1];
+        (&self.cols[r.clone()], &self.vals[r])
+    }
+}
+
+/// Q = Lᵀ M⁻¹ L, row by row: Q_i· = Σ_k (Lᵀ)_ik / m_k · L_k·, columns ascending. Rows are
+/// computed in parallel chunks and concatenated in order (deterministic).
+fn multiply_lt_minv_l(n: usize, lt: &Csr, l: &Csr, mass: &[f64]) -> Csr {
+    const ROWS: usize = 2048;
+    let blocks: Vec<(Vec<usize>, Vec<u32>, Vec<f64>)> = (0..n.div_ceil(ROWS))
+        .into_par_iter()
+        .map(|b| {
+            let mut dense = vec![0.0; 0];
+            let mut marker: Vec<u32> = Vec::new();
+            let mut touched: Vec<u32> = Vec::new();
+            let mut lens = Vec::new();
+            let mut cols = Vec::new();
+            let mut vals = Vec::new();
+            for i in b * ROWS..((b + 1) * ROWS).min(n) {
+                if dense.is_empty() {
+                    dense = vec![0.0; n];
+                    marker = vec![u32::MAX; n];
+                }
+                touched.clear();
+                let (ks, lik) = lt.row(i);
+                for (&k, &a) in ks.iter().zip(lik) {
+                    let scale = a / mass[k as usize];
+                    let (js, lkj) = l.row(k as usize);
+                    for (&j, &bkj) in js.iter().zip(lkj) {
+                        if marker[j as usize] != i as u32 {
+                            marker[j as usize] = i as u32;
+                            dense[j as usize] = 0.0;
+                            touched.push(j);
+                        }
+                        dense[j as usize] += scale * bkj;
+                    }
+                }
+                touched.sort_unstable();
+                for &j in &touched {
+                    cols.push(j);
+                    vals.push(dense[j as usize]);
+                }
+                lens.push(touched.len());
+            }
+            (lens, cols, vals)
+        })
+        .collect();
+    let mut offsets = Vec::with_capacity(n + 1);
+    offsets.push(0);
+    let total: usize = blocks.iter().map(|b| b.1.len()).sum();
+    let mut cols = Vec::with_capacity(total);
+    let mut vals = Vec::with_capacity(total);
+    for (lens, c, v) in blocks {
+        for len in lens {
+            offsets.push(offsets.last().unwrap() + len);
+        }
+        cols.extend(c);
+        vals.extend(v);
+    }
+    Csr {
+        offsets,
+        cols,
+        vals,
+    }
+}
+
+/// Biharmonic envelope engine: shares an operator, owns its factor and scratch.
+pub struct Biharmonic {
+    op: Arc<BiharmonicOperator>,
+    par: Par,
+    values: Vec<f64>,
+    factor: Vec<f64>,
+    rhs: Vec<f64>,
+    constrained: Vec<bool>,
+    previous: Vec<u32>,
+    factored: bool,
+    mem: MemBuffer,
+}
+
+impl Biharmonic {
+    /// An engine over a shared operator, factoring with `solver_tasks` faer tasks.
+    pub fn new(op: Arc<BiharmonicOperator>, solver_tasks: usize) -> Self {
+        let par = par_of(solver_tasks);
+        let n = op.n;
+        let scratch = StackReq::any_of(&[
+            op.symbolic
+                .factorize_numeric_llt_scratch::<f64>(par, Default::default()),
+            op.symbolic.solve_in_place_scratch::<f64>(1, par),
+        ]);
+        Self {
+            par,
+            values: vec![0.0; op.entry_q.len()],
+            factor: vec![0.0; op.symbolic.len_val()],
+            rhs: vec![0.0; n],
+            constrained: vec![false; n],
+            previous: Vec::new(),
+            factored: false,
+            mem: MemBuffer::new(scratch),
+            op,
+        }
+    }
+
+    /// Numeric factorisation of the pattern with constrained rows/columns set to identity.
+    fn refactor(&mut self) -> Result<(), EmdError> {
+        let op = &*self.op;
+        let constrained = &self.constrained;
+        self.values
+            .par_iter_mut()
+            .with_min_len(4096)
+            .zip(op.row_idx.par_iter())
+            .zip(op.entry_col.par_iter())
+            .zip(op.entry_q.par_iter())
+            .for_each(|(((v, &i), &j), &q)| {
+                *v = if constrained[i as usize] || constrained[j as usize] {
+                    if i == j { 1.0 } else { 0.0 }
+                } else {
+                    q
+                };
+            });
+        let pattern =
+            SymbolicSparseColMatRef::new_checked(op.n, op.n, &op.col_ptr, None, &op.row_idx);
+        let matrix = SparseColMatRef::new(pattern, &self.values);
+        op.symbolic
+            .factorize_numeric_llt(
+                &mut self.factor,
+                matrix,
+                Side::Lower,
+                LltRegularization::default(),
+                self.par,
+                MemStack::new(&mut self.mem),
+                Default::default(),
+            )
+            .map_err(|e| EmdError::SolverFailed {
+                envelope: "biharmonic",
+                detail: format!("numeric Cholesky: {e:?} (is the mesh connected?)"),
+            })?;
+        Ok(())
+    }
+}
+
+impl Envelope for Biharmonic {
+    fn name(&self) -> &'static str {
+        "biharmonic"
+    }
+
+    fn fit(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<EnvelopeFit, EmdError> {
+        let n = self.op.n;
+        debug_assert_eq!(out.len(), n);
+        if vertices.is_empty() {
+            return Err(EmdError::SolverFailed {
+                envelope: "biharmonic",
+                detail: "no vertex to interpolate".to_owned(),
+            });
+        }
+        if !self.factored || self.previous != vertices {
+            for &v in &self.previous {
+                self.constrained[v as usize] = false;
+            }
+            for &v in vertices {
+                self.constrained[v as usize] = true;
+            }
+            self.previous.clear();
+            self.previous.extend_from_slice(vertices);
+            self.factored = false;
+            self.refactor()?;
+            self.factored = true;
+        }
+        // Right-hand side: z on constrained rows, −Σ_{j∈C} Q_ij z_j on free rows.
+        self.rhs.fill(0.0);
+        let op = &*self.op;
+        for (&j, &z) in vertices.iter().zip(values) {
+            self.rhs[j as usize] = z;
+        }
+        for (&j, &z) in vertices.iter().zip(values) {
+            let (is, qs) = op.row(j as usize);
+            for (&i, &q) in is.iter().zip(qs) {
+                if !self.constrained[i as usize] {
+                    self.rhs[i as usize] -= q * z;
+                }
+            }
+        }
+        let factor = faer::sparse::linalg::cholesky::LltRef::new(&op.symbolic, &self.factor);
+        factor.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(&mut self.rhs, n, 1),
+            self.par,
+            MemStack::new(&mut self.mem),
+        );
+        out.copy_from_slice(&self.rhs);
+        for (&j, &z) in vertices.iter().zip(values) {
+            out[j as usize] = z;
+        }
+        if let Some(i) = out.iter().position(|x| !x.is_finite()) {
+            return Err(EmdError::SolverFailed {
+                envelope: "biharmonic",
+                detail: format!("non-finite envelope value at vertex {i}"),
+            });
+        }
+        Ok(EnvelopeFit::default())
+    }
+}

@@ -1,0 +1,391 @@
+//! Dense kernel interpolation: ordinary Kriging (linear variogram, great-circle
+//! distance) and the cubic polyharmonic spline (r³ in chord distance, linear drift).
+//!
+//! Both solve the saddle-point system [Φ P; Pᵀ 0][w; c] = [z; 0] with Φ_ij = φ(p_i, p_j)
+//! and drift basis P (constant for Kriging, 1, x, y, z for the spline), then evaluate
+//! e(q) = Σ_i w_i φ(q, p_i) + Σ_k c_k P_k(q) at every vertex. They differ only in φ and
+//! P, so one generic engine serves both ([`Kernel`]).
+//!
+//! Conventions:
+//! * Points are the sphere positions normalised to unit length.
+//! * The system is factored with faer's partial-pivoting LU (the zero block rules out
+//!   an unpivoted LDLᵀ) with a fixed task count, so results do not depend on the pool.
+//! * Kriging is singular whenever the extrema contain two antipodal pairs (a, −a),
+//!   (b, −b): acos(a·q) + acos(−a·q) = π for every q, so Φ(e_a + e_−a − e_b − e_−b) is
+//!   constant and annihilated together with the drift. Such pairs are detected up front;
+//!   any other near-singularity shows up as a tiny pivot or a failed interpolation check
+//!   after evaluation. Either way a nugget λ·scale is added to the diagonal of Φ and
+//!   the fit is flagged; values stay finite (λ grows ×1000 up to three times).
+//! * The spline's linear drift needs four non-coplanar extrema; with fewer, or when
+//!   that system is singular, the constant drift is used instead (not flagged: the
+//!   interpolation stays exact).
+//! * Φ and the evaluation use the same φ code with the same argument order, so the
+//!   interpolation error at the extrema is only the solve's rounding.
+
+use std::sync::Arc;
+
+use empiq_mesh::Vec3;
+use faer::Par;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::lu::partial_pivoting::{factor, solve};
+use faer::{MatMut, MatRef};
+use rayon::prelude::*;
+
+use super::{Envelope, EnvelopeFit};
+use crate::error::EmdError;
+use crate::numeric::acos_fast;
+
+/// A radial kernel φ and its polynomial drift, for [`DenseEnvelope`].
+pub trait Kernel: Send + Sync + Copy + Default + 'static {
+    /// Envelope name.
+    const NAME: &'static str;
+    /// Number of drift terms: 1 (constant) or 4 (1, x, y, z).
+    const DRIFT: usize;
+    /// Size of the largest kernel value on the unit sphere, to scale the nugget.
+    const SCALE: f64;
+    /// Whether antipodal pairs make the system singular (true for great-circle
+    /// distance), so they are counted before factoring.
+    const ANTIPODAL_SINGULAR: bool;
+    /// φ(q, p) for unit vectors q and p.
+    fn phi(q: [f64; 3], p: [f64; 3]) -> f64;
+}
+
+/// Linear variogram in great-circle distance: φ(q, p) = acos(q·p).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct GreatCircleKernel;
+
+impl Kernel for GreatCircleKernel {
+    const NAME: &'static str = "kriging-linear";
+    const DRIFT: usize = 1;
+    const SCALE: f64 = std::f64::consts::PI;
+    const ANTIPODAL_SINGULAR: bool = true;
+    #[inline(always)]
+    fn phi(q: [f64; 3], p: [f64; 3]) -> f64 {
+        acos_fast(q[0] * p[0] + q[1] * p[1] + q[2] * p[2])
+    }
+}
+
+/// Cubic polyharmonic spline in chord distance: φ(q, p) = |q − p|³.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CubicChordKernel;
+
+impl Kernel for CubicChordKernel {
+    const NAME: &'static str = "rbf-cubic";
+    const DRIFT: usize = 4;
+    const SCALE: f64 = 8.0;
+    const ANTIPODAL_SINGULAR: bool = false;
+    #[inline(always)]
+    fn phi(q: [f64; 3], p: [f64; 3]) -> f64 {
+        let (dx, dy, dz) = (q[0] - p[0], q[1] - p[1], q[2] - p[2]);
+        let r = (dx * dx + dy * dy + dz * dz).sqrt();
+        r * r * r
+    }
+}
+
+/// The paper's envelope: ordinary Kriging, linear variogram, great-circle distance.
+pub type KrigingLinear = DenseEnvelope<GreatCircleKernel>;
+/// The smooth C² envelope: r³ in chord distance with linear drift.
+pub type RbfCubic = DenseEnvelope<CubicChordKernel>;
+
+/// Relative nugget: λ = NUGGET · K::SCALE on the diagonal of Φ.
+const NUGGET: f64 = 1e-9;
+/// Pivots smaller than this times the largest pivot mark the system singular.
+const PIVOT_RATIO: f64 = 1e-13;
+/// Interpolation error (relative to max|z|, at least 1) above which an unregularised
+/// fit is redone with a nugget.
+const INTERPOLATION_TOLERANCE: f64 = 1e-8;
+/// Tolerance on |p + q|∞ for two unit vectors to count as antipodal.
+const ANTIPODAL_TOLERANCE: f64 = 1e-10;
+
+/// Dense kernel interpolation engine, generic over the kernel.
+pub struct DenseEnvelope<K: Kernel> {
+    points: Arc<[[f64; 3]]>,
+    max_extrema: usize,
+    par: Par,
+    matrix: Vec<f64>,
+    solution: Vec<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+    centres: Vec<[f64; 3]>,
+    drift: usize,
+    _kernel: K,
+}
+
+impl<K: Kernel> DenseEnvelope<K> {
+    /// An engine over the given unit sphere positions (normalised again here), refusing
+    /// more than `max_extrema` extrema, factoring with `solver_tasks` faer tasks.
+    pub fn new(sphere: &[Vec3], max_extrema: usize, solver_tasks: usize) -> Self {
+        let points: Vec<[f64; 3]> = sphere
+            .iter()
+            .map(|p| {
+                let u = p / p.norm();
+                [u.x, u.y, u.z]
+            })
+            .collect();
+        Self::from_points(points.into(), max_extrema, solver_tasks)
+    }
+
+    /// Same as [`DenseEnvelope::new`] from already normalised points shared with other engines.
+    pub(crate) fn from_points(
+        points: Arc<[[f64; 3]]>,
+        max_extrema: usize,
+        solver_tasks: usize,
+    ) -> Self {
+        Self {
+            points,
+            max_extrema,
+            par: par_of(solver_tasks),
+            matrix: Vec::new(),
+            solution: Vec::new(),
+            perm: Vec::new(),
+            perm_inv: Vec::new(),
+            centres: Vec::new(),
+            drift: K::DRIFT,
+            _kernel: K::default(),
+        }
+    }
+
+    /// Fills the (n + d)² column-major saddle-point matrix with `nugget` on Φ's diagonal.
+    fn assemble(&mut self, nugget: f64) {
+        let n = self.centres.len();
+        let m = n + self.drift;
+        self.matrix.clear();
+        self.matrix.resize(m * m, 0.0);
+        let centres = &self.centres;
+        self.matrix
+            .par_chunks_mut(m)
+            .enumerate()
+            .for_each(|(j, col)| {
+                if j < n {
+                    let pj = centres[j];
+                    for (i, pi) in centres.iter().enumerate() {
+                        col[i] = K::phi(*pi, pj);
+                    }
+                    col[j] += nugget;
+                    drift_into(&pj, &mut col[n..]);
+                } else {
+                    let k = j - n;
+                    for (i, pi) in centres.iter().enumerate() {
+                        col[i] = drift_term(pi, k);
+                    }
+                }
+            });
+    }
+
+    /// LU-factors and solves; returns false when a pivot is (relatively) tiny or the
+    /// solution is not finite.
+    fn factor_and_solve(&mut self, values: &[f64]) -> bool {
+        let n = values.len();
+        let m = n + self.drift;
+        self.perm.resize(m, 0);
+        self.perm_inv.resize(m, 0);
+        self.solution.clear();
+        self.solution.extend_from_slice(values);
+        self.solution.resize(m, 0.0);
+        let par = self.par;
+        let mut a = MatMut::from_column_major_slice_mut(&mut self.matrix, m, m);
+        let mut mem = MemBuffer::new(factor::lu_in_place_scratch::<usize, f64>(
+            m,
+            m,
+            par,
+            Default::default(),
+        ));
+        let (_, perm) = factor::lu_in_place(
+            a.as_mut(),
+            &mut self.perm,
+            &mut self.perm_inv,
+            par,
+            MemStack::new(&mut mem),
+            Default::default(),
+        );
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+        for k in 0..m {
+            let d = a[(k, k)].abs();
+            lo = lo.min(d);
+            hi = hi.max(d);
+        }
+        if lo.is_nan() || lo <= PIVOT_RATIO * hi {
+            return false;
+        }
+        let lu: MatRef<'_, f64> = a.as_ref();
+        let mut mem = MemBuffer::new(solve::solve_in_place_scratch::<usize, f64>(m, 1, par));
+        let rhs = MatMut::from_column_major_slice_mut(&mut self.solution, m, 1);
+        solve::solve_in_place(lu, lu, perm, rhs, par, MemStack::new(&mut mem));
+        self.solution.iter().all(|x| x.is_finite())
+    }
+
+    /// e(q) = Σ w_i φ(q, p_i) + drift at every vertex.
+    fn evaluate(&self, out: &mut [f64]) {
+        let n = self.centres.len();
+        let (weights, drift) = self.solution.split_at(n);
+        let centres = &self.centres;
+        let points = &self.points;
+        out.par_chunks_mut(256).enumerate().for_each(|(c, chunk)| {
+            for (k, o) in chunk.iter_mut().enumerate() {
+                let q = points[c * 256 + k];
+                *o = kernel_sum::<K>(q, centres, weights) + drift_value(&q, drift);
+            }
+        });
+    }
+}
+
+/// Σ_i w_i φ(q, p_i) with eight independent accumulators (so the loop vectorises) added
+/// in a fixed order.
+#[inline(always)]
+fn kernel_sum<K: Kernel>(q: [f64; 3], centres: &[[f64; 3]], weights: &[f64]) -> f64 {
+    const LANES: usize = 8;
+    let mut acc = [0.0_f64; LANES];
+    let split = centres.len() / LANES * LANES;
+    for (cs, ws) in centres[..split]
+        .chunks_exact(LANES)
+        .zip(weights[..split].chunks_exact(LANES))
+    {
+        for l in 0..LANES {
+            acc[l] += ws[l] * K::phi(q, cs[l]);
+        }
+    }
+    let mut tail = 0.0;
+    for (p, w) in centres[split..].iter().zip(&weights[split..]) {
+        tail += w * K::phi(q, *p);
+    }
+    ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7])) + tail
+}
+
+/// Drift basis: k = 0 → 1, k = 1..3 → x, y, z.
+#[inline(always)]
+fn drift_term(p: &[f64; 3], k: usize) -> f64 {
+    if k == 0 { 1.0 } else { p[k - 1] }
+}
+
+fn drift_into(p: &[f64; 3], out: &mut [f64]) {
+    for (k, o) in out.iter_mut().enumerate() {
+        *o = drift_term(p, k);
+    }
+}
+
+#[inline(always)]
+fn drift_value(q: &[f64; 3], coefficients: &[f64]) -> f64 {
+    coefficients
+        .iter()
+        .enumerate()
+        .map(|(k, c)| c * drift_term(q, k))
+        .sum()
+}
+
+/// faer parallelism for a task count (1 = sequential).
+pub(crate) fn par_of(tasks: usize) -> Par {
+    if tasks <= 1 {
+        Par::Seq
+    } else {
+        Par::rayon(tasks)
+    }
+}
+
+/// Number of pairs (i < j) with |p_i + p_j|∞ ≤ tolerance, in O(n log n): points sorted
+/// by x, each looks for partners with x within the tolerance of −x.
+pub(crate) fn antipodal_pairs(points: &[[f64; 3]]) -> usize {
+    let mut order: Vec<u32> = (0..points.len() as u32).collect();
+    order.sort_by(|&a, &b| points[a as usize][0].total_cmp(&points[b as usize][0]));
+    let xs: Vec<f64> = order.iter().map(|&i| points[i as usize][0]).collect();
+    let mut pairs = 0;
+    for (rank, &i) in order.iter().enumerate() {
+        let p = points[i as usize];
+        let lo = xs.partition_point(|&x| x < -p[0] - ANTIPODAL_TOLERANCE);
+        for (r, &j) in order.iter().enumerate().skip(lo) {
+            if xs[r] > -p[0] + ANTIPODAL_TOLERANCE {
+                break;
+            }
+            let q = points[j as usize];
+            if r > rank && (0..3).all(|k| (p[k] + q[k]).abs() <= ANTIPODAL_TOLERANCE) {
+                pairs += 1;
+            }
+        }
+    }
+    pairs
+}
+
+impl<K: Kernel> Envelope for DenseEnvelope<K> {
+    fn name(&self) -> &'static str {
+        K::NAME
+    }
+
+    fn fit(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<EnvelopeFit, EmdError> {
+        debug_assert_eq!(vertices.len(), values.len());
+        debug_assert_eq!(out.len(), self.points.len());
+        if vertices.len() > self.max_extrema {
+            return Err(EmdError::TooManyExtrema {
+                envelope: K::NAME,
+                count: vertices.len(),
+                limit: self.max_extrema,
+            });
+        }
+        self.centres.clear();
+        self.centres
+            .extend(vertices.iter().map(|&v| self.points[v as usize]));
+        let scale = values.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+        let mut nugget = 0.0;
+        if K::ANTIPODAL_SINGULAR && antipodal_pairs(&self.centres) >= 2 {
+            nugget = NUGGET * K::SCALE;
+        }
+        // Linear drift needs four non-coplanar points; fewer (or coplanar) extrema fall
+        // back to a constant drift before any nugget is tried.
+        self.drift = if vertices.len() >= 4 { K::DRIFT } else { 1 };
+        for _attempt in 0..6 {
+            self.assemble(nugget);
+            if self.factor_and_solve(values) {
+                self.evaluate(out);
+                let error = vertices
+                    .iter()
+                    .zip(values)
+                    .fold(0.0_f64, |m, (&v, z)| m.max((out[v as usize] - z).abs()));
+                if error.is_finite() && (nugget > 0.0 || error <= INTERPOLATION_TOLERANCE * scale) {
+                    return Ok(EnvelopeFit {
+                        regularised: nugget > 0.0,
+                        nugget,
+                        max_interpolation_error: error,
+                    });
+                }
+            }
+            if self.drift > 1 {
+                self.drift = 1;
+            } else {
+                nugget = if nugget == 0.0 {
+                    NUGGET * K::SCALE
+                } else {
+                    nugget * 1e3
+                };
+            }
+        }
+        Err(EmdError::SolverFailed {
+            envelope: K::NAME,
+            detail: format!(
+                "{} extrema: the system stayed singular with a nugget of {nugget:e}",
+                vertices.len()
+            ),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn antipodal_pairs_are_counted_once() {
+        let pts = [
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
+        assert_eq!(antipodal_pairs(&pts), 2);
+        assert_eq!(antipodal_pairs(&pts[..3]), 1);
+        assert_eq!(antipodal_pairs(&[[0.6, 0.8, 0.0], [-0.6, -0.8, 1e-9]]), 0);
+    }
+}

@@ -1,0 +1,48 @@
+//! Envelopes: interchangeable interpolators behind one trait.
+//!
+//! Sifting only needs "a field over all vertices that equals these values at these
+//! vertices". Keeping that behind [`Envelope`] (as ripgrep keeps regex engines behind
+//! its matcher trait) lets the exact dense engines of the paper and the sparse
+//! biharmonic engine that scales be swapped by a flag, compared on the same tests,
+//! and lets engines keep state between sifts (factorisations, scratch buffers).
+
+mod biharmonic;
+mod dense;
+
+pub use biharmonic::{Biharmonic, BiharmonicOperator};
+pub use dense::{
+    CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
+};
+
+use crate::error::EmdError;
+
+/// What an envelope fit did, beyond its values.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EnvelopeFit {
+    /// True when the system was singular or ill-conditioned and a nugget was added to
+    /// its diagonal (interpolation is then exact only up to `max_interpolation_error`).
+    pub regularised: bool,
+    /// The nugget that was added (0 when not regularised).
+    pub nugget: f64,
+    /// max_i |e(v_i) − z_i| over the interpolated vertices, as evaluated.
+    pub max_interpolation_error: f64,
+}
+
+/// An interpolator of scattered per-vertex values.
+///
+/// `fit` receives the extrema as ascending vertex ids with their values and writes a
+/// field over all vertices into `out` (length V) that equals `values[i]` at
+/// `vertices[i]`. Implementations must be deterministic: the same call gives the same
+/// bits whatever the rayon pool size.
+pub trait Envelope: Send {
+    /// The engine's name, as accepted by `--envelope`.
+    fn name(&self) -> &'static str;
+
+    /// Interpolates `values` at `vertices` into `out`.
+    fn fit(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<EnvelopeFit, EmdError>;
+}

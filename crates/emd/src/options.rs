@@ -1,0 +1,380 @@
+//! The choices a decomposition takes, as plain data the CLI can parse and print.
+//!
+//! Everything here has a textual form (`FromStr` + `Display`, round-tripping) so that
+//! `--stop rms-rel:0.05` or `--envelope biharmonic` reach the library unchanged and
+//! the options used can be echoed back in diagnostics. The serialisable wire form is
+//! defined by the io crate, not here.
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::error::{EmdError, ParseOptionError};
+
+/// Which interpolator builds the upper and lower envelopes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum EnvelopeKind {
+    /// Ordinary Kriging, linear variogram in great-circle distance (the paper's).
+    KrigingLinear,
+    /// Cubic polyharmonic spline r³ in chord distance with linear drift.
+    RbfCubic,
+    /// Sparse biharmonic interpolation, minimising (Lf)ᵀM⁻¹(Lf).
+    Biharmonic,
+}
+
+impl EnvelopeKind {
+    /// Every envelope, in documentation order.
+    pub const ALL: [EnvelopeKind; 3] = [Self::KrigingLinear, Self::RbfCubic, Self::Biharmonic];
+
+    /// The name accepted by `--envelope`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::KrigingLinear => "kriging-linear",
+            Self::RbfCubic => "rbf-cubic",
+            Self::Biharmonic => "biharmonic",
+        }
+    }
+}
+
+impl fmt::Display for EnvelopeKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for EnvelopeKind {
+    type Err = ParseOptionError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| ParseOptionError {
+                what: "envelope",
+                input: s.to_owned(),
+                detail: "expected kriging-linear, rbf-cubic or biharmonic".to_owned(),
+            })
+    }
+}
+
+/// Which mesh the biharmonic envelope takes its Laplacian and mass matrix from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Domain {
+    /// The parameter sphere (same connectivity, sphere positions). The default: the
+    /// envelope then depends only on the parametrisation, like the dense envelopes.
+    #[default]
+    Sphere,
+    /// The original surface, so smoothness is measured along the shape itself.
+    Surface,
+}
+
+impl fmt::Display for Domain {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Sphere => "sphere",
+            Self::Surface => "surface",
+        })
+    }
+}
+
+impl FromStr for Domain {
+    type Err = ParseOptionError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "sphere" => Ok(Self::Sphere),
+            "surface" => Ok(Self::Surface),
+            _ => Err(ParseOptionError {
+                what: "domain",
+                input: s.to_owned(),
+                detail: "expected sphere or surface".to_owned(),
+            }),
+        }
+    }
+}
+
+/// Thresholds of Rilling, Flandrin & Gonçalvès (2003) on σ = |mean| / amplitude.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RillingThresholds {
+    /// σ must stay below θ1 on all but a fraction α of the vertices (0.05).
+    pub theta1: f64,
+    /// σ must stay below θ2 everywhere (0.5).
+    pub theta2: f64,
+    /// The tolerated fraction of vertices above θ1 (0.05).
+    pub alpha: f64,
+}
+
+impl Default for RillingThresholds {
+    fn default() -> Self {
+        Self {
+            theta1: 0.05,
+            theta2: 0.5,
+            alpha: 0.05,
+        }
+    }
+}
+
+/// When to stop sifting one IMF. Every rule is additionally capped by
+/// [`EmdOptions::max_sifts`].
+///
+/// Notation: one sift maps h to h' = h − m with the mean envelope m = (upper + lower)/2;
+/// sums and RMS run over vertices (unweighted).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StopRule {
+    /// `rms:T` (the paper's, T = 0.01): stop when RMS(h − h') = RMS(m) < T, in signal units.
+    Rms(f64),
+    /// `rms-rel:T`: stop when RMS(m) < T · RMS(h).
+    RmsRel(f64),
+    /// `cauchy:T`: Huang's standard deviation Σ(h − h')² / Σh² < T (MATLAB's default 0.2).
+    Cauchy(f64),
+    /// `snumber:S`: the counts of maxima, minima and zero-crossing edges each change by
+    /// at most one for S consecutive sifts.
+    SNumber(u32),
+    /// `rilling` (or `rilling:θ1,θ2,α`): Rilling's two-threshold rule on |m| / a with
+    /// amplitude a = |upper − lower| / 2.
+    Rilling(RillingThresholds),
+    /// `fixed:N`: exactly N sifts.
+    Fixed(u32),
+}
+
+impl StopRule {
+    /// Checks thresholds are finite and positive and counts at least one.
+    pub fn validate(&self) -> Result<(), EmdError> {
+        let bad = |detail: String| {
+            Err(EmdError::InvalidOption {
+                name: "stop",
+                detail,
+            })
+        };
+        match *self {
+            Self::Rms(t) | Self::RmsRel(t) | Self::Cauchy(t) if !(t.is_finite() && t > 0.0) => {
+                bad(format!("threshold {t} must be finite and positive"))
+            }
+            Self::SNumber(0) | Self::Fixed(0) => bad("count must be at least 1".to_owned()),
+            Self::Rilling(r)
+                if !(r.theta1.is_finite()
+                    && r.theta2.is_finite()
+                    && r.theta1 > 0.0
+                    && r.theta2 >= r.theta1
+                    && (0.0..1.0).contains(&r.alpha)) =>
+            {
+                bad(format!(
+                    "rilling thresholds need 0 < θ1 ≤ θ2 and 0 ≤ α < 1, got {},{},{}",
+                    r.theta1, r.theta2, r.alpha
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+impl fmt::Display for StopRule {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Rms(t) => write!(f, "rms:{t}"),
+            Self::RmsRel(t) => write!(f, "rms-rel:{t}"),
+            Self::Cauchy(t) => write!(f, "cauchy:{t}"),
+            Self::SNumber(s) => write!(f, "snumber:{s}"),
+            Self::Rilling(r) if *r == RillingThresholds::default() => f.write_str("rilling"),
+            Self::Rilling(r) => write!(f, "rilling:{},{},{}", r.theta1, r.theta2, r.alpha),
+            Self::Fixed(n) => write!(f, "fixed:{n}"),
+        }
+    }
+}
+
+const STOP_SYNTAX: &str =
+    "expected rms:T, rms-rel:T, cauchy:T, snumber:S, rilling, rilling:θ1,θ2,α or fixed:N";
+
+impl FromStr for StopRule {
+    type Err = ParseOptionError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let err = |detail: String| ParseOptionError {
+            what: "stopping rule",
+            input: s.to_owned(),
+            detail,
+        };
+        let (name, arg) = match s.split_once(':') {
+            Some((n, a)) => (n, Some(a)),
+            None => (s, None),
+        };
+        let real = |a: Option<&str>| -> Result<f64, ParseOptionError> {
+            let a = a.ok_or_else(|| err(format!("{name} needs a threshold; {STOP_SYNTAX}")))?;
+            a.trim()
+                .parse::<f64>()
+                .map_err(|e| err(format!("threshold {a:?} is not a number ({e})")))
+        };
+        let count = |a: Option<&str>| -> Result<u32, ParseOptionError> {
+            let a = a.ok_or_else(|| err(format!("{name} needs a count; {STOP_SYNTAX}")))?;
+            a.trim()
+                .parse::<u32>()
+                .map_err(|e| err(format!("count {a:?} is not a whole number ({e})")))
+        };
+        let rule = match name {
+            "rms" => Self::Rms(real(arg)?),
+            "rms-rel" => Self::RmsRel(real(arg)?),
+            "cauchy" => Self::Cauchy(real(arg)?),
+            "snumber" => Self::SNumber(count(arg)?),
+            "fixed" => Self::Fixed(count(arg)?),
+            "rilling" => match arg {
+                None => Self::Rilling(RillingThresholds::default()),
+                Some(a) => {
+                    let parts: Vec<&str> = a.split(',').collect();
+                    if parts.len() != 3 {
+                        return Err(err("rilling takes three numbers θ1,θ2,α".to_owned()));
+                    }
+                    let v: Vec<f64> = parts
+                        .iter()
+                        .map(|p| real(Some(p)))
+                        .collect::<Result<_, _>>()?;
+                    Self::Rilling(RillingThresholds {
+                        theta1: v[0],
+                        theta2: v[1],
+                        alpha: v[2],
+                    })
+                }
+            },
+            _ => return Err(err(format!("unknown rule {name:?}; {STOP_SYNTAX}"))),
+        };
+        rule.validate().map_err(|e| err(e.to_string()))?;
+        Ok(rule)
+    }
+}
+
+/// Everything that controls a decomposition. Build with `EmdOptions::default()` and
+/// override fields; [`EmdOptions::validate`] is called by the decomposition itself.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EmdOptions {
+    /// Interpolator of the envelopes.
+    pub envelope: EnvelopeKind,
+    /// Where the biharmonic envelope measures smoothness (ignored by the dense envelopes).
+    pub domain: Domain,
+    /// When one IMF's sifting stops.
+    pub stop: StopRule,
+    /// Cap on sifts per IMF (the paper's 100). Reaching it is a diagnostic, not an error.
+    pub max_sifts: u32,
+    /// Cap on the number of IMFs; extraction also stops when the remainder has fewer
+    /// than two maxima or fewer than two minima.
+    pub max_imfs: u32,
+    /// How many tasks faer splits each dense or sparse factorisation into. Part of the
+    /// determinism contract: for a fixed value the output is bit-identical whatever the
+    /// size of the rayon pool; 1 means sequential factorisations.
+    pub solver_tasks: usize,
+    /// Largest number of extrema a dense envelope (Kriging, RBF) accepts; its matrix
+    /// needs 8·(n+4)² bytes. Above it the decomposition fails with
+    /// [`EmdError::TooManyExtrema`] instead of exhausting memory.
+    pub max_dense_extrema: usize,
+}
+
+/// The default stopping rule, chosen by measurement (see docs/EMD.md).
+pub const DEFAULT_STOP: StopRule = StopRule::Cauchy(0.2);
+
+impl Default for EmdOptions {
+    fn default() -> Self {
+        Self {
+            envelope: EnvelopeKind::Biharmonic,
+            domain: Domain::Sphere,
+            stop: DEFAULT_STOP,
+            max_sifts: 100,
+            max_imfs: 64,
+            solver_tasks: 2,
+            max_dense_extrema: 12_000,
+        }
+    }
+}
+
+impl EmdOptions {
+    /// Checks every field; the error names the field.
+    pub fn validate(&self) -> Result<(), EmdError> {
+        self.stop.validate()?;
+        let positive = |name: &'static str, v: u64| {
+            if v == 0 {
+                Err(EmdError::InvalidOption {
+                    name,
+                    detail: "must be at least 1".to_owned(),
+                })
+            } else {
+                Ok(())
+            }
+        };
+        positive("max_sifts", u64::from(self.max_sifts))?;
+        positive("max_imfs", u64::from(self.max_imfs))?;
+        positive("solver_tasks", self.solver_tasks as u64)?;
+        positive("max_dense_extrema", self.max_dense_extrema as u64)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stop_rules_round_trip_through_text() {
+        for text in [
+            "rms:0.01",
+            "rms-rel:0.05",
+            "cauchy:0.2",
+            "snumber:3",
+            "rilling",
+            "rilling:0.1,0.6,0.02",
+            "fixed:10",
+        ] {
+            let rule: StopRule = text.parse().unwrap();
+            assert_eq!(rule.to_string(), text);
+            assert_eq!(rule.to_string().parse::<StopRule>().unwrap(), rule);
+        }
+        assert_eq!(
+            "rilling".parse::<StopRule>().unwrap(),
+            StopRule::Rilling(Default::default())
+        );
+    }
+
+    #[test]
+    fn bad_stop_rules_are_rejected_with_the_syntax() {
+        for text in [
+            "",
+            "rms",
+            "rms:",
+            "rms:-1",
+            "rms:nan",
+            "fixed:0",
+            "fixed:2.5",
+            "snumber:x",
+            "bogus:1",
+            "rilling:1,2",
+            "rilling:0.5,0.1,0.05",
+        ] {
+            let e = text.parse::<StopRule>().unwrap_err();
+            assert_eq!(e.input, text);
+            assert!(!e.detail.is_empty());
+        }
+    }
+
+    #[test]
+    fn envelope_and_domain_names_round_trip() {
+        for k in EnvelopeKind::ALL {
+            assert_eq!(k.to_string().parse::<EnvelopeKind>().unwrap(), k);
+        }
+        assert!("kriging".parse::<EnvelopeKind>().is_err());
+        for d in [Domain::Sphere, Domain::Surface] {
+            assert_eq!(d.to_string().parse::<Domain>().unwrap(), d);
+        }
+        assert!("plane".parse::<Domain>().is_err());
+    }
+
+    #[test]
+    fn options_validation_names_the_field() {
+        let mut o = EmdOptions {
+            max_sifts: 0,
+            ..Default::default()
+        };
+        assert!(matches!(
+            o.validate(),
+            Err(EmdError::InvalidOption {
+                name: "max_sifts",
+                ..
+            })
+        ));
+        o.max_sifts = 5;
+        assert!(o.validate().is_ok());
+        o.stop = StopRule::Cauchy(f64::INFINITY);
+        assert!(o.validate().is_err());
+    }
+}

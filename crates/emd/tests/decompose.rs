@@ -1,0 +1,451 @@
+//! Properties of the decomposition promised by issue 4: lossless, deterministic for any
+//! rayon pool, invariant under rotation and scale, exact interpolation by every
+//! envelope, regularised (never NaN) Kriging on antipodal extrema, and the extrema
+//! tie-break. Each test compares against an independent definition or a second run.
+
+mod support;
+
+use empiq_emd::envelope::{Biharmonic, BiharmonicOperator, KrigingLinear, RbfCubic};
+use empiq_emd::{
+    Decomposition, Domain, EmdError, EmdOptions, Envelope, EnvelopeKind, Signal, StopReason,
+    StopRule, decompose, find_extrema,
+};
+use empiq_mesh::Vec3;
+use proptest::prelude::*;
+use support::*;
+
+fn quiet() -> impl FnMut(&empiq_emd::Progress) {
+    |_| {}
+}
+
+fn run(mesh: &empiq_mesh::SphereMesh, sphere: &[Vec3], x: &[f64], o: &EmdOptions) -> Decomposition {
+    decompose(mesh, sphere, x, o, &mut quiet()).expect("decomposition succeeds")
+}
+
+fn lossless_error(d: &Decomposition, x: &[f64]) -> f64 {
+    d.reconstruct()
+        .iter()
+        .zip(x)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+
+    /// Σ IMFs + residual == x to 1e-12·max|x| for random signals of random scale.
+    #[test]
+    fn decomposition_is_lossless(level in 1u32..=3, seed in any::<u64>(), scale_exp in -6i32..8, offset in -5.0f64..5.0) {
+        let mesh = icosphere(level);
+        let sphere = mesh.positions().to_vec();
+        let scale = 10f64.powi(scale_exp);
+        let x: Vec<f64> = noise(seed, mesh.vertex_count()).iter().map(|v| scale * (v + offset)).collect();
+        let d = run(&mesh, &sphere, &x, &EmdOptions::default());
+        let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        prop_assert!(lossless_error(&d, &x) <= 1e-12 * max_abs, "error {} vs max {}", lossless_error(&d, &x), max_abs);
+        prop_assert!(d.reconstruction_error <= 1e-12 * max_abs);
+        prop_assert_eq!(d.imfs.len(), d.imf_count() * mesh.vertex_count());
+        prop_assert!(d.imf_count() >= 1);
+    }
+}
+
+#[test]
+fn every_envelope_is_lossless_and_finite() {
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let x = smooth_random_field(&sphere, 7, 0.05);
+    for envelope in EnvelopeKind::ALL {
+        let o = EmdOptions {
+            envelope,
+            stop: StopRule::Fixed(4),
+            max_imfs: 6,
+            ..Default::default()
+        };
+        let d = run(&mesh, &sphere, &x, &o);
+        assert!(
+            d.imfs.iter().chain(&d.residual).all(|v| v.is_finite()),
+            "{envelope}"
+        );
+        assert!(
+            lossless_error(&d, &x) <= 1e-12 * 5.0,
+            "{envelope}: {}",
+            lossless_error(&d, &x)
+        );
+        assert!(
+            d.diagnostics.iter().all(|g| g.sifts >= 1 && g.sifts <= 4),
+            "{envelope}"
+        );
+    }
+}
+
+/// Same input, pools of 1 and 2 threads: bit-identical IMFs for every envelope.
+#[test]
+fn output_is_bit_identical_with_one_or_two_threads() {
+    let (mesh, sphere) = bumpy_sphere(4, 0.04);
+    let x = Signal::radius(&mesh, None)
+        .unwrap()
+        .channels
+        .remove(0)
+        .values;
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    for envelope in EnvelopeKind::ALL {
+        let o = EmdOptions {
+            envelope,
+            stop: StopRule::Cauchy(0.2),
+            max_sifts: 6,
+            max_imfs: 4,
+            ..Default::default()
+        };
+        let a = one.install(|| run(&mesh, &sphere, &x, &o));
+        let b = two.install(|| run(&mesh, &sphere, &x, &o));
+        assert!(a.imf_count() >= 2, "{envelope}");
+        let bits = |d: &Decomposition| {
+            d.imfs
+                .iter()
+                .chain(&d.residual)
+                .map(|v| v.to_bits())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            bits(&a),
+            bits(&b),
+            "{envelope} differs between 1 and 2 threads"
+        );
+        assert_eq!(a.diagnostics, b.diagnostics);
+        assert_eq!(
+            a.orthogonality_index.to_bits(),
+            b.orthogonality_index.to_bits()
+        );
+    }
+}
+
+/// Rotating mesh and sphere together leaves the IMFs unchanged (to 1e-9); scaling the
+/// mesh by s scales the radius IMFs by s.
+#[test]
+fn rotation_and_scale_invariance() {
+    let (mesh, sphere) = bumpy_sphere(4, 0.04);
+    let rot = rotation();
+    let rotated = with_positions(&mesh, mesh.positions().iter().map(|p| rot * p).collect());
+    let rotated_sphere: Vec<Vec3> = sphere.iter().map(|p| rot * p).collect();
+    let s = 3.0;
+    let scaled = with_positions(&mesh, mesh.positions().iter().map(|p| s * p).collect());
+    let radius =
+        |m: &empiq_mesh::SphereMesh| Signal::radius(m, None).unwrap().channels.remove(0).values;
+    for (envelope, domain) in [
+        (EnvelopeKind::Biharmonic, Domain::Sphere),
+        (EnvelopeKind::Biharmonic, Domain::Surface),
+        (EnvelopeKind::RbfCubic, Domain::Sphere),
+        (EnvelopeKind::KrigingLinear, Domain::Sphere),
+    ] {
+        let o = EmdOptions {
+            envelope,
+            domain,
+            stop: StopRule::Fixed(3),
+            max_imfs: 3,
+            ..Default::default()
+        };
+        let base = run(&mesh, &sphere, &radius(&mesh), &o);
+        let turned = run(&rotated, &rotated_sphere, &radius(&rotated), &o);
+        let grown = run(&scaled, &sphere, &radius(&scaled), &o);
+        assert_eq!(base.imf_count(), turned.imf_count(), "{envelope} {domain}");
+        assert_eq!(base.imf_count(), grown.imf_count(), "{envelope} {domain}");
+        let worst_rot = base
+            .imfs
+            .iter()
+            .zip(&turned.imfs)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let worst_scale = base
+            .imfs
+            .iter()
+            .zip(&grown.imfs)
+            .map(|(a, b)| (s * a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst_rot <= 1e-9,
+            "{envelope} {domain}: rotation changed IMFs by {worst_rot}"
+        );
+        assert!(
+            worst_scale <= 1e-9 * s,
+            "{envelope} {domain}: scaling is off by {worst_scale}"
+        );
+    }
+}
+
+/// Every engine reproduces the values at the interpolated vertices.
+#[test]
+fn every_envelope_interpolates_exactly_at_its_vertices() {
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let n = mesh.vertex_count();
+    let ids: Vec<u32> = (0..n as u32)
+        .filter(|v| v % 7 == 3 || v % 11 == 0)
+        .collect();
+    let values: Vec<f64> = noise(99, ids.len()).iter().map(|v| 2.0 + v).collect();
+    let op =
+        std::sync::Arc::new(BiharmonicOperator::new(&sphere, mesh.triangles(), "sphere").unwrap());
+    let mut engines: Vec<(Box<dyn Envelope>, f64)> = vec![
+        (Box::new(KrigingLinear::new(&sphere, 10_000, 2)), 1e-9),
+        (Box::new(RbfCubic::new(&sphere, 10_000, 2)), 1e-9),
+        (Box::new(Biharmonic::new(op, 2)), 0.0),
+    ];
+    for (engine, tolerance) in &mut engines {
+        let mut out = vec![f64::NAN; n];
+        let fit = engine.fit(&ids, &values, &mut out).unwrap();
+        assert!(!fit.regularised, "{}", engine.name());
+        assert!(out.iter().all(|v| v.is_finite()), "{}", engine.name());
+        for (&v, &z) in ids.iter().zip(&values) {
+            assert!(
+                (out[v as usize] - z).abs() <= *tolerance * 3.0,
+                "{} at {v}: {} vs {z}",
+                engine.name(),
+                out[v as usize]
+            );
+        }
+        // Away from the data the envelope is not trivially constant.
+        let spread = out.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
+            - out.iter().fold(f64::INFINITY, |m, v| m.min(*v));
+        assert!(spread > 0.5, "{}", engine.name());
+    }
+}
+
+/// On an icosphere (centrally symmetric) two antipodal pairs make Kriging singular:
+/// the engine detects it, adds a nugget, flags it, and stays finite.
+#[test]
+fn kriging_on_antipodal_extrema_is_regularised_and_finite() {
+    let mesh = icosphere(2);
+    let sphere = mesh.positions().to_vec();
+    let antipode = |v: usize| {
+        sphere
+            .iter()
+            .position(|q| (q + sphere[v]).norm() < 1e-12)
+            .unwrap() as u32
+    };
+    let mut ids = vec![0u32, antipode(0), 5, antipode(5), 17, 40];
+    ids.sort_unstable();
+    ids.dedup();
+    let values = [1.0, 0.2, 0.7, -0.4, 0.9, 0.1];
+    let mut kriging = KrigingLinear::new(&sphere, 1000, 2);
+    let mut out = vec![0.0; sphere.len()];
+    let fit = kriging.fit(&ids, &values[..ids.len()], &mut out).unwrap();
+    assert!(fit.regularised && fit.nugget > 0.0);
+    assert!(out.iter().all(|v| v.is_finite()));
+    assert!(fit.max_interpolation_error.is_finite());
+
+    // The whole decomposition on the icosphere: finite, lossless, flagged.
+    let mesh4 = icosphere(4);
+    let band = band_signal(mesh4.positions());
+    let o = EmdOptions {
+        envelope: EnvelopeKind::KrigingLinear,
+        stop: StopRule::Fixed(3),
+        max_imfs: 3,
+        ..Default::default()
+    };
+    let d = run(&mesh4, mesh4.positions(), &band.signal, &o);
+    assert!(d.imfs.iter().all(|v| v.is_finite()));
+    assert!(
+        d.diagnostics.iter().any(|g| g.regularised),
+        "no IMF was flagged as regularised"
+    );
+}
+
+/// find_extrema agrees with the definition written with tuple ordering, on signals
+/// full of plateaus.
+#[test]
+fn extrema_follow_the_value_index_order_on_plateaus() {
+    let mesh = icosphere(3);
+    let n = mesh.vertex_count();
+    let rings = {
+        let mut r = vec![std::collections::BTreeSet::new(); n];
+        for t in mesh.triangles() {
+            for k in 0..3 {
+                r[t[k] as usize].insert(t[(k + 1) % 3] as usize);
+                r[t[(k + 1) % 3] as usize].insert(t[k] as usize);
+            }
+        }
+        r
+    };
+    for seed in 0..5 {
+        // Three levels only: large plateaus.
+        let h: Vec<f64> = noise(seed, n).iter().map(|v| (v * 1.5).round()).collect();
+        let key = |v: usize| (h[v], v);
+        let expect_max: Vec<u32> = (0..n)
+            .filter(|&v| rings[v].iter().all(|&u| key(v) > key(u)))
+            .map(|v| v as u32)
+            .collect();
+        let expect_min: Vec<u32> = (0..n)
+            .filter(|&v| rings[v].iter().all(|&u| key(v) < key(u)))
+            .map(|v| v as u32)
+            .collect();
+        let e = find_extrema(&mesh, &h).unwrap();
+        assert_eq!(e.maxima, expect_max);
+        assert_eq!(e.minima, expect_min);
+        for &v in &e.maxima {
+            assert!(
+                rings[v as usize]
+                    .iter()
+                    .all(|&u| !e.maxima.contains(&(u as u32))),
+                "adjacent maxima"
+            );
+        }
+    }
+    // A constant signal: the top index is a maximum, index 0 a minimum.
+    let e = find_extrema(&mesh, &vec![1.0; n]).unwrap();
+    assert!(e.maxima.contains(&(n as u32 - 1)) && e.minima.contains(&0));
+    // A flat cap keeps its highest-index vertex as a maximum.
+    let h: Vec<f64> = mesh.positions().iter().map(|p| p.z.min(0.5)).collect();
+    let top = (0..n).filter(|&v| h[v] == 0.5).max().unwrap() as u32;
+    assert!(find_extrema(&mesh, &h).unwrap().maxima.contains(&top));
+}
+
+#[test]
+fn radius_and_xyz_signals_rebuild_the_mesh() {
+    let (mesh, _) = bumpy_sphere(3, 0.1);
+    let diag = 2.0 * 1.1 * 3f64.sqrt();
+    let radius = Signal::radius(&mesh, None).unwrap();
+    let back = radius.positions(&[&radius.channels[0].values]).unwrap();
+    let worst = back
+        .iter()
+        .zip(mesh.positions())
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0, f64::max);
+    assert!(worst <= 1e-12 * diag, "{worst}");
+    // Through a decomposition: Σ IMFs + residual, then positions.
+    let d = run(
+        &mesh,
+        &mesh
+            .positions()
+            .iter()
+            .map(|p| p.normalize())
+            .collect::<Vec<_>>(),
+        &radius.channels[0].values,
+        &EmdOptions::default(),
+    );
+    let back = radius.positions(&[&d.reconstruct()]).unwrap();
+    let worst = back
+        .iter()
+        .zip(mesh.positions())
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0, f64::max);
+    assert!(worst <= 1e-9 * diag, "{worst}");
+    // An explicit centre is honoured.
+    let c = Vec3::new(0.1, -0.2, 0.05);
+    let r = Signal::radius(&mesh, Some(c)).unwrap();
+    assert!((r.channels[0].values[0] - (mesh.positions()[0] - c).norm()).abs() < 1e-15);
+    let xyz = Signal::xyz(&mesh);
+    let parts: Vec<&[f64]> = xyz.channels.iter().map(|c| c.values.as_slice()).collect();
+    assert_eq!(xyz.positions(&parts).unwrap(), mesh.positions());
+    assert!(matches!(
+        xyz.positions(&parts[..2]),
+        Err(EmdError::ChannelCount {
+            expected: 3,
+            found: 2
+        })
+    ));
+    let values = Signal::values(&mesh, "thickness", vec![1.0; mesh.vertex_count()]).unwrap();
+    assert!(matches!(
+        values.positions(&[&values.channels[0].values]),
+        Err(EmdError::NotGeometric { .. })
+    ));
+}
+
+#[test]
+fn bad_input_is_rejected_with_the_offending_index() {
+    let mesh = icosphere(2);
+    let sphere = mesh.positions().to_vec();
+    let n = mesh.vertex_count();
+    let o = EmdOptions::default();
+    let e = decompose(&mesh, &sphere, &vec![0.0; n - 1], &o, &mut quiet()).unwrap_err();
+    assert!(
+        matches!(e, EmdError::LengthMismatch { expected, found, .. } if expected == n && found == n - 1)
+    );
+    let mut x = vec![0.5; n];
+    x[17] = f64::NAN;
+    let e = decompose(&mesh, &sphere, &x, &o, &mut quiet()).unwrap_err();
+    assert!(matches!(e, EmdError::NonFinite { index: 17, .. }), "{e}");
+    let mut bad_sphere = sphere.clone();
+    bad_sphere[3] = Vec3::zeros();
+    let e = decompose(&mesh, &bad_sphere, &vec![0.5; n], &o, &mut quiet()).unwrap_err();
+    assert!(matches!(e, EmdError::NotADirection { index: 3, .. }), "{e}");
+    let tight = EmdOptions {
+        envelope: EnvelopeKind::RbfCubic,
+        max_dense_extrema: 3,
+        ..Default::default()
+    };
+    let e = decompose(&mesh, &sphere, &noise(1, n), &tight, &mut quiet()).unwrap_err();
+    assert!(
+        matches!(e, EmdError::TooManyExtrema { limit: 3, .. }),
+        "{e}"
+    );
+}
+
+#[test]
+fn stopping_rules_and_caps_are_reported() {
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let x = smooth_random_field(&sphere, 3, 0.1);
+    let o = EmdOptions {
+        stop: StopRule::Fixed(5),
+        max_imfs: 2,
+        ..Default::default()
+    };
+    let d = run(&mesh, &sphere, &x, &o);
+    assert_eq!(d.imf_count(), 2);
+    assert!(
+        d.diagnostics
+            .iter()
+            .all(|g| g.sifts == 5 && g.stop == StopReason::FixedCount
+                || g.stop == StopReason::TooFewExtrema)
+    );
+    let o = EmdOptions {
+        stop: StopRule::Rms(1e-300),
+        max_sifts: 3,
+        max_imfs: 1,
+        ..Default::default()
+    };
+    let d = run(&mesh, &sphere, &x, &o);
+    assert_eq!(d.diagnostics[0].sifts, 3);
+    assert_eq!(d.diagnostics[0].stop, StopReason::MaxSifts);
+    for stop in [
+        "rms-rel:0.05",
+        "cauchy:0.2",
+        "snumber:2",
+        "rilling",
+        "rms:0.001",
+    ] {
+        let o = EmdOptions {
+            stop: stop.parse().unwrap(),
+            max_sifts: 40,
+            ..Default::default()
+        };
+        let mut calls = 0;
+        let d = decompose(&mesh, &sphere, &x, &o, &mut |p| {
+            calls += 1;
+            assert!(p.imf >= 1 && p.sift >= 1 && p.maxima >= 2 && p.minima >= 2);
+        })
+        .unwrap();
+        let total: u32 = d.diagnostics.iter().map(|g| g.sifts).sum();
+        assert_eq!(calls, total as usize, "{stop}");
+        assert!(d.diagnostics.iter().all(|g| g.sifts <= 40), "{stop}");
+        assert!(
+            d.diagnostics
+                .iter()
+                .any(|g| g.stop == StopReason::Converged),
+            "{stop}: {:?}",
+            d.diagnostics
+        );
+        // The last remainder has too few extrema to continue (or the IMF cap was hit).
+        let last = find_extrema(&mesh, &d.residual).unwrap();
+        assert!(
+            last.maxima.len() < 2 || last.minima.len() < 2 || d.imf_count() == o.max_imfs as usize,
+            "{stop}"
+        );
+        assert!(d.orthogonality_index.is_finite());
+        let energy: f64 = d.imf(0).iter().map(|v| v * v).sum();
+        assert!((d.diagnostics[0].energy - energy).abs() <= 1e-9 * energy);
+    }
+}
