@@ -88,10 +88,29 @@ pub(crate) fn parse_f32(token: &[u8]) -> Option<f32> {
     std::str::from_utf8(token).ok()?.parse().ok()
 }
 
-/// Parses a decimal integer (optional sign).
+/// Parses a decimal integer (optional sign); `None` on anything else or overflow.
+/// Hand-written because face indices are most of an OBJ file's tokens and this
+/// skips the UTF-8 pass of `str::parse`.
 #[inline]
 pub(crate) fn parse_i64(token: &[u8]) -> Option<i64> {
-    std::str::from_utf8(token).ok()?.parse().ok()
+    let (negative, digits) = match token.split_first()? {
+        (b'-', rest) => (true, rest),
+        (b'+', rest) => (false, rest),
+        _ => (false, token),
+    };
+    if digits.is_empty() {
+        return None;
+    }
+    // Accumulate negatively so that i64::MIN parses too.
+    let mut value: i64 = 0;
+    for &b in digits {
+        let digit = b.wrapping_sub(b'0');
+        if digit > 9 {
+            return None;
+        }
+        value = value.checked_mul(10)?.checked_sub(i64::from(digit))?;
+    }
+    if negative { Some(value) } else { value.checked_neg() }
 }
 
 /// A token for an error message: lossy UTF-8, at most 40 characters, with
@@ -134,7 +153,14 @@ mod tests {
         assert!(parse_f64(b"nan").unwrap().is_nan());
         assert_eq!(parse_f64(b"1.0.0"), None);
         assert_eq!(parse_i64(b"-12"), Some(-12));
+        assert_eq!(parse_i64(b"+7"), Some(7));
         assert_eq!(parse_i64(b"1.5"), None);
+        assert_eq!(parse_i64(b"-"), None);
+        assert_eq!(parse_i64(b""), None);
+        assert_eq!(parse_i64(b"12a"), None);
+        assert_eq!(parse_i64(b"9223372036854775807"), Some(i64::MAX));
+        assert_eq!(parse_i64(b"-9223372036854775808"), Some(i64::MIN));
+        assert_eq!(parse_i64(b"9223372036854775808"), None);
     }
 
     #[test]

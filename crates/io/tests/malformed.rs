@@ -86,6 +86,25 @@ fn cases() -> Vec<Case> {
     let (mut bin_truncated, h4) = binary_triangle(&UNIT, &[0, 1, 2]);
     bin_truncated.truncate(h4 + 36 + 1 + 8);
     let truncated_at = h4 + 36 + 1;
+    // Errors after clean elements: the binary fast paths hand over to the
+    // generic decoder, which must report the right element and offset.
+    let four = "format binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n\
+                property float z\nelement face 3\nproperty list uchar uint vertex_indices\n";
+    let mut coords = f32s(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0]);
+    let faces: Vec<u8> = [
+        vec![3u8],
+        i32s(&[0, 1, 2]),
+        vec![4u8],
+        i32s(&[0, 1, 3, 2]),
+        vec![3u8],
+        i32s(&[2, 1, 9]),
+    ]
+    .concat();
+    let (mid_face, h5) = ply(four, &[coords.clone(), faces.clone()].concat());
+    let mid_face_at = h5 + 48 + 13 + 17 + 1 + 8;
+    coords[40..44].copy_from_slice(&f32::NEG_INFINITY.to_le_bytes());
+    let (mid_vertex, h6) = ply(four, &[coords, faces].concat());
+    let mid_vertex_at = h6 + 36;
     let mut stl_nan = [UNIT, UNIT];
     stl_nan[1][4] = f32::INFINITY;
 
@@ -193,6 +212,20 @@ fn cases() -> Vec<Case> {
             bin_nan,
             IoError::NonFiniteCoordinate { vertex: 2, .. },
             [format!("byte {nan_at}"), "vertex 2 has a non-finite coordinate (NaN)"]
+        ),
+        case!(
+            "binary_mid_face.ply",
+            Ply,
+            mid_face,
+            IoError::IndexOutOfRange { index: 9, element_index: 2, .. },
+            [format!("byte {mid_face_at}"), "face 2"]
+        ),
+        case!(
+            "binary_mid_vertex.ply",
+            Ply,
+            mid_vertex,
+            IoError::NonFiniteCoordinate { vertex: 3, .. },
+            [format!("byte {mid_vertex_at}"), "vertex 3 has a non-finite coordinate (-inf)"]
         ),
         case!(
             "binary_truncated.ply",

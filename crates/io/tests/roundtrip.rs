@@ -218,17 +218,25 @@ fn writers_refuse_what_they_cannot_store() {
 }
 
 /// Builds one PLY file with the given coordinate/index types and endianness.
+/// With `face_extra`, faces carry a `float quality` after the list (which
+/// sends binary files down the generic path instead of the fast one).
 fn typed_ply(
     encoding: &str,
     coord: &str,
     count: &str,
     index: &str,
+    face_extra: bool,
     positions: &[[f64; 3]],
     faces: &[Vec<i64>],
 ) -> Vec<u8> {
+    let quality = if face_extra {
+        "property float quality\n"
+    } else {
+        ""
+    };
     let mut out = format!(
         "ply\nformat {encoding} 1.0\ncomment typed\nelement vertex {}\nproperty {coord} x\nproperty {coord} y\nproperty {coord} z\n\
-         property uchar flags\nelement face {}\nproperty list {count} {index} vertex_index\nproperty float quality\nend_header\n",
+         property uchar flags\nelement face {}\nproperty list {count} {index} vertex_index\n{quality}end_header\n",
         positions.len(),
         faces.len()
     )
@@ -262,7 +270,8 @@ fn typed_ply(
         }
         for f in faces {
             let idx: Vec<String> = f.iter().map(i64::to_string).collect();
-            out.extend(format!("{} {} 0.5\n", f.len(), idx.join(" ")).bytes());
+            let extra = if face_extra { " 0.5" } else { "" };
+            out.extend(format!("{} {}{extra}\n", f.len(), idx.join(" ")).bytes());
         }
     } else {
         for p in positions {
@@ -276,7 +285,9 @@ fn typed_ply(
             for &i in f {
                 put(&mut out, index, i as f64);
             }
-            put(&mut out, "float", 0.5);
+            if face_extra {
+                put(&mut out, "float", 0.5);
+            }
         }
     }
     out
@@ -304,21 +315,24 @@ fn ply_reads_every_encoding_and_type_combination_alike() {
                 ("char", "int8"),
                 ("uint", "ushort"),
             ] {
-                let bytes = typed_ply(encoding, coord, count, index, &positions, &faces);
-                let m = read_mesh_from_bytes(&bytes, MeshFormat::Ply, "typed")
-                    .unwrap_or_else(|e| panic!("{encoding} {coord} {count} {index}: {e}"));
-                let got: Vec<[f64; 3]> = m.soup.positions.iter().map(|p| [p.x, p.y, p.z]).collect();
-                assert_eq!(got, positions, "{encoding} {coord} {count} {index}");
-                assert_eq!(
-                    m.soup.triangles, expected,
-                    "{encoding} {coord} {count} {index}"
-                );
-                assert_eq!(m.vertex_property("flags"), Some(&[1.0; 5][..]));
-                combos += 1;
+                for face_extra in [false, true] {
+                    let what = format!("{encoding} {coord} {count} {index} extra={face_extra}");
+                    let bytes = typed_ply(
+                        encoding, coord, count, index, face_extra, &positions, &faces,
+                    );
+                    let m = read_mesh_from_bytes(&bytes, MeshFormat::Ply, "typed")
+                        .unwrap_or_else(|e| panic!("{what}: {e}"));
+                    let got: Vec<[f64; 3]> =
+                        m.soup.positions.iter().map(|p| [p.x, p.y, p.z]).collect();
+                    assert_eq!(got, positions, "{what}");
+                    assert_eq!(m.soup.triangles, expected, "{what}");
+                    assert_eq!(m.vertex_property("flags"), Some(&[1.0; 5][..]), "{what}");
+                    combos += 1;
+                }
             }
         }
     }
-    assert_eq!(combos, 3 * 6 * 6);
+    assert_eq!(combos, 3 * 6 * 6 * 2);
 }
 
 #[test]

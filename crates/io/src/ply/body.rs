@@ -39,6 +39,75 @@ pub(crate) trait Source {
     fn can_hold(&self, n: u64, ty: Scalar) -> bool;
     /// Bytes not yet read.
     fn remaining(&self) -> u64;
+
+    /// Byte order of a binary source (used by the fast paths).
+    const BIG_ENDIAN: bool = false;
+
+    /// The unread bytes of a binary source, for the fast paths; `None` for ASCII.
+    fn rest(&self) -> Option<&[u8]> {
+        None
+    }
+
+    /// Consumes `n` bytes of [`Source::rest`] that a fast path decoded.
+    fn advance(&mut self, _n: usize) {}
+}
+
+/// The first `N` bytes of `b` (zero-padded if shorter, which callers rule out).
+#[inline(always)]
+fn array<const N: usize>(b: &[u8]) -> [u8; N] {
+    let mut a = [0u8; N];
+    if let Some(head) = b.get(..N) {
+        a.copy_from_slice(head);
+    }
+    a
+}
+
+/// Decodes an integer of type `ty` at the start of `b`.
+#[inline(always)]
+fn integer_at(b: &[u8], ty: Scalar, big: bool) -> i64 {
+    macro_rules! get {
+        ($t:ty, $n:literal) => {{
+            let a = array::<$n>(b);
+            i64::from(if big {
+                <$t>::from_be_bytes(a)
+            } else {
+                <$t>::from_le_bytes(a)
+            })
+        }};
+    }
+    match ty {
+        Scalar::I8 => get!(i8, 1),
+        Scalar::U8 => get!(u8, 1),
+        Scalar::I16 => get!(i16, 2),
+        Scalar::U16 => get!(u16, 2),
+        Scalar::I32 => get!(i32, 4),
+        Scalar::U32 => get!(u32, 4),
+        Scalar::F32 | Scalar::F64 => -1,
+    }
+}
+
+/// Decodes a value of type `ty` at the start of `b`, as f64.
+#[inline(always)]
+fn value_at(b: &[u8], ty: Scalar, big: bool) -> f64 {
+    match ty {
+        Scalar::F32 => {
+            let a = array::<4>(b);
+            f64::from(if big {
+                f32::from_be_bytes(a)
+            } else {
+                f32::from_le_bytes(a)
+            })
+        }
+        Scalar::F64 => {
+            let a = array::<8>(b);
+            if big {
+                f64::from_be_bytes(a)
+            } else {
+                f64::from_le_bytes(a)
+            }
+        }
+        _ => integer_at(b, ty, big) as f64,
+    }
 }
 
 /// Binary values; `BIG` selects big-endian.
@@ -120,6 +189,16 @@ impl<const BIG: bool> Source for Binary<'_, BIG> {
 
     fn remaining(&self) -> u64 {
         (self.bytes.len() - self.pos) as u64
+    }
+
+    const BIG_ENDIAN: bool = BIG;
+
+    fn rest(&self) -> Option<&[u8]> {
+        self.bytes.get(self.pos..)
+    }
+
+    fn advance(&mut self, n: usize) {
+        self.pos = (self.pos + n).min(self.bytes.len());
     }
 }
 
@@ -259,6 +338,14 @@ pub(crate) fn decode<S: Source>(src: &mut S, header: &Header, file: &str) -> Res
     Ok(out)
 }
 
+/// Where a vertex property goes.
+#[derive(Clone, Copy)]
+enum Slot {
+    Coord(usize),
+    Column(usize),
+    Skip,
+}
+
 /// One element being decoded, for error messages.
 struct Context<'a> {
     file: &'a str,
@@ -341,12 +428,6 @@ impl Context<'_> {
     }
 
     fn vertices<S: Source>(&mut self, src: &mut S, out: &mut Decoded) -> Result<()> {
-        #[derive(Clone, Copy)]
-        enum Slot {
-            Coord(usize),
-            Column(usize),
-            Skip,
-        }
         let count = self.element.count as usize; // bounded by the file size (checked by the caller)
         let slots: Vec<Slot> = self
             .element
@@ -368,7 +449,8 @@ impl Context<'_> {
             })
             .collect();
         out.positions.reserve_exact(count);
-        for v in 0..count {
+        let first = self.fast_vertices(src, &slots, out);
+        for v in first..count {
             let at = src.next_at();
             let mut xyz = [0.0f64; 3];
             for (p, &slot) in self.element.properties.iter().zip(&slots) {
@@ -397,6 +479,110 @@ impl Context<'_> {
         Ok(())
     }
 
+    /// Binary fast path for vertex rows without lists: decodes rows at fixed
+    /// offsets while their coordinates are finite. Returns the number of rows
+    /// consumed; the generic loop takes over from there (and reports the error
+    /// at the first bad row).
+    fn fast_vertices<S: Source>(&self, src: &mut S, slots: &[Slot], out: &mut Decoded) -> usize {
+        let mut layout = Vec::with_capacity(slots.len());
+        let mut offset = 0;
+        for (p, &slot) in self.element.properties.iter().zip(slots) {
+            let Kind::Scalar(ty) = p.kind else { return 0 };
+            layout.push((offset, ty, slot));
+            offset += ty.size();
+        }
+        let stride = offset;
+        let count = self.element.count as usize;
+        let Some(block) = src.rest().and_then(|r| r.get(..stride * count)) else {
+            return 0;
+        };
+        let big = S::BIG_ENDIAN;
+        let mut done = 0;
+        for row in block.chunks_exact(stride) {
+            let mut xyz = [0.0f64; 3];
+            for &(off, ty, slot) in &layout {
+                if let Slot::Coord(k) = slot {
+                    xyz[k] = value_at(&row[off..], ty, big);
+                }
+            }
+            if !xyz.iter().all(|c| c.is_finite()) {
+                break;
+            }
+            for &(off, ty, slot) in &layout {
+                if let Slot::Column(k) = slot {
+                    out.columns[k].values.push(value_at(&row[off..], ty, big));
+                }
+            }
+            out.positions.push(Vec3::new(xyz[0], xyz[1], xyz[2]));
+            done += 1;
+        }
+        src.advance(done * stride);
+        done
+    }
+
+    /// Binary fast path for faces whose only property is the index list:
+    /// decodes faces while they are complete, have at least 3 corners and
+    /// in-range indices. Returns the number consumed; the generic loop takes
+    /// over from there (and reports the error at the first bad face).
+    fn fast_faces<S: Source>(
+        &self,
+        src: &mut S,
+        count_ty: Scalar,
+        item: Scalar,
+        triangles: &mut Vec<[u32; 3]>,
+    ) -> u64 {
+        let Some(rest) = src.rest() else { return 0 };
+        let (big, cs, is) = (S::BIG_ENDIAN, count_ty.size(), item.size());
+        let vertex_count = self.vertex_count as i64;
+        let index = |b: &[u8]| {
+            Some(integer_at(b, item, big))
+                .filter(|i| (0..vertex_count).contains(i))
+                .map(|i| i as u32)
+        };
+        let mut pos = 0usize;
+        let mut done = 0u64;
+        let mut corners: Vec<u32> = Vec::new();
+        'faces: while done < self.element.count {
+            let Some(head) = rest.get(pos..pos + cs) else {
+                break;
+            };
+            let n = integer_at(head, count_ty, big);
+            if n < 3 {
+                break;
+            }
+            let n = n as usize;
+            let Some(end) = n.checked_mul(is).and_then(|len| len.checked_add(pos + cs)) else {
+                break;
+            };
+            let Some(body) = rest.get(pos + cs..end) else {
+                break;
+            };
+            if n == 3 {
+                let (Some(a), Some(b), Some(c)) =
+                    (index(body), index(&body[is..]), index(&body[2 * is..]))
+                else {
+                    break;
+                };
+                triangles.push([a, b, c]);
+            } else {
+                corners.clear();
+                for k in 0..n {
+                    let Some(i) = index(&body[k * is..]) else {
+                        break 'faces;
+                    };
+                    corners.push(i);
+                }
+                for i in 1..n - 1 {
+                    triangles.push([corners[0], corners[i], corners[i + 1]]);
+                }
+            }
+            pos = end;
+            done += 1;
+        }
+        src.advance(pos);
+        done
+    }
+
     /// Faces (fan-triangulated polygons) or triangle strips.
     fn faces<S: Source>(&mut self, src: &mut S, triangles: &mut Vec<[u32; 3]>) -> Result<()> {
         let strips = self.element.name == "tristrips";
@@ -405,7 +591,14 @@ impl Context<'_> {
         // A capacity hint bounded by the bytes left (a triangle takes >= 4 bytes).
         triangles.reserve(self.element.count.min(src.remaining() / 4) as usize);
         let mut corners: Vec<u32> = Vec::new();
-        for f in 0..self.element.count {
+        let first = match (strips, self.element.properties.as_slice()) {
+            (false, [only]) => match only.kind {
+                Kind::List { count, item } => self.fast_faces(src, count, item, triangles),
+                Kind::Scalar(_) => 0,
+            },
+            _ => 0,
+        };
+        for f in first..self.element.count {
             let at = src.next_at();
             for (pi, p) in self.element.properties.iter().enumerate() {
                 let Kind::List { count, item } = p.kind else {
