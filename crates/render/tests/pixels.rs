@@ -250,3 +250,17 @@ fn closed_mesh_has_no_cracks() {
         }
     }
 }
+
+/// The CLI renders validated meshes from the mesh crate: their accessors plug
+/// straight into a panel.
+#[test]
+fn renders_a_sphere_mesh_from_the_mesh_crate() {
+    let mesh = empiq_mesh::SphereMesh::from_soup(empiq_mesh::shapes::icosphere(3)).unwrap();
+    let height: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
+    let colouring = Colouring::diverging(&height, None).unwrap();
+    let panel = Panel::new(mesh.positions(), mesh.triangles(), colouring, "icosphere 3")
+        .with_view(FROM_PLUS_X);
+    let image = render_mesh(&panel, 100, 100, &RenderOptions::default()).unwrap();
+    assert!(is_red(mean_colour(&image, 50, 15, 3)));
+    assert!(is_blue(mean_colour(&image, 50, 85, 3)));
+}
