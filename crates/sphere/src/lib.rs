@@ -36,6 +36,7 @@ mod pattern;
 mod planar;
 mod quality;
 mod relax;
+mod repair;
 mod stereo;
 mod sums;
 #[cfg(test)]
@@ -492,6 +493,7 @@ impl SphericalParametrizer {
         diagnostics.big_face = Some(planar::most_regular_face(positions, &self.triangles));
         let mut sphere = out.sphere;
         self.balance(&mut sphere, options, diagnostics);
+        let _moved = repair::repair_flips(&mut sphere, &self.triangles, &self.pattern);
         Ok(sphere)
     }
 
@@ -516,6 +518,7 @@ impl SphericalParametrizer {
                     }
                     let mut sphere = out.sphere;
                     self.balance(&mut sphere, options, &mut diagnostics);
+                    let _moved = repair::repair_flips(&mut sphere, &self.triangles, &self.pattern);
                     let flips = quality::count_flips(&sphere, &self.triangles);
                     if flips == 0 {
                         return Ok((sphere, solves, diagnostics, Method::Conformal));
