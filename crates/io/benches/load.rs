@@ -5,6 +5,12 @@
 //! `io/parse_*` time our readers alone; `io/reference_*` time tobj and
 //! ply-rs-bw on the same files, the measurement behind hand-writing the readers.
 //! Skips with a notice when `../shared/data` is absent.
+//!
+//! Medians measured on the 2-vCPU development machine (load ~3 from other
+//! builds), release: load_igea_triangles_ply 75 ms, load_lion_obj 63 ms,
+//! parse_igea_triangles_ply 12 ms, parse_lion_obj 33 ms, reference_tobj_lion_obj
+//! 71 ms, reference_ply_rs_bw_structs 32 ms, reference_ply_rs_bw_default 277 ms.
+//! Validation (`SphereMesh::from_soup`) is most of each load figure.
 
 use std::hint::black_box;
 use std::path::{Path, PathBuf};

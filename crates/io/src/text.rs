@@ -110,7 +110,11 @@ pub(crate) fn parse_i64(token: &[u8]) -> Option<i64> {
         }
         value = value.checked_mul(10)?.checked_sub(i64::from(digit))?;
     }
-    if negative { Some(value) } else { value.checked_neg() }
+    if negative {
+        Some(value)
+    } else {
+        value.checked_neg()
+    }
 }
 
 /// A token for an error message: lossy UTF-8, at most 40 characters, with

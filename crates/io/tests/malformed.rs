@@ -452,3 +452,110 @@ fn random_bytes_never_panic_in_any_format() {
         }
     }
 }
+
+/// Small valid files in every format and encoding the readers know.
+fn valid_seeds() -> Vec<(MeshFormat, Vec<u8>)> {
+    use empiq_io::{PlyEncoding, VertexProperty, WriteOptions, write_mesh_to};
+    use empiq_mesh::{TriangleSoup, Vec3};
+    let soup = TriangleSoup::new(
+        vec![
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+            Vec3::new(0.0, 0.0, 1.0),
+        ],
+        vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+    );
+    let props = [VertexProperty {
+        name: "t".into(),
+        values: vec![0.5, 1.5, 2.5, 3.5],
+    }];
+    let colors = [[1, 2, 3], [4, 5, 6], [7, 8, 9], [10, 11, 12]];
+    let mut seeds = Vec::new();
+    for (format, ply_encoding) in [
+        (MeshFormat::Obj, PlyEncoding::Ascii),
+        (MeshFormat::Off, PlyEncoding::Ascii),
+        (MeshFormat::Ply, PlyEncoding::Ascii),
+        (MeshFormat::Ply, PlyEncoding::BinaryLittleEndian),
+    ] {
+        let extras = format == MeshFormat::Ply;
+        let options = WriteOptions {
+            format: Some(format),
+            ply_encoding,
+            vertex_properties: if extras { &props } else { &[] },
+            colors: extras.then_some(&colors[..]),
+        };
+        let mut bytes = Vec::new();
+        write_mesh_to(&mut bytes, &soup, &options).unwrap();
+        seeds.push((format, bytes));
+    }
+    let strips = ply(
+        "format binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n\
+         element tristrips 1\nproperty list int int vertex_indices\n",
+        &[
+            UNIT.iter()
+                .flat_map(|v| v.to_be_bytes())
+                .collect::<Vec<u8>>(),
+            [4i32, 0, 1, 2, -1]
+                .iter()
+                .flat_map(|v| v.to_be_bytes())
+                .collect(),
+        ]
+        .concat(),
+    );
+    seeds.push((MeshFormat::Ply, strips.0));
+    seeds.push((MeshFormat::Stl, binary_stl(&[UNIT, UNIT], 2)));
+    seeds.push((
+        MeshFormat::Stl,
+        b"solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n".to_vec(),
+    ));
+    seeds
+}
+
+#[test]
+fn mutated_valid_files_never_panic() {
+    let iterations: usize = std::env::var("EMPIQ_IO_FUZZ_ITERATIONS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3000);
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    let seeds = valid_seeds();
+    for (format, seed) in &seeds {
+        read_mesh_from_bytes(seed, *format, "seed")
+            .unwrap_or_else(|e| panic!("seed does not load: {e}"));
+    }
+    let mut rejected = 0;
+    for i in 0..iterations {
+        let (format, seed) = &seeds[i % seeds.len()];
+        let mut bytes = seed.clone();
+        for _ in 0..1 + next() % 4 {
+            let at = (next() as usize) % bytes.len().max(1);
+            match next() % 6 {
+                0 => bytes.truncate(at),
+                1 => bytes.insert(
+                    at.min(bytes.len()),
+                    b"0123456789-. \n\xff"[(next() % 15) as usize],
+                ),
+                2 if !bytes.is_empty() => {
+                    bytes.remove(at);
+                }
+                _ if !bytes.is_empty() => bytes[at] ^= 1 << (next() % 8),
+                _ => {}
+            }
+        }
+        if let Err(e) = read_mesh_from_bytes(&bytes, *format, "mutant") {
+            assert!(e.to_string().starts_with("mutant"), "{e}");
+            rejected += 1;
+        }
+    }
+    assert!(
+        rejected > iterations / 10,
+        "mutations are too mild: only {rejected} of {iterations} rejected"
+    );
+}

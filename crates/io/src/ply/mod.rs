@@ -3,9 +3,12 @@
 //! # Why hand-written rather than ply-rs-bw
 //!
 //! Chosen by measurement and by the robustness rules of this crate:
-//! - **Speed.** Measured with the `io/parse_*` and `io/reference_*` benchmarks
-//!   in `benches/load.rs` on `igea_triangles.ply` (134,345 vertices, 268,686
-//!   faces, binary, 5.1 MB); see the figures there.
+//! - **Speed.** On `igea_triangles.ply` (134,345 vertices, 268,686 faces,
+//!   binary, 5.1 MB), criterion medians, release, on a 2-vCPU machine shared
+//!   with other builds: this reader 12 ms; ply-rs-bw 4.0.1 with typed
+//!   `PropertyAccess` structs (its fast path) 32 ms, with `DefaultElement`
+//!   (a map per element) 277 ms. `io/parse_igea_triangles_ply` and
+//!   `io/reference_ply_rs_bw_*` in `benches/load.rs` reproduce this.
 //! - **Bounded allocation.** This reader compares every header count with the
 //!   bytes actually left *before* decoding or allocating anything, so a header
 //!   claiming 10^12 vertices fails at once with [`crate::IoError::CountExceedsFile`];
