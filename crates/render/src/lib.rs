@@ -32,14 +32,15 @@
 //! `(-0.35, 0.45, 1)` in (right, up, towards-viewer) coordinates, i.e. a
 //! headlight moved up and to the left. Shading is Gouraud: at each vertex
 //! `shade = 0.25 + 0.7 |n . l|` with `n` the area-weighted vertex normal; the
-//! colour of a sample is `base colour x shade`, with the shade interpolated
+//! colour at a point is `base colour x shade`, with the shade interpolated
 //! barycentrically. There is no specular term and no gamma handling: colour
 //! maps, shading and averaging act on sRGB values.
 //!
-//! **Colour.** A field's value is normalised per vertex to `t = (v - lo) / (hi
-//! - lo)` clamped to `[0, 1]`, `t` is interpolated barycentrically across each
-//! triangle, and the map is looked up per sample (1024-entry table). Interpolating
-//! the value rather than the colour keeps a zero crossing white instead of a
+//! **Colour.** A field's value is normalised per vertex to
+//! `t = (v - lo) / (hi - lo)` clamped to `[0, 1]`; `t` is interpolated
+//! barycentrically across each triangle, and the map is looked up where the
+//! pixel is shaded (1024-entry table). Interpolating the value rather than the
+//! colour keeps a zero crossing white instead of a
 //! muddy blend of red and blue. Maps ([`Colormap`]):
 //! - [`Colormap::RdBu`]: ColorBrewer RdBu, 11 classes, reversed (blue for
 //!   negative, `#f7f7f7` at zero, red for positive), used with the symmetric
@@ -50,11 +51,14 @@
 //!
 //! Control points are equally spaced in `t` and interpolated linearly in sRGB.
 //!
-//! **Anti-aliasing.** Supersampling with a regular `s x s` grid of samples per
+//! **Anti-aliasing.** Multisampling with a regular `s x s` grid of samples per
 //! pixel at offsets `(i + 0.5) / s`, `s = RenderOptions::supersample` (default
-//! 3, at most 4), averaged with equal weights. Coverage uses edge functions with
-//! an inclusive test evaluated in a canonical vertex order, which leaves no
-//! cracks between triangles sharing an edge.
+//! 3, at most 4; 1 turns it off). Visibility is resolved per sample; the
+//! samples of a pixel won by one triangle are shaded once at their centroid,
+//! and the pixel is the equally weighted mean over its samples (background for
+//! uncovered ones). Coverage uses edge functions with an inclusive test
+//! evaluated in a canonical vertex order, which leaves no cracks between
+//! triangles sharing an edge.
 //!
 //! **Text.** An embedded 5x7 bitmap font ([`font`]) for printable ASCII,
 //! scaled by whole pixels; numbers on colour bars use [`format_compact`].

@@ -6,12 +6,16 @@
 //! writes only its own pixels. No value is ever combined across bands.
 //!
 //! Per band the algorithm is a visibility buffer:
-//! 1. every sample (a `s x s` grid of sample points per pixel) keeps the depth,
-//!    triangle id and barycentric coordinates of the nearest triangle covering
-//!    it (a strictly nearer triangle replaces it; ties keep the lower id);
-//! 2. each sample is then coloured once, from its triangle's per-vertex colour
-//!    parameter and per-vertex shading interpolated barycentrically, and the
-//!    `s x s` samples of a pixel are averaged (box filter, in sRGB values).
+//! 1. every sample (a `s x s` grid of sample points per pixel) keeps the depth
+//!    and id of the nearest triangle covering it (a strictly nearer triangle
+//!    replaces it; ties keep the lower id); depth is the triangle's plane;
+//! 2. per pixel, the samples won by the same triangle are shaded once, at
+//!    their centroid, from the per-vertex colour parameter and shading
+//!    interpolated barycentrically, and weighted by their number; samples no
+//!    triangle covers count as background; the sum over the `s x s` samples is
+//!    averaged (a box filter on sRGB values). This is multisample
+//!    anti-aliasing: edges get `s x s` coverage levels, interiors cost one
+//!    shading per pixel.
 //!
 //! Coverage uses edge functions evaluated in a canonical vertex order (lower
 //! vertex id first) so that two triangles sharing an edge compute exactly
