@@ -53,6 +53,7 @@
 //! [`write_mesh`]) and replace files atomically (see [`atomic`]).
 
 pub mod atomic;
+pub mod emq;
 mod error;
 mod format;
 mod obj;

@@ -1,0 +1,517 @@
+//! Conversions between the core types and the `.emq` types, in one place.
+//!
+//! The sphere and emd crates are still evolving; every field they expose that
+//! the file stores is mapped here (core → wire, wire → core, and the parts a
+//! pipeline hands over → [`EmqFile`]), so a renamed field costs one edit.
+//! Wire → core errors are plain strings naming the JSON path; the decoder
+//! wraps them with the file name and byte offset.
+
+use empiq_emd::{
+    Channel, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount, ImfDiagnostics,
+    PhaseTimes, RillingThresholds, Signal, SignalGeometry, StopReason, StopRule,
+};
+use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
+use empiq_sphere::{
+    Diagnostics, FallbackReason, Method, ParamReport, Quality, SphericalParametrization,
+};
+
+use super::wire::{
+    ChannelMeta, ExtremaMeta, FallbackMeta, ImfMeta, OptionsMeta, ParamDiagnosticsMeta,
+    QualityMeta, ReportMeta, SignalMeta, StopMeta, TimingsMeta,
+};
+use super::{ChannelData, EmqError, EmqFile, Provenance, SignalDescriptor};
+
+impl EmqFile {
+    /// Assembles a file from what a pipeline produced: the mesh, its sphere,
+    /// the signal, one decomposition per signal channel (in channel order)
+    /// and the options they ran with. Fails when the parts disagree (vertex
+    /// counts, channel counts, or a decomposition run with other options).
+    pub fn from_parts(
+        mesh: &SphereMesh,
+        sphere: &SphericalParametrization,
+        signal: &Signal,
+        decompositions: &[Decomposition],
+        options: &EmdOptions,
+        provenance: Provenance,
+    ) -> Result<EmqFile, EmqError> {
+        let parts = |message: String| Err(EmqError::Parts { message });
+        let v = mesh.vertex_count();
+        if sphere.positions.len() != v {
+            return parts(format!(
+                "the sphere has {} positions but the mesh has {v} vertices",
+                sphere.positions.len()
+            ));
+        }
+        if signal.channels.len() != decompositions.len() {
+            return parts(format!(
+                "the signal has {} channel(s) but {} decomposition(s) were given",
+                signal.channels.len(),
+                decompositions.len()
+            ));
+        }
+        let signal_descriptor = match &signal.geometry {
+            SignalGeometry::Radial { centre, directions } => {
+                if directions.len() != v {
+                    return parts(format!(
+                        "the radius signal has {} directions but the mesh has {v} vertices",
+                        directions.len()
+                    ));
+                }
+                SignalDescriptor::Radius {
+                    centre: *centre,
+                    directions: directions.clone(),
+                }
+            }
+            SignalGeometry::Cartesian => SignalDescriptor::Xyz,
+            SignalGeometry::Values => SignalDescriptor::Values,
+        };
+        let mut channels = Vec::with_capacity(decompositions.len());
+        for (c, (channel, d)) in signal.channels.iter().zip(decompositions).enumerate() {
+            let k = d.diagnostics.len();
+            if d.vertex_count != v || d.residual.len() != v || d.imfs.len() != k * v {
+                return parts(format!(
+                    "the decomposition of channel {c} ({}) has {} vertices, a residual of {} and {} IMF values for {k} IMFs; \
+                     the mesh has {v} vertices",
+                    channel.name,
+                    d.vertex_count,
+                    d.residual.len(),
+                    d.imfs.len()
+                ));
+            }
+            if d.options != *options {
+                return parts(format!(
+                    "the decomposition of channel {c} ({}) ran with other options than those given",
+                    channel.name
+                ));
+            }
+            channels.push(ChannelData {
+                name: channel.name.clone(),
+                imfs: d.imfs.clone(),
+                residual: d.residual.clone(),
+                diagnostics: d.diagnostics.clone(),
+                orthogonality_index: d.orthogonality_index,
+                reconstruction_error: d.reconstruction_error,
+                signal_max_abs: d.signal_max_abs,
+                timings: Some(d.timings),
+            });
+        }
+        Ok(EmqFile {
+            positions: mesh.positions().to_vec(),
+            triangles: mesh.triangles().to_vec(),
+            sphere: sphere.positions.clone(),
+            param_report: sphere.report.clone(),
+            signal: signal_descriptor,
+            channels,
+            options: options.clone(),
+            provenance,
+        })
+    }
+
+    /// The stored mesh, validated as a closed genus-0 surface.
+    pub fn to_sphere_mesh(&self) -> Result<SphereMesh, EmqError> {
+        SphereMesh::from_soup(TriangleSoup::new(
+            self.positions.clone(),
+            self.triangles.clone(),
+        ))
+        .map_err(EmqError::Mesh)
+    }
+
+    /// The sphere as a parametrisation (positions and report).
+    pub fn to_parametrization(&self) -> SphericalParametrization {
+        SphericalParametrization {
+            positions: self.sphere.clone(),
+            report: self.param_report.clone(),
+        }
+    }
+
+    /// The signal as emd sees it: each channel's values are Σ IMFs + residual
+    /// (the decomposed signal up to its reconstruction error); a property
+    /// signal becomes [`SignalGeometry::Values`].
+    pub fn to_signal(&self) -> Signal {
+        let geometry = match &self.signal {
+            SignalDescriptor::Radius { centre, directions } => SignalGeometry::Radial {
+                centre: *centre,
+                directions: directions.clone(),
+            },
+            SignalDescriptor::Xyz => SignalGeometry::Cartesian,
+            SignalDescriptor::Values | SignalDescriptor::Property { .. } => SignalGeometry::Values,
+        };
+        let channels = self
+            .channels
+            .iter()
+            .map(|c| Channel {
+                name: c.name.clone(),
+                values: c.reconstruct(),
+            })
+            .collect();
+        Signal { channels, geometry }
+    }
+
+    /// Vertex positions from (possibly filtered) channel values, one slice of
+    /// length V per channel in channel order: radius `v_i = c + r_i·u_i`,
+    /// xyz `v_i = (x_i, y_i, z_i)`. Values and property signals are not
+    /// positions and fail.
+    pub fn rebuild_positions(&self, channel_values: &[&[f64]]) -> Result<Vec<Vec3>, EmqError> {
+        let rebuild = |message: String| Err(EmqError::Rebuild { message });
+        if channel_values.len() != self.channels.len() {
+            return rebuild(format!(
+                "the {} signal has {} channel(s) but {} were given",
+                self.signal.kind_name(),
+                self.channels.len(),
+                channel_values.len()
+            ));
+        }
+        let v = self.vertex_count();
+        if let Some((c, values)) = channel_values
+            .iter()
+            .enumerate()
+            .find(|(_, x)| x.len() != v)
+        {
+            return rebuild(format!(
+                "channel {c} has {} values but the mesh has {v} vertices",
+                values.len()
+            ));
+        }
+        match &self.signal {
+            SignalDescriptor::Radius { centre, directions } => Ok(channel_values[0]
+                .iter()
+                .zip(directions)
+                .map(|(r, u)| centre + *r * u)
+                .collect()),
+            SignalDescriptor::Xyz => {
+                let [x, y, z] = [channel_values[0], channel_values[1], channel_values[2]];
+                Ok((0..v).map(|i| Vec3::new(x[i], y[i], z[i])).collect())
+            }
+            other => rebuild(format!(
+                "a {} signal does not describe positions",
+                other.kind_name()
+            )),
+        }
+    }
+
+    /// The positions rebuilt from every IMF and the residual of every channel:
+    /// the input mesh up to the decomposition's reconstruction error.
+    pub fn reconstruct_positions(&self) -> Result<Vec<Vec3>, EmqError> {
+        let sums: Vec<Vec<f64>> = self.channels.iter().map(ChannelData::reconstruct).collect();
+        let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
+        self.rebuild_positions(&slices)
+    }
+}
+
+impl ChannelData {
+    /// The channel as an emd [`Decomposition`] run with `options` (missing
+    /// timings become zeros).
+    pub fn to_decomposition(&self, options: &EmdOptions) -> Decomposition {
+        Decomposition {
+            vertex_count: self.vertex_count(),
+            imfs: self.imfs.clone(),
+            residual: self.residual.clone(),
+            diagnostics: self.diagnostics.clone(),
+            orthogonality_index: self.orthogonality_index,
+            reconstruction_error: self.reconstruction_error,
+            signal_max_abs: self.signal_max_abs,
+            options: options.clone(),
+            timings: self.timings.unwrap_or_default(),
+        }
+    }
+}
+
+// ---- core → wire -------------------------------------------------------------
+
+fn count(n: usize) -> u64 {
+    n as u64
+}
+
+pub(super) fn report_to_wire(r: &ParamReport) -> ReportMeta {
+    let q = &r.quality;
+    let d = &r.diagnostics;
+    ReportMeta {
+        requested: r.requested.name().to_owned(),
+        method: r.method.name().to_owned(),
+        iterations: count(r.iterations),
+        seconds: r.seconds,
+        quality: QualityMeta {
+            flipped_triangles: count(q.flipped_triangles),
+            mean_angle_distortion_deg: q.mean_angle_distortion_deg,
+            max_angle_distortion_deg: q.max_angle_distortion_deg,
+            mean_log_area_ratio: q.mean_log_area_ratio,
+            centroid_distance: q.centroid_distance,
+            degenerate_faces: count(q.degenerate_faces),
+        },
+        diagnostics: ParamDiagnosticsMeta {
+            fallback: d.fallback.as_ref().map(|f| match f {
+                FallbackReason::SolveFailed(message) => FallbackMeta::SolveFailed {
+                    message: message.clone(),
+                },
+                FallbackReason::Flips(n) => FallbackMeta::Flips { count: count(*n) },
+            }),
+            fallback_rejected: d.fallback_rejected,
+            south_fixed_vertices: d.south_fixed_vertices.map(count),
+            south_step_skipped: d.south_step_skipped.clone(),
+            big_face: d.big_face.map(count),
+            planar_folds: count(d.planar_folds),
+            mobius_maps: count(d.mobius_maps),
+            factor_nonzeros: count(d.factor_nonzeros),
+            converged: d.converged,
+            final_change: d.final_change,
+            collapse_detected: d.collapse_detected,
+            spread: d.spread,
+        },
+    }
+}
+
+pub(super) fn signal_to_wire(s: &SignalDescriptor) -> SignalMeta {
+    match s {
+        SignalDescriptor::Radius { centre, .. } => SignalMeta::Radius {
+            centre: [centre.x, centre.y, centre.z],
+        },
+        SignalDescriptor::Xyz => SignalMeta::Xyz,
+        SignalDescriptor::Values => SignalMeta::Values,
+        SignalDescriptor::Property { name } => SignalMeta::Property { name: name.clone() },
+    }
+}
+
+fn extrema_to_wire(e: &ExtremaCount) -> ExtremaMeta {
+    ExtremaMeta {
+        maxima: count(e.maxima),
+        minima: count(e.minima),
+    }
+}
+
+pub(super) fn channel_to_wire(c: &ChannelData) -> ChannelMeta {
+    ChannelMeta {
+        name: c.name.clone(),
+        imfs: c
+            .diagnostics
+            .iter()
+            .map(|d| ImfMeta {
+                sifts: d.sifts,
+                stop: d.stop.to_string(),
+                first_sift: extrema_to_wire(&d.first_sift),
+                last_sift: extrema_to_wire(&d.last_sift),
+                imf_extrema: extrema_to_wire(&d.imf_extrema),
+                rms: d.rms,
+                energy: d.energy,
+                regularised: d.regularised,
+                max_nugget: d.max_nugget,
+                max_interpolation_error: d.max_interpolation_error,
+            })
+            .collect(),
+        orthogonality_index: c.orthogonality_index,
+        reconstruction_error: c.reconstruction_error,
+        signal_max_abs: c.signal_max_abs,
+        timings: c.timings.map(|t| TimingsMeta {
+            setup: t.setup,
+            extrema: t.extrema,
+            envelopes: t.envelopes,
+            update: t.update,
+            total: t.total,
+        }),
+    }
+}
+
+pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
+    OptionsMeta {
+        envelope: o.envelope.name().to_owned(),
+        domain: o.domain.to_string(),
+        stop: match o.stop {
+            StopRule::Rms(threshold) => StopMeta::Rms { threshold },
+            StopRule::RmsRel(threshold) => StopMeta::RmsRel { threshold },
+            StopRule::Cauchy(threshold) => StopMeta::Cauchy { threshold },
+            StopRule::SNumber(count) => StopMeta::Snumber { count },
+            StopRule::Rilling(r) => StopMeta::Rilling {
+                theta1: r.theta1,
+                theta2: r.theta2,
+                alpha: r.alpha,
+            },
+            StopRule::Fixed(count) => StopMeta::Fixed { count },
+        },
+        max_sifts: o.max_sifts,
+        max_imfs: o.max_imfs,
+        solver_tasks: count(o.solver_tasks),
+        max_dense_extrema: count(o.max_dense_extrema),
+    }
+}
+
+// ---- wire → core -------------------------------------------------------------
+
+fn size(n: u64, path: &str) -> Result<usize, String> {
+    usize::try_from(n).map_err(|_| format!("{path}: {n} does not fit this platform's usize"))
+}
+
+fn method(name: &str, path: &str) -> Result<Method, String> {
+    name.parse::<Method>().map_err(|_| {
+        format!("{path}: unknown parametrisation method {name:?} (expected conformal, relax, tutte or external)")
+    })
+}
+
+pub(super) fn report_from_wire(r: &ReportMeta) -> Result<ParamReport, String> {
+    let q = &r.quality;
+    let d = &r.diagnostics;
+    let opt = |v: Option<u64>, path: &str| v.map(|n| size(n, path)).transpose();
+    Ok(ParamReport {
+        requested: method(&r.requested, "sphere.report.requested")?,
+        method: method(&r.method, "sphere.report.method")?,
+        iterations: size(r.iterations, "sphere.report.iterations")?,
+        seconds: r.seconds,
+        quality: Quality {
+            flipped_triangles: size(
+                q.flipped_triangles,
+                "sphere.report.quality.flipped_triangles",
+            )?,
+            mean_angle_distortion_deg: q.mean_angle_distortion_deg,
+            max_angle_distortion_deg: q.max_angle_distortion_deg,
+            mean_log_area_ratio: q.mean_log_area_ratio,
+            centroid_distance: q.centroid_distance,
+            degenerate_faces: size(q.degenerate_faces, "sphere.report.quality.degenerate_faces")?,
+        },
+        diagnostics: Diagnostics {
+            fallback: match &d.fallback {
+                None => None,
+                Some(FallbackMeta::SolveFailed { message }) => {
+                    Some(FallbackReason::SolveFailed(message.clone()))
+                }
+                Some(FallbackMeta::Flips { count }) => Some(FallbackReason::Flips(size(
+                    *count,
+                    "sphere.report.diagnostics.fallback.count",
+                )?)),
+            },
+            fallback_rejected: d.fallback_rejected,
+            south_fixed_vertices: opt(
+                d.south_fixed_vertices,
+                "sphere.report.diagnostics.south_fixed_vertices",
+            )?,
+            south_step_skipped: d.south_step_skipped.clone(),
+            big_face: opt(d.big_face, "sphere.report.diagnostics.big_face")?,
+            planar_folds: size(d.planar_folds, "sphere.report.diagnostics.planar_folds")?,
+            mobius_maps: size(d.mobius_maps, "sphere.report.diagnostics.mobius_maps")?,
+            factor_nonzeros: size(
+                d.factor_nonzeros,
+                "sphere.report.diagnostics.factor_nonzeros",
+            )?,
+            converged: d.converged,
+            final_change: d.final_change,
+            collapse_detected: d.collapse_detected,
+            spread: d.spread,
+        },
+    })
+}
+
+/// The descriptor, given the directions read from their section (radius only).
+pub(super) fn signal_from_wire(
+    s: &SignalMeta,
+    directions: Option<Vec<Vec3>>,
+) -> Result<SignalDescriptor, String> {
+    Ok(match s {
+        SignalMeta::Radius { centre } => {
+            if let Some(k) = centre.iter().position(|x| !x.is_finite()) {
+                return Err(format!("signal.centre[{k}] is not finite"));
+            }
+            let directions =
+                directions.ok_or("signal: a radius signal needs a directions section")?;
+            SignalDescriptor::Radius {
+                centre: Vec3::new(centre[0], centre[1], centre[2]),
+                directions,
+            }
+        }
+        SignalMeta::Xyz => SignalDescriptor::Xyz,
+        SignalMeta::Values => SignalDescriptor::Values,
+        SignalMeta::Property { name } => SignalDescriptor::Property { name: name.clone() },
+    })
+}
+
+fn stop_reason(name: &str, path: &str) -> Result<StopReason, String> {
+    [StopReason::Converged, StopReason::FixedCount, StopReason::MaxSifts, StopReason::TooFewExtrema]
+        .into_iter()
+        .find(|r| r.to_string() == name)
+        .ok_or_else(|| {
+            format!("{path}: unknown stop reason {name:?} (expected converged, fixed-count, max-sifts or too-few-extrema)")
+        })
+}
+
+fn extrema_from_wire(e: &ExtremaMeta, path: &str) -> Result<ExtremaCount, String> {
+    Ok(ExtremaCount {
+        maxima: size(e.maxima, path)?,
+        minima: size(e.minima, path)?,
+    })
+}
+
+/// A channel's metadata, given its arrays read from their sections.
+pub(super) fn channel_from_wire(
+    c: &ChannelMeta,
+    index: usize,
+    imfs: Vec<f64>,
+    residual: Vec<f64>,
+) -> Result<ChannelData, String> {
+    let diagnostics = c
+        .imfs
+        .iter()
+        .enumerate()
+        .map(|(i, d)| {
+            let path = format!("channels[{index}].imfs[{i}]");
+            Ok(ImfDiagnostics {
+                sifts: d.sifts,
+                stop: stop_reason(&d.stop, &format!("{path}.stop"))?,
+                first_sift: extrema_from_wire(&d.first_sift, &format!("{path}.first_sift"))?,
+                last_sift: extrema_from_wire(&d.last_sift, &format!("{path}.last_sift"))?,
+                imf_extrema: extrema_from_wire(&d.imf_extrema, &format!("{path}.imf_extrema"))?,
+                rms: d.rms,
+                energy: d.energy,
+                regularised: d.regularised,
+                max_nugget: d.max_nugget,
+                max_interpolation_error: d.max_interpolation_error,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    Ok(ChannelData {
+        name: c.name.clone(),
+        imfs,
+        residual,
+        diagnostics,
+        orthogonality_index: c.orthogonality_index,
+        reconstruction_error: c.reconstruction_error,
+        signal_max_abs: c.signal_max_abs,
+        timings: c.timings.map(|t| PhaseTimes {
+            setup: t.setup,
+            extrema: t.extrema,
+            envelopes: t.envelopes,
+            update: t.update,
+            total: t.total,
+        }),
+    })
+}
+
+pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
+    let options = EmdOptions {
+        envelope: o
+            .envelope
+            .parse::<EnvelopeKind>()
+            .map_err(|e| format!("options.envelope: {e}"))?,
+        domain: o
+            .domain
+            .parse::<Domain>()
+            .map_err(|e| format!("options.domain: {e}"))?,
+        stop: match o.stop {
+            StopMeta::Rms { threshold } => StopRule::Rms(threshold),
+            StopMeta::RmsRel { threshold } => StopRule::RmsRel(threshold),
+            StopMeta::Cauchy { threshold } => StopRule::Cauchy(threshold),
+            StopMeta::Snumber { count } => StopRule::SNumber(count),
+            StopMeta::Rilling {
+                theta1,
+                theta2,
+                alpha,
+            } => StopRule::Rilling(RillingThresholds {
+                theta1,
+                theta2,
+                alpha,
+            }),
+            StopMeta::Fixed { count } => StopRule::Fixed(count),
+        },
+        max_sifts: o.max_sifts,
+        max_imfs: o.max_imfs,
+        solver_tasks: size(o.solver_tasks, "options.solver_tasks")?,
+        max_dense_extrema: size(o.max_dense_extrema, "options.max_dense_extrema")?,
+    };
+    options.validate().map_err(|e| format!("options: {e}"))?;
+    Ok(options)
+}
