@@ -5,6 +5,7 @@
 
 #![allow(dead_code)]
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The shared data folder, or `None` (with a printed notice) when it is absent.
@@ -24,7 +25,10 @@ pub fn shared_data() -> Option<PathBuf> {
             data.display()
         );
     }
-    eprintln!(
+    // Straight to the stderr handle: the test harness captures `eprintln!`,
+    // and a skip that nobody sees would look like a pass.
+    let _ = writeln!(
+        std::io::stderr(),
         "notice: {} is absent; skipping the tests that need the shared meshes",
         data.display()
     );
