@@ -7,6 +7,7 @@
 use std::fmt::Display;
 
 /// A subcommand's failure.
+#[derive(Debug)]
 pub struct Failure {
     /// 2 for invalid input, 1 otherwise.
     pub code: i32,

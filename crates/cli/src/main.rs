@@ -2,9 +2,14 @@
 //! outcome to an exit code (0 success, 2 invalid input, 1 any other failure).
 
 mod commands;
+mod emq_view;
 mod failure;
 mod load;
 mod output;
+mod pipeline;
+mod progress;
+mod selection;
+mod signal_spec;
 mod wire;
 
 use clap::{Parser, Subcommand};
@@ -28,24 +33,31 @@ enum Command {
     Info(commands::info::Args),
     Check(commands::check::Args),
     Param(commands::param::Args),
+    Decompose(commands::decompose::Args),
+    Reconstruct(commands::reconstruct::Args),
+    Filter(commands::filter::Args),
+    Export(commands::export::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
-    if let Some(threads) = cli.threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new()
+    if let Some(threads) = cli.threads
+        && let Err(e) = rayon::ThreadPoolBuilder::new()
             .num_threads(threads.max(1))
             .build_global()
-        {
-            eprintln!("empiq: cannot start {threads} threads: {e}");
-            std::process::exit(1);
-        }
+    {
+        eprintln!("empiq: cannot start {threads} threads: {e}");
+        std::process::exit(1);
     }
     let context = commands::Context { quiet: cli.quiet };
     let outcome = match cli.command {
         Command::Info(args) => commands::info::run(&args, &context),
         Command::Check(args) => commands::check::run(&args, &context),
         Command::Param(args) => commands::param::run(&args, &context),
+        Command::Decompose(args) => commands::decompose::run(&args, &context),
+        Command::Reconstruct(args) => commands::reconstruct::run(&args, &context),
+        Command::Filter(args) => commands::filter::run(&args, &context),
+        Command::Export(args) => commands::export::run(&args, &context),
     };
     std::process::exit(match outcome {
         Ok(code) => code,

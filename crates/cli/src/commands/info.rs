@@ -9,11 +9,12 @@ use crate::failure::Outcome;
 use crate::load::MeshInput;
 use crate::output::{print_fields, print_json};
 
-/// Describe a mesh: counts, bounding box, components, boundary loops, Euler characteristic, genus and verdict.
+/// Describe a mesh (counts, bounding box, components, boundary loops, Euler characteristic,
+/// genus, verdict) or an .emq file (mesh, signal, IMF table, options, provenance).
 #[derive(clap::Args)]
-#[command(after_help = "Example:\n  empiq info data/planet.obj --json")]
+#[command(after_help = "Examples:\n  empiq info data/planet.obj --json\n  empiq info planet.emq")]
 pub struct Args {
-    /// The mesh (.obj, .ply, .off, .stl).
+    /// The mesh (.obj, .ply, .off, .stl) or decomposition (.emq).
     pub mesh: PathBuf,
     #[command(flatten)]
     pub input: MeshInput,
@@ -171,6 +172,15 @@ pub fn print_summary(s: &MeshSummary) {
 
 /// Runs `empiq info`.
 pub fn run(args: &Args, _context: &Context) -> Outcome {
+    if crate::emq_view::is_emq(&args.mesh) {
+        let file = crate::emq_view::read(&args.mesh)?;
+        if args.json {
+            print_json(&crate::emq_view::summary_json(&file));
+        } else {
+            crate::emq_view::print_summary(&file);
+        }
+        return Ok(0);
+    }
     let summary = summarise(&args.mesh, &args.input)?;
     if args.json {
         print_json(&summary);

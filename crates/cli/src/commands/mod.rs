@@ -2,8 +2,12 @@
 //! example in its help) and a `run` function returning an exit code.
 
 pub mod check;
+pub mod decompose;
+pub mod export;
+pub mod filter;
 pub mod info;
 pub mod param;
+pub mod reconstruct;
 
 /// Settings shared by every subcommand.
 pub struct Context {

@@ -1,0 +1,119 @@
+//! `empiq decompose MESH -o OUT.emq`: parametrise, sift, and store everything
+//! in a `.emq` file that later commands read without recomputing.
+
+use std::path::PathBuf;
+
+use empiq_emd::{Domain, EmdOptions, EnvelopeKind, StopRule};
+use empiq_mesh::Vec3;
+
+use super::Context;
+use super::param::ParamArgs;
+use crate::emq_view;
+use crate::failure::Outcome;
+use crate::load::MeshInput;
+use crate::output::print_json;
+use crate::pipeline::{self, Pipeline};
+use crate::signal_spec::{SignalSpec, parse_centre};
+
+/// Decompose a mesh's radius (or another per-vertex signal) into IMFs and a residual.
+#[derive(clap::Args)]
+#[command(
+    after_help = "Examples:\n  empiq decompose bunny.obj -o bunny.emq\n  empiq decompose david.obj -o david.emq --envelope kriging-linear --stop fixed:10 --max-imfs 11\n  empiq decompose brain.ply -o brain.emq --signal prop:thickness --json"
+)]
+pub struct Args {
+    /// The mesh (.obj, .ply, .off, .stl).
+    pub mesh: PathBuf,
+    /// The .emq file to write.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub input: MeshInput,
+    #[command(flatten)]
+    pub param: ParamArgs,
+    #[command(flatten)]
+    pub emd: EmdArgs,
+    /// Print the diagnostics as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Decomposition options, shared with `demo`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct EmdArgs {
+    /// radius (distance from the centre), xyz, values:FILE (one number per line) or prop:NAME (PLY vertex property).
+    #[arg(long, default_value = "radius")]
+    pub signal: SignalSpec,
+    /// The centre for the radius signal, x,y,z (default: the area-weighted surface centroid).
+    #[arg(long, value_parser = parse_centre, allow_hyphen_values = true)]
+    pub centre: Option<Vec3>,
+    /// biharmonic (default, sparse, scales), kriging-linear (the paper's), rbf-cubic.
+    #[arg(long)]
+    pub envelope: Option<EnvelopeKind>,
+    /// biharmonic: measure smoothness on the parameter sphere (default) or the surface.
+    #[arg(long)]
+    pub domain: Option<Domain>,
+    /// Stopping rule: rms:T, rms-rel:T, cauchy:T, snumber:S, rilling[:t1,t2,a], fixed:N.
+    #[arg(long)]
+    pub stop: Option<StopRule>,
+    /// Cap on sifts per IMF (reaching it is reported, not an error).
+    #[arg(long)]
+    pub max_sifts: Option<u32>,
+    /// Cap on the number of IMFs.
+    #[arg(long)]
+    pub max_imfs: Option<u32>,
+    /// Refuse dense envelopes whose matrix would exceed this many bytes (suffixes K, M, G; default: half the RAM).
+    #[arg(long, value_parser = pipeline::parse_bytes)]
+    pub max_memory: Option<u64>,
+}
+
+impl EmdArgs {
+    /// The library options these flags select.
+    pub fn options(&self) -> EmdOptions {
+        let mut options = EmdOptions::default();
+        if let Some(e) = self.envelope {
+            options.envelope = e;
+        }
+        if let Some(d) = self.domain {
+            options.domain = d;
+        }
+        if let Some(s) = self.stop {
+            options.stop = s;
+        }
+        if let Some(n) = self.max_sifts {
+            options.max_sifts = n;
+        }
+        if let Some(n) = self.max_imfs {
+            options.max_imfs = n;
+        }
+        let budget = self
+            .max_memory
+            .unwrap_or_else(pipeline::default_memory_budget);
+        options.max_dense_extrema = pipeline::dense_extrema_within(budget);
+        options
+    }
+}
+
+/// Runs `empiq decompose`.
+pub fn run(args: &Args, context: &Context) -> Outcome {
+    let pipeline = Pipeline {
+        mesh_path: &args.mesh,
+        input: &args.input,
+        param: args.param.options()?,
+        signal: &args.emd.signal,
+        centre: args.emd.centre,
+        emd: args.emd.options(),
+        memory_budget: args
+            .emd
+            .max_memory
+            .unwrap_or_else(pipeline::default_memory_budget),
+    };
+    let file = pipeline.run(context)?.to_emq(&args.emd.signal)?;
+    empiq_io::emq::write_emq(&args.output, &file)?;
+    if args.json {
+        print_json(&emq_view::summary_json(&file));
+    } else if !context.quiet {
+        emq_view::print_summary(&file);
+        println!("wrote {}", args.output.display());
+    }
+    Ok(0)
+}

@@ -1,0 +1,172 @@
+//! `empiq filter IN.emq -o MESH --imfs 1-6 --laplacian ITERS[:LAMBDA]`: the
+//! paper's feature-preserving smoothing. The Laplacian smoothing runs on the
+//! chosen IMFs only; everything is then summed back, so the coarse shape (the
+//! other IMFs and the residual) is untouched.
+
+use std::path::PathBuf;
+
+use empiq_io::WriteOptions;
+use empiq_io::emq::EmqFile;
+use empiq_mesh::smoothing::{rms_laplacian, smooth_positions, smooth_scalar};
+use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
+
+use super::Context;
+use crate::emq_view;
+use crate::failure::{Failure, Outcome};
+use crate::output::{print_fields, print_json};
+use crate::selection;
+
+/// Smooth chosen IMFs with a Laplacian filter and rebuild the mesh.
+#[derive(clap::Args)]
+#[command(
+    after_help = "The smoothing step is f <- f + lambda * (mean of the 1-ring - f), ITERS times\n(the paper's (I - lambda L)^ITERS). Examples:\n  empiq filter bunny.emq -o smooth.ply --imfs 1-6 --laplacian 10\n  empiq filter bunny.emq -o smooth.ply --imfs 1-6 --laplacian 10:0.5 --compare geometry-smoothed.ply"
+)]
+pub struct Args {
+    /// The .emq file.
+    pub input: PathBuf,
+    /// The filtered mesh to write (.ply, .obj or .off).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub filter: FilterArgs,
+    /// Also write the same smoothing applied to the whole geometry, and compare.
+    #[arg(long, value_name = "MESH")]
+    pub compare: Option<PathBuf>,
+    /// Print the comparison as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The filter itself; shared with `render --figure filter` and `demo`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct FilterArgs {
+    /// IMFs to smooth: 1-6, 1..3, 2,4 (numbered from 1, finest).
+    #[arg(long, value_name = "RANGE", default_value = "1-6")]
+    pub imfs: String,
+    /// Smoothing steps and step size, ITERS[:LAMBDA] with LAMBDA in (0, 1] (default 0.5).
+    #[arg(long, value_name = "ITERS[:LAMBDA]", default_value = "10", value_parser = parse_laplacian)]
+    pub laplacian: (usize, f64),
+}
+
+fn parse_laplacian(s: &str) -> Result<(usize, f64), String> {
+    let (iters, lambda) = s.split_once(':').unwrap_or((s, "0.5"));
+    let iters: usize = iters
+        .trim()
+        .parse()
+        .map_err(|_| format!("{iters:?} is not a number of steps"))?;
+    let lambda: f64 = lambda
+        .trim()
+        .parse()
+        .map_err(|_| format!("{lambda:?} is not a number"))?;
+    if !(lambda > 0.0 && lambda <= 1.0) {
+        return Err(format!("LAMBDA must be in (0, 1], not {lambda}"));
+    }
+    Ok((iters, lambda))
+}
+
+/// The filtered mesh, the geometry-smoothed mesh, and their measurements.
+pub struct Filtered {
+    /// The mesh as stored in the file.
+    pub original: Vec<Vec3>,
+    /// Chosen IMFs smoothed, summed back.
+    pub imf_filtered: Vec<Vec3>,
+    /// The same operator on the whole geometry.
+    pub geometry_filtered: Vec<Vec3>,
+}
+
+impl FilterArgs {
+    /// Applies the filter to a decomposition.
+    pub fn apply(&self, file: &EmqFile, mesh: &SphereMesh) -> Result<Filtered, Failure> {
+        let (iterations, lambda) = self.laplacian;
+        let mut sums = Vec::with_capacity(file.channels.len());
+        for channel in &file.channels {
+            let chosen = selection::parse_selection(&self.imfs, channel.imf_count())?;
+            let mut sum = vec![0.0; channel.vertex_count()];
+            for (k, &smooth) in chosen.iter().enumerate() {
+                let imf = channel.imf(k);
+                let part = if smooth {
+                    smooth_scalar(mesh, imf, iterations, lambda)
+                } else {
+                    imf.to_vec()
+                };
+                for (s, p) in sum.iter_mut().zip(&part) {
+                    *s += p;
+                }
+            }
+            for (s, r) in sum.iter_mut().zip(&channel.residual) {
+                *s += r;
+            }
+            sums.push(sum);
+        }
+        let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
+        let imf_filtered = file.rebuild_positions(&slices)?;
+        let geometry_filtered = smooth_positions(mesh, mesh.positions(), iterations, lambda);
+        Ok(Filtered {
+            original: mesh.positions().to_vec(),
+            imf_filtered,
+            geometry_filtered,
+        })
+    }
+}
+
+/// RMS of the vertex displacements between two position lists.
+pub fn rms_distance(a: &[Vec3], b: &[Vec3]) -> f64 {
+    let n = a.len().max(1) as f64;
+    (a.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).norm_squared())
+        .sum::<f64>()
+        / n)
+        .sqrt()
+}
+
+/// Runs `empiq filter`.
+pub fn run(args: &Args, context: &Context) -> Outcome {
+    let file = emq_view::read(&args.input)?;
+    let mesh = file.to_sphere_mesh()?;
+    let filtered = args.filter.apply(&file, &mesh)?;
+    let write = |path: &PathBuf, positions: &[Vec3]| -> Result<(), Failure> {
+        let soup = TriangleSoup::new(positions.to_vec(), file.triangles.clone());
+        Ok(empiq_io::write_mesh(path, &soup, &WriteOptions::default())?)
+    };
+    write(&args.output, &filtered.imf_filtered)?;
+    if let Some(path) = &args.compare {
+        write(path, &filtered.geometry_filtered)?;
+    }
+    let measures = serde_json::json!({
+        "rms_laplacian_input": rms_laplacian(&mesh, &filtered.original),
+        "rms_laplacian_imf_filtered": rms_laplacian(&mesh, &filtered.imf_filtered),
+        "rms_laplacian_geometry_filtered": rms_laplacian(&mesh, &filtered.geometry_filtered),
+        "rms_distance_imf_filtered": rms_distance(&filtered.original, &filtered.imf_filtered),
+        "rms_distance_geometry_filtered": rms_distance(&filtered.original, &filtered.geometry_filtered),
+    });
+    if args.json {
+        print_json(&measures);
+    } else if !context.quiet {
+        let f = |key: &str| format!("{:.6e}", measures[key].as_f64().unwrap_or(f64::NAN));
+        print_fields(&[
+            ("RMS Laplacian, input", f("rms_laplacian_input")),
+            (
+                "RMS Laplacian, IMF-filtered",
+                f("rms_laplacian_imf_filtered"),
+            ),
+            (
+                "RMS Laplacian, geometry-filtered",
+                f("rms_laplacian_geometry_filtered"),
+            ),
+            (
+                "RMS distance to input, IMF-filtered",
+                f("rms_distance_imf_filtered"),
+            ),
+            (
+                "RMS distance to input, geometry-filtered",
+                f("rms_distance_geometry_filtered"),
+            ),
+        ]);
+        println!("wrote {}", args.output.display());
+        if let Some(path) = &args.compare {
+            println!("wrote {}", path.display());
+        }
+    }
+    Ok(0)
+}
