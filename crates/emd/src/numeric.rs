@@ -42,7 +42,7 @@ pub fn acos_fast(x: f64) -> f64 {
     let x = x.clamp(-1.0, 1.0);
     let a = x.abs();
     let small = a < 0.5;
-    let z = if small { x * x } else { (1.0 - a) * 0.5 };
+    let z = select(small, x * x, (1.0 - a) * 0.5);
     let p = z * (P_S0 + z * (P_S1 + z * (P_S2 + z * (P_S3 + z * (P_S4 + z * P_S5)))));
     let q = 1.0 + z * (Q_S1 + z * (Q_S2 + z * (Q_S3 + z * Q_S4)));
     let r = p / q;
@@ -51,8 +51,15 @@ pub fn acos_fast(x: f64) -> f64 {
     let w = s * r;
     let positive = 2.0 * (s + w);
     let negative = 2.0 * PIO2_HI - 2.0 * (s + (w - PIO2_LO));
-    let far = if x < 0.0 { negative } else { positive };
-    if small { near_zero } else { far }
+    select(small, near_zero, select(x < 0.0, negative, positive))
+}
+
+/// `if c { a } else { b }` as bit operations, so that loops stay branch-free and
+/// vectorise (a data-dependent branch here mispredicts about half the time).
+#[inline(always)]
+fn select(c: bool, a: f64, b: f64) -> f64 {
+    let mask = (c as u64).wrapping_neg();
+    f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask))
 }
 
 /// Maps each fixed-size chunk `[start, end)` of `0..n` to a partial result, in parallel,

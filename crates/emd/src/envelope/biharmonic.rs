@@ -25,6 +25,7 @@ use empiq_mesh::Vec3;
 use faer::Par;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
 };
@@ -33,8 +34,19 @@ use faer::{Conj, MatMut, Side};
 use rayon::prelude::*;
 
 use super::dense::par_of;
+use super::ordering::nested_dissection;
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
+
+/// Fill-reducing ordering of the biharmonic factorisation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FillOrdering {
+    /// faer's approximate minimum degree.
+    Amd,
+    /// Geometric nested dissection on the operator's positions (the default).
+    #[default]
+    NestedDissection,
+}
 
 /// Q = Lᵀ M⁻¹ L of one mesh geometry with its symbolic Cholesky analysis.
 pub struct BiharmonicOperator {
@@ -106,25 +118,39 @@ impl BiharmonicOperator {
         triangles: &[[u32; 3]],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
+        Self::with_ordering(positions, triangles, domain, FillOrdering::default())
+    }
+
+    /// Same as [`BiharmonicOperator::new`] with a chosen fill-reducing ordering.
+    pub fn with_ordering(
+        positions: &[Vec3],
+        triangles: &[[u32; 3]],
+        domain: &'static str,
+        ordering: FillOrdering,
+    ) -> Result<Self, EmdError> {
         let n = positions.len();
         let laplacian = empiq_mesh::laplacian::cotangent_laplacian(positions, triangles);
         let mass = empiq_mesh::laplacian::lumped_mass(positions, triangles);
-        Self::from_operators(n, &laplacian, &mass, domain)
+        let points: Vec<[f64; 3]> = positions.iter().map(|p| [p.x, p.y, p.z]).collect();
+        Self::from_operators(n, &laplacian, &mass, domain, ordering, &points)
     }
 
-    /// Q = Lᵀ M⁻¹ L from an assembled Laplacian and lumped mass.
+    /// Q = Lᵀ M⁻¹ L from an assembled Laplacian and lumped mass; `points` (one per
+    /// vertex) guide nested dissection.
     pub fn from_operators(
         n: usize,
         laplacian: &sprs::CsMat<f64>,
         mass: &[f64],
         domain: &'static str,
+        ordering: FillOrdering,
+        points: &[[f64; 3]],
     ) -> Result<Self, EmdError> {
         let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
             domain,
             index,
             detail,
         };
-        if laplacian.rows() != n || laplacian.cols() != n || mass.len() != n {
+        if laplacian.rows() != n || laplacian.cols() != n || mass.len() != n || points.len() != n {
             return Err(degenerate(
                 0,
                 format!(
@@ -182,10 +208,30 @@ impl BiharmonicOperator {
             })?);
         }
         let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
+        let forward = match ordering {
+            FillOrdering::Amd => None,
+            FillOrdering::NestedDissection => Some(
+                nested_dissection(points, &q.offsets, &q.cols)
+                    .into_iter()
+                    .map(|v| v as u32)
+                    .collect::<Vec<u32>>(),
+            ),
+        };
+        let inverse = forward.as_ref().map(|f| {
+            let mut inv = vec![0u32; n];
+            for (k, &v) in f.iter().enumerate() {
+                inv[v as usize] = k as u32;
+            }
+            inv
+        });
+        let order = match (&forward, &inverse) {
+            (Some(f), Some(i)) => SymmetricOrdering::Custom(PermRef::new_checked(f, i, n)),
+            _ => SymmetricOrdering::Amd,
+        };
         let symbolic = factorize_symbolic_cholesky(
             pattern,
             Side::Lower,
-            SymmetricOrdering::Amd,
+            order,
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| EmdError::SolverFailed {

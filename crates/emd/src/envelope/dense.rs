@@ -107,6 +107,7 @@ pub struct DenseEnvelope<K: Kernel> {
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
     centres: Vec<[f64; 3]>,
+    soa: CentresSoa,
     drift: usize,
     _kernel: K,
 }
@@ -140,6 +141,7 @@ impl<K: Kernel> DenseEnvelope<K> {
             perm: Vec::new(),
             perm_inv: Vec::new(),
             centres: Vec::new(),
+            soa: CentresSoa::default(),
             drift: K::DRIFT,
             _kernel: K::default(),
         }
@@ -218,7 +220,7 @@ impl<K: Kernel> DenseEnvelope<K> {
     fn evaluate(&self, out: &mut [f64]) {
         let n = self.centres.len();
         let (weights, drift) = self.solution.split_at(n);
-        let centres = &self.centres;
+        let centres = &self.soa;
         let points = &self.points;
         out.par_chunks_mut(256).enumerate().for_each(|(c, chunk)| {
             for (k, o) in chunk.iter_mut().enumerate() {
@@ -229,24 +231,37 @@ impl<K: Kernel> DenseEnvelope<K> {
     }
 }
 
+/// Centres in structure-of-arrays form, so the evaluation loop loads contiguous lanes.
+#[derive(Default)]
+struct CentresSoa {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    z: Vec<f64>,
+}
+
 /// Σ_i w_i φ(q, p_i) with eight independent accumulators (so the loop vectorises) added
 /// in a fixed order.
 #[inline(always)]
-fn kernel_sum<K: Kernel>(q: [f64; 3], centres: &[[f64; 3]], weights: &[f64]) -> f64 {
+fn kernel_sum<K: Kernel>(q: [f64; 3], c: &CentresSoa, weights: &[f64]) -> f64 {
     const LANES: usize = 8;
     let mut acc = [0.0_f64; LANES];
-    let split = centres.len() / LANES * LANES;
-    for (cs, ws) in centres[..split]
-        .chunks_exact(LANES)
-        .zip(weights[..split].chunks_exact(LANES))
-    {
+    let n = weights.len();
+    let split = n / LANES * LANES;
+    let (xs, ys, zs) = (&c.x[..n], &c.y[..n], &c.z[..n]);
+    for base in (0..split).step_by(LANES) {
+        let (x8, y8, z8, w8) = (
+            &xs[base..base + LANES],
+            &ys[base..base + LANES],
+            &zs[base..base + LANES],
+            &weights[base..base + LANES],
+        );
         for l in 0..LANES {
-            acc[l] += ws[l] * K::phi(q, cs[l]);
+            acc[l] += w8[l] * K::phi(q, [x8[l], y8[l], z8[l]]);
         }
     }
     let mut tail = 0.0;
-    for (p, w) in centres[split..].iter().zip(&weights[split..]) {
-        tail += w * K::phi(q, *p);
+    for j in split..n {
+        tail += weights[j] * K::phi(q, [xs[j], ys[j], zs[j]]);
     }
     ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7])) + tail
 }
@@ -327,6 +342,14 @@ impl<K: Kernel> Envelope for DenseEnvelope<K> {
         self.centres.clear();
         self.centres
             .extend(vertices.iter().map(|&v| self.points[v as usize]));
+        for (coordinate, k) in [
+            (&mut self.soa.x, 0),
+            (&mut self.soa.y, 1),
+            (&mut self.soa.z, 2),
+        ] {
+            coordinate.clear();
+            coordinate.extend(self.centres.iter().map(|p| p[k]));
+        }
         let scale = values.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
         let mut nugget = 0.0;
         if K::ANTIPODAL_SINGULAR && antipodal_pairs(&self.centres) >= 2 {

@@ -8,8 +8,9 @@
 
 mod biharmonic;
 mod dense;
+mod ordering;
 
-pub use biharmonic::{Biharmonic, BiharmonicOperator};
+pub use biharmonic::{Biharmonic, BiharmonicOperator, FillOrdering};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
 };

@@ -47,6 +47,24 @@ pub fn bumpy_sphere(level: u32, amplitude: f64) -> (SphereMesh, Vec<Vec3>) {
     (with_positions(&base, positions), sphere)
 }
 
+/// A 10k-class proxy of a scanned head (david: 10,671 vertices, 78 radius maxima at
+/// the first sift): the bumpy sphere of `level` with a finer ripple of relative
+/// amplitude `ripple`, which sets how many extrema the first IMF has.
+pub fn detailed_sphere(level: u32, ripple: f64) -> (SphereMesh, Vec<Vec3>) {
+    let (mesh, sphere) = bumpy_sphere(level, 0.04);
+    let positions = mesh
+        .positions()
+        .iter()
+        .zip(&sphere)
+        .map(|(p, u)| {
+            p * (1.0
+                + ripple
+                    * ((13.0 * u.x + 1.0).sin() * (11.0 * u.y).sin() * (9.0 * u.z + 0.5).cos()))
+        })
+        .collect();
+    (with_positions(&mesh, positions), sphere)
+}
+
 /// Associated Legendre function P_l^m(x) (Condon–Shortley phase) by the stable
 /// three-term recurrence in l, started from P_m^m and P_{m+1}^m.
 pub fn legendre(l: u32, m: u32, x: f64) -> f64 {
