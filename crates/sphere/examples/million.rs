@@ -4,7 +4,7 @@
 //! per-process high-water mark, so it is only meaningful in a fresh process.
 //!
 //! ```text
-//! cargo run --release -p empiq-sphere --example million -- [MESH] [SUBDIVISIONS] [nd|amd]
+//! cargo run --release -p empiq-sphere --example million -- [MESH] [SUBDIVISIONS] [nd|amd] [SOUTH_FRACTION]
 //! ```
 //!
 //! Default: `../shared/data/genus0/vtk-data/turbineblade.ply` midpoint-subdivided
@@ -42,6 +42,10 @@ fn main() {
         Some("nd") | None => FillOrdering::NestedDissection,
         Some(other) => panic!("unknown ordering {other} (nd or amd)"),
     };
+    let south_fraction: f64 = args
+        .next()
+        .map(|s| s.parse().expect("south fraction"))
+        .unwrap_or(0.1);
     let mut soup = empiq_io::read_mesh(&path).expect("readable mesh").soup;
     for _ in 0..subdivisions {
         soup = shapes::midpoint_subdivide(&soup);
@@ -50,6 +54,7 @@ fn main() {
     let before = vm_hwm_mib().unwrap_or(f64::NAN);
     let options = ParamOptions {
         ordering,
+        south_fraction,
         ..ParamOptions::default()
     };
     let map = parametrize(&mesh, &options).expect("parametrisation");

@@ -20,9 +20,18 @@
 //!    pole goes to `w = 0`), compute the Beltrami coefficient μ of the map
 //!    from the `w`-plane to the surface on every face, and solve the linear
 //!    Beltrami equation `∇·(A_μ ∇f) = 0` (Lui et al.'s linear Beltrami solver)
-//!    with the 10% of vertices nearest the south pole fixed. The composition
-//!    surface → `w` → `f` then has Beltrami coefficient ≈ 0 everywhere, so the
-//!    north region is corrected. Map back with the inverse south projection.
+//!    with the vertices nearest the south pole fixed (a share
+//!    `south_fraction`: Choi et al. use 10%, our default is 5%, which measured
+//!    lower distortion). The composition surface → `w` → `f` then has
+//!    Beltrami coefficient ≈ 0 everywhere, so the north region is corrected.
+//!    Map back with the inverse south projection.
+//!
+//! Note: for a piecewise-linear map, `A_μ = √det(g) g⁻¹` with `g` the
+//! pulled-back metric, so the Beltrami stiffness of a face equals the
+//! cotangent stiffness of the surface face (tested below): the south step is
+//! a cotangent-Laplace solve in the `w` chart with another Dirichlet set, on
+//! the same pattern, so it reuses the symbolic factorisation. The explicit μ
+//! is kept because its clamp regularises degenerate faces.
 //!
 //! Robustness: cotangents of degenerate corners use `|u × v|` clamped below
 //! at `1e-12 |u| |v|`; μ is clamped to `|μ| <= 0.999`. When the Beltrami
@@ -257,11 +266,10 @@ mod tests {
         let t = [[0u32, 1, 2]];
         let k = beltrami_couplings(&plane, &surface, &t)[0];
         let c = cotangent_couplings(&surface, &t)[0];
-        // A_μ for a stretch is diag(1/2, 2) up to the conformal factor, i.e.
-        // proportional to the stiffness of the stretched triangle.
-        let ratio = k[0] / c[0];
+        // A_μ for this stretch is diag(1/2, 2) = √det(g) g⁻¹: the element is
+        // exactly the cotangent stiffness of the stretched triangle.
         for e in 0..3 {
-            assert!((k[e] / c[e] - ratio).abs() < 1e-9, "{k:?} vs {c:?}");
+            assert!((k[e] - c[e]).abs() < 1e-12, "{k:?} vs {c:?}");
         }
     }
 

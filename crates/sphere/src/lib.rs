@@ -14,7 +14,7 @@
 //! Conventions: faces are counter-clockwise seen from outside; a face is
 //! flipped on the sphere when `a · (b × c) <= 0`; angles are in degrees in
 //! reports. The conformal and Tutte results are Möbius-balanced so that the
-//! vertex centroid is at the origin (to 1e-9, or as close as 100 Möbius maps
+//! vertex centroid is at the origin (to 1e-9, or as close as 50 Newton steps
 //! get). Same input and options give bit-identical output whatever the
 //! number of threads.
 //!
@@ -56,8 +56,8 @@ pub use crate::quality::Quality;
 
 /// Möbius balancing stops when the vertex centroid is this close to the origin.
 const BALANCE_TOLERANCE: f64 = 1e-9;
-/// At most this many Möbius maps are applied.
-const BALANCE_MAX_MAPS: usize = 100;
+/// At most this many Newton steps of Möbius balancing.
+const BALANCE_MAX_MAPS: usize = 50;
 
 /// Which parametrisation to compute.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -145,7 +145,10 @@ pub struct ParamOptions {
     /// most this (on the unit sphere) and no face is flipped (default 1e-7).
     pub tolerance: f64,
     /// `conformal`: share of vertices (nearest the south pole) fixed in the
-    /// Beltrami step, in (0, 1] (default 0.1, as Choi et al.).
+    /// Beltrami step, in (0, 1] (at least 3). Default 0.05: Choi et al. use
+    /// 0.1; 0.05 gave lower mean angle distortion on david, brain and lion,
+    /// while 0.02-0.03 (better still there) failed to balance a dumbbell
+    /// with a thin neck (see docs/PARAMETRIZATION.md).
     pub south_fraction: f64,
     /// `conformal` and `tutte`: apply Möbius balancing (default true).
     pub balance: bool,
@@ -164,7 +167,7 @@ impl Default for ParamOptions {
             max_iters: 2000,
             sweep: Sweep::GaussSeidel,
             tolerance: 1e-7,
-            south_fraction: 0.1,
+            south_fraction: 0.05,
             balance: true,
             ordering: FillOrdering::NestedDissection,
             external_sphere: None,
@@ -227,7 +230,7 @@ pub struct Diagnostics {
     pub big_face: Option<usize>,
     /// `tutte` (also as fallback): faces folded in the plane (0 by Tutte's theorem).
     pub planar_folds: usize,
-    /// Möbius maps applied while balancing.
+    /// Newton steps of Möbius balancing.
     pub mobius_maps: usize,
     /// Stored values of the Cholesky factor (0 if nothing was factored).
     pub factor_nonzeros: usize,

@@ -33,8 +33,9 @@ fn residual_after_best_rotation(from: &[Vec3], to: &[Vec3]) -> f64 {
 
 #[test]
 fn conformal_maps_icosphere_onto_itself_up_to_rotation() {
-    // Level 3 (642 vertices) gives 0.13° mean: the discretisation error of
-    // the two cotangent solves, largest at the seam of the south-pole step.
+    // Level 3 (642 vertices) gives about 0.2° mean: the discretisation error
+    // of the two cotangent solves, largest at the seam of the south-pole step
+    // (whose fixed cap is only 32 vertices there).
     for level in [4, 5] {
         let mesh = icosphere_mesh(level);
         let map = parametrize(&mesh, &ParamOptions::default()).unwrap();
@@ -42,7 +43,7 @@ fn conformal_maps_icosphere_onto_itself_up_to_rotation() {
         assert_eq!(map.report.method, Method::Conformal, "{:?}", map.report);
         assert_eq!(q.flipped_triangles, 0);
         assert!(q.mean_angle_distortion_deg < 0.1, "level {level}: {q:?}");
-        assert!(q.max_angle_distortion_deg < 1.0, "level {level}: {q:?}");
+        assert!(q.max_angle_distortion_deg < 1.5, "level {level}: {q:?}");
         assert!(q.centroid_distance < 1e-8, "{q:?}");
         let residual = residual_after_best_rotation(mesh.positions(), &map.positions);
         assert!(

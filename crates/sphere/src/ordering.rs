@@ -9,8 +9,8 @@
 //! fraction of AMD's.
 //!
 //! Algorithm (recursive coordinate bisection): split the vertex set at the
-//! median of the coordinate with the largest extent (ties broken by vertex
-//! index), take as separator the vertices of one half that have a neighbour
+//! median of each coordinate axis (ties broken by vertex index) and keep the
+//! axis with the smallest separator; take as separator the vertices of one half that have a neighbour
 //! in the other (the smaller of the two candidate sets), order the two
 //! remaining halves recursively (in parallel, on disjoint output slices) and
 //! put the separator last. Parts of at most [`LEAF`] vertices keep ascending
@@ -23,7 +23,7 @@ use empiq_mesh::Vec3;
 use crate::pattern::MeshPattern;
 
 /// Parts this small are not dissected further.
-const LEAF: usize = 64;
+const LEAF: usize = 16;
 /// Label of vertices already placed in a separator.
 const PLACED: u32 = u32::MAX;
 /// Deeper than this, parts are leaves (keeps node ids within u32).
@@ -69,22 +69,25 @@ impl Context<'_> {
             out.copy_from_slice(vertices);
             return;
         }
-        let axis = self.widest_axis(vertices);
-        let mid = vertices.len() / 2;
-        let key = |v: &u32| self.positions[*v as usize][axis];
-        vertices.select_nth_unstable_by(mid, |a, b| key(a).total_cmp(&key(b)).then(a.cmp(b)));
         let (low_node, high_node) = (2 * node + 1, 2 * node + 2);
-        let (low, high) = vertices.split_at_mut(mid);
-        self.set_label(low, low_node);
-        self.set_label(high, high_node);
+        let mid = vertices.len() / 2;
+        // Try the three coordinate axes; keep the one with the smallest separator.
+        let mut best = (usize::MAX, 0);
+        for axis in 0..3 {
+            let size = self.split(vertices, axis, mid, low_node, high_node).0;
+            if size < best.0 {
+                best = (size, axis);
+            }
+        }
+        let (_, low_boundary, high_boundary) =
+            self.split(vertices, best.1, mid, low_node, high_node);
         let touches = |v: u32, other: u32| {
             self.pattern
                 .ring(v as usize)
                 .iter()
                 .any(|&u| self.label(u) == other)
         };
-        let low_boundary = low.iter().filter(|&&v| touches(v, high_node)).count();
-        let high_boundary = high.iter().filter(|&&v| touches(v, low_node)).count();
+        let (low, high) = vertices.split_at_mut(mid);
         // Move the separator to the end of the chosen half, keep the rest in front.
         let (separator_in_low, part, other) = if low_boundary <= high_boundary {
             (true, &mut *low, high_node)
@@ -127,16 +130,30 @@ impl Context<'_> {
         );
     }
 
-    fn widest_axis(&self, vertices: &[u32]) -> usize {
-        let mut lo = Vec3::repeat(f64::INFINITY);
-        let mut hi = Vec3::repeat(f64::NEG_INFINITY);
-        for &v in vertices {
-            let p = &self.positions[v as usize];
-            lo = lo.inf(p);
-            hi = hi.sup(p);
-        }
-        let extent = hi - lo;
-        (0..3).fold(0, |best, k| if extent[k] > extent[best] { k } else { best })
+    /// Splits `vertices` at the median of `axis` (ties by index), labels the
+    /// halves, and returns (smaller separator size, low boundary, high boundary).
+    fn split(
+        &self,
+        vertices: &mut [u32],
+        axis: usize,
+        mid: usize,
+        low_node: u32,
+        high_node: u32,
+    ) -> (usize, usize, usize) {
+        let key = |v: &u32| self.positions[*v as usize][axis];
+        vertices.select_nth_unstable_by(mid, |a, b| key(a).total_cmp(&key(b)).then(a.cmp(b)));
+        let (low, high) = vertices.split_at(mid);
+        self.set_label(low, low_node);
+        self.set_label(high, high_node);
+        let touches = |v: u32, other: u32| {
+            self.pattern
+                .ring(v as usize)
+                .iter()
+                .any(|&u| self.label(u) == other)
+        };
+        let low_boundary = low.iter().filter(|&&v| touches(v, high_node)).count();
+        let high_boundary = high.iter().filter(|&&v| touches(v, low_node)).count();
+        (low_boundary.min(high_boundary), low_boundary, high_boundary)
     }
 }
 

@@ -14,7 +14,7 @@
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use crate::sums::{chunked_sum, chunked_sum_vec3};
+use crate::sums::chunked_sum;
 
 /// Inverse of the projection from the north pole: plane point -> unit sphere.
 pub(crate) fn inverse_north(z: [f64; 2]) -> Vec3 {
@@ -65,42 +65,69 @@ fn translate_to_origin(x: &Vec3, c: &Vec3) -> Vec3 {
     p / p.norm()
 }
 
-/// Möbius balancing: repeatedly applies the Möbius map that sends the current
-/// vertex centroid `c` to the origin (damped by halving when the centroid does
-/// not shrink) until `|c| <= tolerance` or `max_iterations`. Returns the
-/// number of maps applied. Points must be unit vectors.
+/// Mean of `f_c(x)` over the points.
+fn transformed_centroid(points: &[Vec3], c: &Vec3) -> Vec3 {
+    let partial: Vec<Vec3> = points
+        .par_chunks(4096)
+        .map(|chunk| {
+            chunk
+                .iter()
+                .fold(Vec3::zeros(), |a, x| a + translate_to_origin(x, c))
+        })
+        .collect();
+    partial.into_iter().fold(Vec3::zeros(), |a, b| a + b) / points.len() as f64
+}
+
+/// Möbius balancing: finds the hyperbolic translation `f_c` (`|c| < 1`)
+/// that puts the vertex centroid of `f_c(points)` at the origin, by damped
+/// Newton iteration on `F(c) = mean f_c(x)` (Jacobian by forward differences,
+/// step halved until `|F|` decreases and `|c| < 1`), then applies it. Every
+/// orientation-preserving Möbius map is a rotation after some `f_c`, so one
+/// such map suffices. Stops when `|F| <= tolerance`, after `max_iterations`
+/// Newton steps, or when no step decreases `|F|`. Returns the Newton steps
+/// taken. Points must be unit vectors.
 pub(crate) fn mobius_balance(points: &mut [Vec3], tolerance: f64, max_iterations: usize) -> usize {
     if points.is_empty() {
         return 0;
     }
-    let n = points.len() as f64;
-    let mut centroid = chunked_sum_vec3(points) / n;
-    let mut applied = 0;
-    let mut trial = vec![Vec3::zeros(); points.len()];
-    while applied < max_iterations && centroid.norm() > tolerance {
-        let mut step = 1.0;
-        let mut accepted = false;
-        for _ in 0..30 {
-            let c = centroid * step;
-            trial
-                .par_iter_mut()
-                .zip(points.par_iter())
-                .for_each(|(t, x)| *t = translate_to_origin(x, &c));
-            let next = chunked_sum_vec3(&trial) / n;
-            if next.norm().is_finite() && next.norm() < centroid.norm() {
-                points.copy_from_slice(&trial);
-                centroid = next;
-                accepted = true;
-                break;
+    let mut c = Vec3::zeros();
+    let mut residual = transformed_centroid(points, &c);
+    let mut steps = 0;
+    while steps < max_iterations && residual.norm() > tolerance {
+        let h = 1e-7 * (1.0 - c.norm()).max(1e-9);
+        let mut jacobian = nalgebra::Matrix3::zeros();
+        for k in 0..3 {
+            let mut shifted = c;
+            shifted[k] += h;
+            jacobian.set_column(
+                k,
+                &((transformed_centroid(points, &shifted) - residual) / h),
+            );
+        }
+        // Fall back to the fixed-point direction (move c towards the centroid).
+        let delta = jacobian.lu().solve(&(-residual)).unwrap_or(residual);
+        let mut t = 1.0;
+        let mut accepted = None;
+        while t > 1e-6 {
+            let trial = c + delta * t;
+            if trial.norm() < 1.0 - 1e-12 {
+                let r = transformed_centroid(points, &trial);
+                if r.norm() < residual.norm() {
+                    accepted = Some((trial, r));
+                    break;
+                }
             }
-            step *= 0.5;
+            t *= 0.5;
         }
-        if !accepted {
-            break;
-        }
-        applied += 1;
+        let Some((next, r)) = accepted else { break };
+        c = next;
+        residual = r;
+        steps += 1;
     }
-    applied
+    points
+        .par_iter_mut()
+        .for_each(|x| *x = translate_to_origin(x, &c));
+    steps
 }
 
 #[cfg(test)]
@@ -142,11 +169,12 @@ mod tests {
                 ])
             })
             .collect();
-        let before = (chunked_sum_vec3(&points) / 500.0).norm();
+        let centroid = |p: &[Vec3]| p.iter().fold(Vec3::zeros(), |a, b| a + b) / p.len() as f64;
+        let before = centroid(&points).norm();
         assert!(before > 0.8);
-        let steps = mobius_balance(&mut points, 1e-10, 200);
+        let steps = mobius_balance(&mut points, 1e-10, 50);
         assert!(steps > 0);
-        let after = (chunked_sum_vec3(&points) / 500.0).norm();
+        let after = centroid(&points).norm();
         assert!(after < 1e-10, "centroid {after}");
         assert!(points.iter().all(|p| (p.norm() - 1.0).abs() < 1e-12));
     }
