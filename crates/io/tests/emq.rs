@@ -475,9 +475,17 @@ mod spec {
     pub fn reseal(out: &mut [u8]) {
         let count = u32_at(out, 24) as usize;
         let entry_size = u32_at(out, 28) as usize;
+        let table = u64_at(out, 32) as usize;
         let payload_offset = u64_at(out, 40) as usize;
         for i in 0..count {
-            let at = 64 + i * entry_size;
+            // Entries that do not lie within the file are left alone.
+            let Some(at) = i
+                .checked_mul(entry_size)
+                .and_then(|x| x.checked_add(table))
+                .filter(|at| at.checked_add(48).is_some_and(|end| end <= out.len()))
+            else {
+                break;
+            };
             let (offset, length) = (u64_at(out, at + 24) as usize, u64_at(out, at + 32) as usize);
             if let Some(data) = offset
                 .checked_add(length)
@@ -493,7 +501,7 @@ mod spec {
         }
         let mut h = crc32fast::Hasher::new();
         h.update(&out[..60]);
-        h.update(&out[64..payload_offset.min(out.len())]);
+        h.update(&out[64..payload_offset.clamp(64, out.len())]);
         let crc = h.finalize();
         out[60..64].copy_from_slice(&crc.to_le_bytes());
     }
@@ -663,6 +671,70 @@ fn every_single_byte_corruption_is_detected() {
             copy[i] = bytes[i];
         }
     }
+}
+
+/// Corruptions that keep every CRC valid (the CRCs are recomputed after the
+/// change) reach the structural checks: for every byte of the header and the
+/// section table, decoding never panics, and it only succeeds where the byte
+/// has no meaning in 1.0 (reserved bytes, flags, the minor) or is a CRC that
+/// the resealing rewrote, and then with the same content.
+#[test]
+fn resealed_header_and_table_corruptions_never_panic() {
+    let file = golden_content();
+    let bytes = encode_emq(&file).unwrap();
+    let payload_offset = u64::from_le_bytes(bytes[40..48].try_into().unwrap()) as usize;
+    let mut accepted = Vec::new();
+    for i in 0..payload_offset {
+        for mask in [0x01u8, 0x10, 0x80, 0xff] {
+            let mutated = spec::patch_and_reseal(&bytes, |b| b[i] ^= mask);
+            match std::panic::catch_unwind(|| decode_emq(&mutated, "resealed.emq")) {
+                Err(_) => panic!("decoding panicked with byte {i} xor {mask:#04x} (CRCs resealed)"),
+                Ok(Ok(back)) => {
+                    assert_bit_identical(&file, &back);
+                    accepted.push(i);
+                }
+                Ok(Err(_)) => {}
+            }
+        }
+    }
+    accepted.dedup();
+    let entry_crc_or_reserved = |i: usize| i >= 64 && (i - 64) % 48 >= 40;
+    for &i in &accepted {
+        assert!(
+            (10..16).contains(&i) || (48..64).contains(&i) || entry_crc_or_reserved(i),
+            "byte {i} was changed and the file still decoded: it should mean something"
+        );
+    }
+    // The minor, the flags and the reserved bytes really are ignored.
+    assert!(accepted.contains(&10) && accepted.contains(&12) && accepted.contains(&52));
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(400))]
+
+    /// Several bytes anywhere changed, CRCs resealed: decoding may succeed
+    /// (the payload then simply holds other valid data) but never panics.
+    #[test]
+    fn resealed_random_corruptions_never_panic(
+        edits in proptest::collection::vec((proptest::prelude::any::<proptest::sample::Index>(), 1u8..=255), 1..6),
+        xyz in proptest::prelude::any::<bool>(),
+    ) {
+        let file = if xyz { awkward_xyz() } else { golden_content() };
+        let bytes = encode_emq(&file).unwrap();
+        let mutated = spec::patch_and_reseal(&bytes, |b| {
+            for (at, mask) in &edits {
+                b[at.index(bytes.len())] ^= mask;
+            }
+        });
+        let outcome = std::panic::catch_unwind(|| decode_emq(&mutated, "fuzzed.emq").map(|_| ()));
+        proptest::prop_assert!(outcome.is_ok(), "decoding panicked after edits {:?}", edits);
+    }
+}
+
+#[test]
+fn errors_can_cross_threads() {
+    fn assert_send_sync<T: Send + Sync + 'static>() {}
+    assert_send_sync::<EmqError>();
 }
 
 #[test]
