@@ -214,6 +214,41 @@ fn every_envelope_interpolates_exactly_at_its_vertices() {
     }
 }
 
+/// The biharmonic engine's two exact paths (refactor with identity rows, cached Green's
+/// functions of the pinned operator) give the same envelope, also after the cache is
+/// partly reused by a second fit.
+#[test]
+fn biharmonic_paths_agree() {
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let n = mesh.vertex_count();
+    let op =
+        std::sync::Arc::new(BiharmonicOperator::new(&sphere, mesh.triangles(), "sphere").unwrap());
+    let mut direct = Biharmonic::new(op.clone(), 2).with_few_constraints(0);
+    let mut green = Biharmonic::new(op, 2);
+    for (round, step) in [(0u32, 23u32), (1, 29)] {
+        let ids: Vec<u32> = (0..n as u32)
+            .filter(|v| v % step == round)
+            .take(30)
+            .collect();
+        let values: Vec<f64> = noise(u64::from(step), ids.len())
+            .iter()
+            .map(|v| 1.0 + v)
+            .collect();
+        let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+        direct.fit(&ids, &values, &mut a).unwrap();
+        green.fit(&ids, &values, &mut b).unwrap();
+        let worst = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(worst <= 1e-8, "round {round}: paths differ by {worst}");
+        for (&v, &z) in ids.iter().zip(&values) {
+            assert_eq!(b[v as usize], z);
+        }
+    }
+}
+
 /// On an icosphere (centrally symmetric) two antipodal pairs make Kriging singular:
 /// the engine detects it, adds a nugget, flags it, and stays finite.
 #[test]

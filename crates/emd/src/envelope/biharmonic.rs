@@ -18,8 +18,16 @@
 //! upper and lower engines and by every channel; each fit then costs one numeric
 //! factorisation (skipped when the constraint set is unchanged) and one solve, into
 //! buffers allocated once.
+//!
+//! Few constraints (k ≤ [`FEW_CONSTRAINTS`], the coarse IMFs) take a cheaper exact path
+//! that never refactors: with the fixed, once-factored K = Q + ε e_0 e_0ᵀ (SPD; ε is
+//! Q's largest diagonal entry), K·1 = ε e_0 gives K⁻¹e_0 = 1/ε, and the optimality
+//! conditions of the constrained problem reduce to the (k+1)² saddle system
+//! [G 1; 1ᵀ 0][μ; c] = [z; 0] with G_ij = (K⁻¹ e_j)_i over the constrained vertices,
+//! and f = c + Σ_j μ_j K⁻¹ e_j. The columns K⁻¹ e_j are cached across fits, so a sift
+//! whose extrema barely moved costs a few solves instead of a factorisation.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use empiq_mesh::Vec3;
 use faer::Par;
@@ -33,7 +41,7 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Side};
 use rayon::prelude::*;
 
-use super::dense::par_of;
+use super::dense::{lu_solve, par_of};
 use super::ordering::nested_dissection;
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
@@ -62,7 +70,15 @@ pub struct BiharmonicOperator {
     entry_col: Vec<u32>,
     entry_q: Vec<f64>,
     symbolic: SymbolicCholesky<u32>,
+    /// Index of vertex 0's diagonal in the lower pattern, and ε (Q's largest diagonal).
+    pin_entry: usize,
+    epsilon: f64,
+    /// Numeric factor of K = Q + ε e_0 e_0ᵀ, computed on first use.
+    pinned: OnceLock<Result<Vec<f64>, String>>,
 }
+
+/// Constraint counts up to this use the cached-Green's-function path (no refactor).
+pub const FEW_CONSTRAINTS: usize = 32;
 
 impl std::fmt::Debug for BiharmonicOperator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -238,7 +254,14 @@ impl BiharmonicOperator {
             envelope: "biharmonic",
             detail: format!("symbolic Cholesky analysis: {e:?}"),
         })?;
+        let pin_entry = col_ptr[0] as usize; // column 0 starts with its diagonal (rows ≥ 0, sorted)
+        let epsilon = (0..n)
+            .map(|j| entry_q[col_ptr[j] as usize])
+            .fold(0.0_f64, f64::max);
         Ok(Self {
+            pin_entry,
+            epsilon,
+            pinned: OnceLock::new(),
             n,
             offsets: q.offsets,
             cols: q.cols,
@@ -264,6 +287,43 @@ impl BiharmonicOperator {
     /// Nonzeros of the Cholesky factor.
     pub fn factor_nnz(&self) -> usize {
         self.symbolic.len_val()
+    }
+
+    /// The numeric factor of K = Q + ε e_0 e_0ᵀ (computed once, shared by all engines).
+    fn pinned_factor(&self, par: Par) -> Result<&[f64], EmdError> {
+        let result = self.pinned.get_or_init(|| {
+            let mut values = self.entry_q.clone();
+            values[self.pin_entry] += self.epsilon;
+            let pattern = SymbolicSparseColMatRef::new_checked(
+                self.n,
+                self.n,
+                &self.col_ptr,
+                None,
+                &self.row_idx,
+            );
+            let mut factor = vec![0.0; self.symbolic.len_val()];
+            let mut mem = MemBuffer::new(
+                self.symbolic
+                    .factorize_numeric_llt_scratch::<f64>(par, Default::default()),
+            );
+            self.symbolic
+                .factorize_numeric_llt(
+                    &mut factor,
+                    SparseColMatRef::new(pattern, &values),
+                    Side::Lower,
+                    LltRegularization::default(),
+                    par,
+                    MemStack::new(&mut mem),
+                    Default::default(),
+                )
+                .map(|_| ())
+                .map_err(|e| format!("{e:?}"))?;
+            Ok(factor)
+        });
+        result.as_deref().map_err(|e| EmdError::SolverFailed {
+            envelope: "biharmonic",
+            detail: format!("Cholesky of the pinned operator: {e} (is the mesh connected?)"),
+        })
     }
 
     /// Row i of the full symmetric Q.
@@ -345,6 +405,14 @@ pub struct Biharmonic {
     previous: Vec<u32>,
     factored: bool,
     mem: MemBuffer,
+    /// Cached columns K⁻¹ e_j (column-major, V each) for the vertices in `green_ids`.
+    green_ids: Vec<u32>,
+    green: Vec<f64>,
+    saddle: Vec<f64>,
+    saddle_rhs: Vec<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+    few_limit: usize,
 }
 
 impl Biharmonic {
@@ -366,8 +434,22 @@ impl Biharmonic {
             previous: Vec::new(),
             factored: false,
             mem: MemBuffer::new(scratch),
+            green_ids: Vec::new(),
+            green: Vec::new(),
+            saddle: Vec::new(),
+            saddle_rhs: Vec::new(),
+            perm: Vec::new(),
+            perm_inv: Vec::new(),
+            few_limit: FEW_CONSTRAINTS,
             op,
         }
+    }
+
+    /// Sets the largest constraint count that takes the cached-Green's-function path
+    /// (default [`FEW_CONSTRAINTS`]; 0 always refactors). Both paths solve the same problem.
+    pub fn with_few_constraints(mut self, limit: usize) -> Self {
+        self.few_limit = limit.min(FEW_CONSTRAINTS);
+        self
     }
 
     /// Numeric factorisation of the pattern with constrained rows/columns set to identity.
@@ -408,6 +490,96 @@ impl Biharmonic {
     }
 }
 
+impl Biharmonic {
+    /// The cached-Green's-function path for few constraints (see the module doc).
+    fn fit_few(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EmdError> {
+        let op = Arc::clone(&self.op);
+        let n = op.n;
+        let k = vertices.len();
+        let factor = op.pinned_factor(self.par)?;
+        // New column block: reuse cached columns, solve the missing ones together.
+        let mut columns = vec![0.0; k * n];
+        let mut missing: Vec<usize> = Vec::new();
+        for (slot, &v) in vertices.iter().enumerate() {
+            match self.green_ids.binary_search(&v) {
+                Ok(c) => columns[slot * n..(slot + 1) * n]
+                    .copy_from_slice(&self.green[c * n..(c + 1) * n]),
+                Err(_) => {
+                    columns[slot * n + v as usize] = 1.0;
+                    missing.push(slot);
+                }
+            }
+        }
+        if !missing.is_empty() {
+            let mut block = vec![0.0; missing.len() * n];
+            for (b, &slot) in missing.iter().enumerate() {
+                block[b * n + vertices[slot] as usize] = 1.0;
+            }
+            let llt = faer::sparse::linalg::cholesky::LltRef::new(&op.symbolic, factor);
+            let mut mem = MemBuffer::new(
+                op.symbolic
+                    .solve_in_place_scratch::<f64>(missing.len(), self.par),
+            );
+            llt.solve_in_place_with_conj(
+                Conj::No,
+                MatMut::from_column_major_slice_mut(&mut block, n, missing.len()),
+                self.par,
+                MemStack::new(&mut mem),
+            );
+            for (b, &slot) in missing.iter().enumerate() {
+                columns[slot * n..(slot + 1) * n].copy_from_slice(&block[b * n..(b + 1) * n]);
+            }
+        }
+        // Saddle system [G 1; 1ᵀ 0][μ; c] = [z; 0].
+        let m = k + 1;
+        self.saddle.clear();
+        self.saddle.resize(m * m, 0.0);
+        for j in 0..k {
+            for (i, &vi) in vertices.iter().enumerate() {
+                self.saddle[j * m + i] = columns[j * n + vi as usize];
+            }
+            self.saddle[j * m + k] = 1.0;
+            self.saddle[k * m + j] = 1.0;
+        }
+        self.saddle_rhs.clear();
+        self.saddle_rhs.extend_from_slice(values);
+        self.saddle_rhs.push(0.0);
+        if !lu_solve(
+            &mut self.saddle,
+            &mut self.saddle_rhs,
+            &mut self.perm,
+            &mut self.perm_inv,
+            Par::Seq,
+        ) {
+            return Err(EmdError::SolverFailed {
+                envelope: "biharmonic",
+                detail: format!("singular {m}x{m} Green's-function system"),
+            });
+        }
+        let (mu, c) = (&self.saddle_rhs[..k], self.saddle_rhs[k]);
+        let cols = &columns;
+        out.par_iter_mut()
+            .enumerate()
+            .with_min_len(4096)
+            .for_each(|(i, o)| {
+                let mut s = c;
+                for (j, &w) in mu.iter().enumerate() {
+                    s += w * cols[j * n + i];
+                }
+                *o = s;
+            });
+        self.green_ids.clear();
+        self.green_ids.extend_from_slice(vertices);
+        self.green = columns;
+        Ok(())
+    }
+}
+
 impl Envelope for Biharmonic {
     fn name(&self) -> &'static str {
         "biharmonic"
@@ -426,6 +598,20 @@ impl Envelope for Biharmonic {
                 envelope: "biharmonic",
                 detail: "no vertex to interpolate".to_owned(),
             });
+        }
+        if vertices.len() <= self.few_limit {
+            self.fit_few(vertices, values, out)?;
+            for (&j, &z) in vertices.iter().zip(values) {
+                out[j as usize] = z;
+            }
+            return if let Some(i) = out.iter().position(|x| !x.is_finite()) {
+                Err(EmdError::SolverFailed {
+                    envelope: "biharmonic",
+                    detail: format!("non-finite envelope value at vertex {i}"),
+                })
+            } else {
+                Ok(EnvelopeFit::default())
+            };
         }
         if !self.factored || self.previous != vertices {
             for &v in &self.previous {

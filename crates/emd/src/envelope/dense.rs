@@ -177,43 +177,17 @@ impl<K: Kernel> DenseEnvelope<K> {
     /// LU-factors and solves; returns false when a pivot is (relatively) tiny or the
     /// solution is not finite.
     fn factor_and_solve(&mut self, values: &[f64]) -> bool {
-        let n = values.len();
-        let m = n + self.drift;
-        self.perm.resize(m, 0);
-        self.perm_inv.resize(m, 0);
+        let m = values.len() + self.drift;
         self.solution.clear();
         self.solution.extend_from_slice(values);
         self.solution.resize(m, 0.0);
-        let par = self.par;
-        let mut a = MatMut::from_column_major_slice_mut(&mut self.matrix, m, m);
-        let mut mem = MemBuffer::new(factor::lu_in_place_scratch::<usize, f64>(
-            m,
-            m,
-            par,
-            Default::default(),
-        ));
-        let (_, perm) = factor::lu_in_place(
-            a.as_mut(),
+        lu_solve(
+            &mut self.matrix,
+            &mut self.solution,
             &mut self.perm,
             &mut self.perm_inv,
-            par,
-            MemStack::new(&mut mem),
-            Default::default(),
-        );
-        let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
-        for k in 0..m {
-            let d = a[(k, k)].abs();
-            lo = lo.min(d);
-            hi = hi.max(d);
-        }
-        if lo.is_nan() || lo <= PIVOT_RATIO * hi {
-            return false;
-        }
-        let lu: MatRef<'_, f64> = a.as_ref();
-        let mut mem = MemBuffer::new(solve::solve_in_place_scratch::<usize, f64>(m, 1, par));
-        let rhs = MatMut::from_column_major_slice_mut(&mut self.solution, m, 1);
-        solve::solve_in_place(lu, lu, perm, rhs, par, MemStack::new(&mut mem));
-        self.solution.iter().all(|x| x.is_finite())
+            self.par,
+        )
     }
 
     /// e(q) = Σ w_i φ(q, p_i) + drift at every vertex.
@@ -285,6 +259,52 @@ fn drift_value(q: &[f64; 3], coefficients: &[f64]) -> f64 {
         .enumerate()
         .map(|(k, c)| c * drift_term(q, k))
         .sum()
+}
+
+/// Solves the m × m column-major system in `matrix` (overwritten by its LU factors)
+/// for `rhs` (length m, overwritten by the solution) with partial pivoting. Returns
+/// false when a pivot is below `PIVOT_RATIO` times the largest one or the solution is
+/// not finite.
+pub(crate) fn lu_solve(
+    matrix: &mut [f64],
+    rhs: &mut [f64],
+    perm: &mut Vec<usize>,
+    perm_inv: &mut Vec<usize>,
+    par: Par,
+) -> bool {
+    let m = rhs.len();
+    debug_assert_eq!(matrix.len(), m * m);
+    perm.resize(m, 0);
+    perm_inv.resize(m, 0);
+    let mut a = MatMut::from_column_major_slice_mut(matrix, m, m);
+    let mut mem = MemBuffer::new(factor::lu_in_place_scratch::<usize, f64>(
+        m,
+        m,
+        par,
+        Default::default(),
+    ));
+    let (_, p) = factor::lu_in_place(
+        a.as_mut(),
+        perm,
+        perm_inv,
+        par,
+        MemStack::new(&mut mem),
+        Default::default(),
+    );
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for k in 0..m {
+        let d = a[(k, k)].abs();
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    if lo.is_nan() || lo <= PIVOT_RATIO * hi {
+        return false;
+    }
+    let lu: MatRef<'_, f64> = a.as_ref();
+    let mut mem = MemBuffer::new(solve::solve_in_place_scratch::<usize, f64>(m, 1, par));
+    let x = MatMut::from_column_major_slice_mut(rhs, m, 1);
+    solve::solve_in_place(lu, lu, p, x, par, MemStack::new(&mut mem));
+    rhs.iter().all(|x| x.is_finite())
 }
 
 /// faer parallelism for a task count (1 = sequential).
