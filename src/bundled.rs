@@ -24,7 +24,7 @@ pub struct BundledMesh {
 pub const BUNDLED: [BundledMesh; 3] = [
     BundledMesh {
         file_name: "planet.obj",
-        description: "icosphere level 5 (10,242 vertices) displaced by bumps at three scales; the demo mesh",
+        description: "icosphere level 5 (10,242 vertices) displaced by bumps at four scales and a fine grain; the demo mesh",
         generate: || shapes::planet(5, PLANET_SEED),
     },
     BundledMesh {

@@ -37,6 +37,8 @@ enum Command {
     Reconstruct(commands::reconstruct::Args),
     Filter(commands::filter::Args),
     Export(commands::export::Args),
+    Render(commands::render::Args),
+    Demo(commands::demo::Args),
 }
 
 fn main() {
@@ -58,6 +60,8 @@ fn main() {
         Command::Reconstruct(args) => commands::reconstruct::run(&args, &context),
         Command::Filter(args) => commands::filter::run(&args, &context),
         Command::Export(args) => commands::export::run(&args, &context),
+        Command::Render(args) => commands::render::run(&args, &context),
+        Command::Demo(args) => commands::demo::run(&args, &context),
     };
     std::process::exit(match outcome {
         Ok(code) => code,

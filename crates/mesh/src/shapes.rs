@@ -145,8 +145,8 @@ pub struct BumpScale {
     pub amplitude: f64,
 }
 
-/// The scales of [`planet`]: continents, hills and rough detail.
-pub const PLANET_SCALES: [BumpScale; 3] = [
+/// The scales of [`planet`]: continents, hills, rough detail and grain.
+pub const PLANET_SCALES: [BumpScale; 4] = [
     BumpScale {
         count: 12,
         radius: 0.9,
@@ -162,11 +162,20 @@ pub const PLANET_SCALES: [BumpScale; 3] = [
         radius: 0.1,
         amplitude: 0.012,
     },
+    BumpScale {
+        count: 1500,
+        radius: 0.07,
+        amplitude: 0.005,
+    },
 ];
 
+/// Amplitude of the per-vertex grain added on top of the bumps, like scanner noise.
+pub const PLANET_GRAIN: f64 = 0.0015;
+
 /// The bundled demo mesh: an icosphere whose radius is displaced by bumps at the
-/// [`PLANET_SCALES`], placed from a fixed seed. Its radius signal has a known
-/// multi-scale structure, which is what EMD should separate.
+/// [`PLANET_SCALES`], placed from a fixed seed, plus a per-vertex grain of up
+/// to [`PLANET_GRAIN`]. Its radius signal has a known multi-scale structure,
+/// which is what EMD should separate.
 ///
 /// Each bump is the compactly supported `(1 − (d/r)²)³`, so every vertex
 /// moves along its own direction and the mesh stays star-shaped (fold-free).
@@ -190,6 +199,7 @@ pub fn planet(level: u32, seed: u64) -> TriangleSoup {
                 r += height * s * s * s;
             }
         }
+        r += PLANET_GRAIN * (2.0 * rng.next_f64() - 1.0);
         *p *= r;
     }
     soup

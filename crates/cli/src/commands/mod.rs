@@ -3,11 +3,13 @@
 
 pub mod check;
 pub mod decompose;
+pub mod demo;
 pub mod export;
 pub mod filter;
 pub mod info;
 pub mod param;
 pub mod reconstruct;
+pub mod render;
 
 /// Settings shared by every subcommand.
 pub struct Context {
