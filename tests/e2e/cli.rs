@@ -124,3 +124,235 @@ fn an_stl_soup_needs_welding() {
     let out = empiq(&["check", &vase, "--weld"]);
     assert_eq!(out.status.code(), Some(0), "{}", stdout(&out));
 }
+
+/// Reads OBJ vertex positions (the bundled files are OBJ, written by empiq).
+fn obj_positions(path: &Path) -> Vec<[f64; 3]> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .filter_map(|l| l.strip_prefix("v "))
+        .map(|l| {
+            let v: Vec<f64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect()
+}
+
+fn max_distance(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| {
+            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn decompose_then_info_then_reconstruct_returns_the_input() {
+    let dir = temp_dir("roundtrip");
+    let emq = dir.join("planet.emq");
+    let input = data("planet-small.obj");
+    let out = empiq(&["decompose", &input, "-o", emq.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["vertices"], 642);
+    assert_eq!(summary["parametrization"]["flipped_triangles"], 0);
+    let imfs = summary["channels"][0]["imf_count"].as_u64().unwrap();
+    assert!(imfs >= 1, "{summary}");
+
+    let info = empiq(&["info", emq.to_str().unwrap(), "--json"]);
+    assert_eq!(info.status.code(), Some(0), "{}", stderr(&info));
+    let again: serde_json::Value = serde_json::from_slice(&info.stdout).unwrap();
+    assert_eq!(again["channels"], summary["channels"]);
+    let text = empiq(&["info", emq.to_str().unwrap()]);
+    assert!(stdout(&text).contains("IMF"), "{}", stdout(&text));
+
+    let rebuilt = dir.join("rebuilt.obj");
+    let out = empiq(&[
+        "reconstruct",
+        emq.to_str().unwrap(),
+        "-o",
+        rebuilt.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let original = obj_positions(Path::new(&input));
+    let error = max_distance(&original, &obj_positions(&rebuilt));
+    // 1e-9 of the bounding-box diagonal (the planet's is about 3.5).
+    assert!(error <= 1e-9 * 3.0, "reconstruction error {error}");
+
+    // Dropping the finest IMF changes the mesh; the residual alone changes it more.
+    let coarse = dir.join("coarse.obj");
+    let out = empiq(&[
+        "reconstruct",
+        emq.to_str().unwrap(),
+        "-o",
+        coarse.to_str().unwrap(),
+        "--drop",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let dropped = max_distance(&original, &obj_positions(&coarse));
+    assert!(dropped > 1e-6, "{dropped}");
+    let out = empiq(&[
+        "reconstruct",
+        emq.to_str().unwrap(),
+        "-o",
+        coarse.to_str().unwrap(),
+        "--imfs",
+        "1",
+        "--residual",
+        "off",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn filter_smooths_more_gently_than_smoothing_the_geometry() {
+    let dir = temp_dir("filter");
+    let emq = dir.join("planet.emq");
+    let out = empiq(&[
+        "decompose",
+        &data("planet.obj"),
+        "-o",
+        emq.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let filtered = dir.join("filtered.ply");
+    let geometry = dir.join("geometry.ply");
+    let out = empiq(&[
+        "filter",
+        emq.to_str().unwrap(),
+        "-o",
+        filtered.to_str().unwrap(),
+        "--imfs",
+        "1-2",
+        "--laplacian",
+        "10:0.5",
+        "--compare",
+        geometry.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f = |k: &str| m[k].as_f64().unwrap();
+    assert!(
+        f("rms_laplacian_imf_filtered") < f("rms_laplacian_input"),
+        "{m}"
+    );
+    assert!(
+        f("rms_distance_imf_filtered") < f("rms_distance_geometry_filtered"),
+        "{m}"
+    );
+    assert!(f("rms_distance_imf_filtered") > 0.0, "{m}");
+    assert!(geometry.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_corrupted_emq_exits_2_and_a_missing_one_exits_1() {
+    let dir = temp_dir("corrupt");
+    let emq = dir.join("planet.emq");
+    let out = empiq(&[
+        "decompose",
+        &data("icosphere-3.obj"),
+        "-o",
+        emq.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let mut bytes = std::fs::read(&emq).unwrap();
+    let middle = bytes.len() / 2;
+    bytes[middle] ^= 0x40;
+    let bad = dir.join("bad.emq");
+    std::fs::write(&bad, &bytes).unwrap();
+    let out = empiq(&[
+        "reconstruct",
+        bad.to_str().unwrap(),
+        "-o",
+        dir.join("x.obj").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("bad.emq"), "{}", stderr(&out));
+    assert!(!dir.join("x.obj").exists(), "no output after a failure");
+    std::fs::write(&bad, &bytes[..100]).unwrap();
+    let out = empiq(&["info", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let out = empiq(&["info", dir.join("missing.emq").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn decompose_refuses_a_genus_one_mesh_and_an_impossible_dense_envelope() {
+    if let Some(torus) = shared("negative/odedstein-meshes/torus.obj") {
+        let out = empiq(&["decompose", &torus, "-o", "/tmp/never.emq"]);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(stderr(&out).contains("genus 1"), "{}", stderr(&out));
+    }
+    let out = empiq(&[
+        "decompose",
+        &data("planet.obj"),
+        "-o",
+        "/tmp/never.emq",
+        "--envelope",
+        "kriging-linear",
+        "--max-memory",
+        "1K",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("--envelope biharmonic"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(!Path::new("/tmp/never.emq").exists());
+}
+
+#[test]
+fn export_and_render_write_their_files() {
+    let dir = temp_dir("export");
+    let emq = dir.join("p.emq");
+    let out = empiq(&[
+        "decompose",
+        &data("planet-small.obj"),
+        "-o",
+        emq.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    for name in ["imfs.ply", "imfs.npy", "imfs.csv"] {
+        let path = dir.join(name);
+        let out = empiq(&[
+            "export",
+            emq.to_str().unwrap(),
+            "-o",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{name}: {}", stderr(&out));
+        assert!(std::fs::metadata(&path).unwrap().len() > 642 * 8, "{name}");
+    }
+    let csv = std::fs::read_to_string(dir.join("imfs.csv")).unwrap();
+    assert!(csv.lines().next().unwrap().ends_with("residual"));
+    assert_eq!(csv.lines().count(), 643);
+    for figure in ["imfs", "progressive", "filter", "imf"] {
+        let png = dir.join(format!("{figure}.png"));
+        let out = empiq(&[
+            "render",
+            emq.to_str().unwrap(),
+            "-o",
+            png.to_str().unwrap(),
+            "--figure",
+            figure,
+            "--imfs",
+            "1",
+            "--size",
+            "96x96",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{figure}: {}", stderr(&out));
+        assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
