@@ -16,7 +16,12 @@ use clap::{Parser, Subcommand};
 
 /// Empirical mode decomposition of closed genus-0 triangle meshes.
 #[derive(Parser)]
-#[command(name = "empiq", version, about, long_about = None, propagate_version = true)]
+#[command(
+    name = "empiq",
+    version,
+    about = "Empirical mode decomposition of closed genus-0 triangle meshes",
+    propagate_version = true
+)]
 struct Cli {
     /// Worker threads for parallel steps (default: all cores). Results do not depend on it.
     #[arg(long, global = true, value_name = "N")]
