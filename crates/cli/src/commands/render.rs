@@ -117,7 +117,7 @@ struct PanelData {
 }
 
 /// One IMF as a scalar field: its values for one channel, the length of its
-/// displacement for an xyz signal.
+/// displacement for an xyz signal (channels with fewer IMFs contribute 0).
 fn imf_field(file: &EmqFile, k: usize) -> Vec<f64> {
     if file.channels.len() == 1 {
         return file.channels[0].imf(k).to_vec();
@@ -126,6 +126,7 @@ fn imf_field(file: &EmqFile, k: usize) -> Vec<f64> {
         .map(|v| {
             file.channels
                 .iter()
+                .filter(|c| k < c.imf_count())
                 .map(|c| c.imf(k)[v].powi(2))
                 .sum::<f64>()
                 .sqrt()
