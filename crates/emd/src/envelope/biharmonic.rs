@@ -78,7 +78,12 @@ pub struct BiharmonicOperator {
 }
 
 /// Constraint counts up to this use the cached-Green's-function path (no refactor).
-pub const FEW_CONSTRAINTS: usize = 32;
+/// Measured at 41k vertices: 64 cold columns cost 0.22 s against 0.39 s for a refactor.
+pub const FEW_CONSTRAINTS: usize = 64;
+
+/// Memory the column cache of one engine may use (k·V·8 bytes); lowers the limit on
+/// very large meshes (32 columns at a million vertices).
+const GREEN_CACHE_BYTES: usize = 256 << 20;
 
 impl std::fmt::Debug for BiharmonicOperator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -440,15 +445,16 @@ impl Biharmonic {
             saddle_rhs: Vec::new(),
             perm: Vec::new(),
             perm_inv: Vec::new(),
-            few_limit: FEW_CONSTRAINTS,
+            few_limit: FEW_CONSTRAINTS.min((GREEN_CACHE_BYTES / (8 * n.max(1))).max(1)),
             op,
         }
     }
 
     /// Sets the largest constraint count that takes the cached-Green's-function path
-    /// (default [`FEW_CONSTRAINTS`]; 0 always refactors). Both paths solve the same problem.
+    /// (default [`FEW_CONSTRAINTS`], less on meshes too large for the column cache; 0
+    /// always refactors). Both paths solve the same problem.
     pub fn with_few_constraints(mut self, limit: usize) -> Self {
-        self.few_limit = limit.min(FEW_CONSTRAINTS);
+        self.few_limit = limit;
         self
     }
 

@@ -10,7 +10,7 @@ mod biharmonic;
 mod dense;
 mod ordering;
 
-pub use biharmonic::{Biharmonic, BiharmonicOperator, FillOrdering};
+pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS, FillOrdering};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
 };
