@@ -45,7 +45,7 @@ fn main() {
     let south_fraction: f64 = args
         .next()
         .map(|s| s.parse().expect("south fraction"))
-        .unwrap_or(0.1);
+        .unwrap_or(ParamOptions::default().south_fraction);
     let mut soup = empiq_io::read_mesh(&path).expect("readable mesh").soup;
     for _ in 0..subdivisions {
         soup = shapes::midpoint_subdivide(&soup);

@@ -84,16 +84,20 @@ pub(crate) fn cotangent_couplings(positions: &[Vec3], triangles: &[[u32; 3]]) ->
     triangles
         .par_iter()
         .map(|t| {
-            let p = [
+            face_cotangent_couplings([
                 &positions[t[0] as usize],
                 &positions[t[1] as usize],
                 &positions[t[2] as usize],
-            ];
-            let cot = |k: usize| robust_cot(&(p[(k + 1) % 3] - p[k]), &(p[(k + 2) % 3] - p[k]));
-            // Edge (k, k+1) is opposite corner k+2.
-            [-0.5 * cot(2), -0.5 * cot(0), -0.5 * cot(1)]
+            ])
         })
         .collect()
+}
+
+/// Cotangent stiffness couplings `[K01, K12, K20]` of the triangle `p`.
+fn face_cotangent_couplings(p: [&Vec3; 3]) -> [f64; 3] {
+    let cot = |k: usize| robust_cot(&(p[(k + 1) % 3] - p[k]), &(p[(k + 2) % 3] - p[k]));
+    // Edge (k, k+1) is opposite corner k+2.
+    [-0.5 * cot(2), -0.5 * cot(0), -0.5 * cot(1)]
 }
 
 /// Beltrami system couplings of one face: `K_ij = u_iᵀ A_μ u_j / (4 |area|)`,
@@ -153,16 +157,29 @@ fn beltrami_couplings(
                     + c * u[i][1] * u[j][1]
             };
             let w = 1.0 / (2.0 * twice_area.abs());
-            [quad(0, 1) * w, quad(1, 2) * w, quad(2, 0) * w]
+            let k = [quad(0, 1) * w, quad(1, 2) * w, quad(2, 0) * w];
+            if k.iter().all(|x| x.is_finite()) {
+                k
+            } else {
+                // Degenerate plane triangle (crowding below f64 resolution):
+                // use the surface's cotangent element, which the Beltrami
+                // element equals in exact arithmetic.
+                face_cotangent_couplings([x[0], x[1], x[2]])
+            }
         })
         .collect()
 }
 
 /// Runs FLASH. `south_fraction` is the share of vertices fixed in the
-/// south-pole step (Choi et al. use 0.1; at least 3 are fixed).
+/// south-pole step (Choi et al. use 0.1; at least 3 are fixed). With
+/// `positive_weights`, negative cotangent weights (obtuse triangles) are
+/// raised to a small positive floor in both steps, which makes the north step
+/// a Floater embedding (fold-free) at some cost in conformality; the caller
+/// uses it as a retry when the plain map has flips.
 pub(crate) fn flash(
     problem: &Problem<'_>,
     south_fraction: f64,
+    positive_weights: bool,
 ) -> Result<FlashOutput, SolveFailure> {
     let positions = problem.positions;
     let triangles = problem.triangles;
@@ -177,7 +194,7 @@ pub(crate) fn flash(
     let third = [a.dot(&b) / a2, a.cross(&b).norm() / a2];
     let (fixed, targets) = triangle_boundary(n, face, [[0.0, 0.0], [1.0, 0.0], third]);
     let couplings = cotangent_couplings(positions, triangles);
-    let mut z = problem.solve_dirichlet(&couplings, &fixed, &targets)?;
+    let mut z = problem.solve_dirichlet(&couplings, &fixed, &targets, positive_weights)?;
     drop(couplings);
     centre_and_balance_scale(&mut z, triangles, big);
     let north: Vec<Vec3> = z.par_iter().map(|&p| inverse_north(p)).collect();
@@ -205,7 +222,7 @@ pub(crate) fn flash(
             fixed[v as usize] = true;
         }
         solves += 1;
-        match problem.solve_dirichlet(&couplings, &fixed, &plane) {
+        match problem.solve_dirichlet(&couplings, &fixed, &plane, positive_weights) {
             Ok(w) => {
                 let sphere: Vec<Vec3> = w.par_iter().map(|&p| inverse_south(p)).collect();
                 if sphere.iter().all(|p| p.iter().all(|x| x.is_finite())) {

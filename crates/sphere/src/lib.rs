@@ -217,7 +217,9 @@ pub enum FallbackReason {
 /// Method-specific observations. Fields that do not apply stay at their defaults.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Diagnostics {
-    /// `conformal`: why Tutte was tried instead, if it was.
+    /// `conformal`: why the plain cotangent FLASH map was not returned: it
+    /// was replaced by the retry with positive weights (`method` still
+    /// `Conformal`) or, if that had flips too, by Tutte (`method` `Tutte`).
     pub fallback: Option<FallbackReason>,
     /// `conformal`: the Tutte fallback was tried but kept the conformal map
     /// because Tutte had at least as many flips (or failed).
@@ -510,29 +512,46 @@ impl SphericalParametrizer {
             ..Diagnostics::default()
         };
         let mut solves = 0;
-        let (candidate, reason) =
-            match conformal::flash(&self.problem(positions, options), options.south_fraction) {
+        // First the plain cotangent map; if it has flips, again with negative
+        // weights raised to a positive floor (fold-free north step).
+        let mut candidate: Option<(Vec<Vec3>, usize)> = None;
+        let mut reason = None;
+        for positive_weights in [false, true] {
+            let problem = self.problem(positions, options);
+            match conformal::flash(&problem, options.south_fraction, positive_weights) {
                 Ok(out) => {
                     solves += out.solves;
-                    diagnostics.big_face = Some(out.big_face);
+                    let mut attempt = Diagnostics {
+                        converged: true,
+                        big_face: Some(out.big_face),
+                        ..Diagnostics::default()
+                    };
                     match out.south {
-                        SouthStep::Applied(count) => diagnostics.south_fixed_vertices = Some(count),
-                        SouthStep::Skipped(why) => diagnostics.south_step_skipped = Some(why),
+                        SouthStep::Applied(count) => attempt.south_fixed_vertices = Some(count),
+                        SouthStep::Skipped(why) => attempt.south_step_skipped = Some(why),
                     }
                     let mut sphere = out.sphere;
-                    self.balance(&mut sphere, options, &mut diagnostics);
-                    let _moved = repair::repair_flips(&mut sphere, &self.triangles, &self.pattern);
+                    self.balance(&mut sphere, options, &mut attempt);
+                    repair::repair_flips(&mut sphere, &self.triangles, &self.pattern);
                     let flips = quality::count_flips(&sphere, &self.triangles);
+                    if candidate.as_ref().is_none_or(|(_, best)| flips < *best) {
+                        attempt.fallback = reason.clone();
+                        diagnostics = attempt;
+                        candidate = Some((sphere, flips));
+                    }
                     if flips == 0 {
+                        let (sphere, _) = candidate.take().expect("just stored");
                         return Ok((sphere, solves, diagnostics, Method::Conformal));
                     }
-                    (Some((sphere, flips)), FallbackReason::Flips(flips))
+                    reason.get_or_insert(FallbackReason::Flips(flips));
                 }
                 Err(e) => {
                     solves += 1;
-                    (None, FallbackReason::SolveFailed(e.to_string()))
+                    reason.get_or_insert(FallbackReason::SolveFailed(e.to_string()));
                 }
-            };
+            }
+        }
+        let reason = reason.expect("a failed attempt records its reason");
         diagnostics.fallback = Some(reason.clone());
         let mut tutte_diagnostics = Diagnostics::default();
         let tutte = self.tutte(positions, options, &mut tutte_diagnostics);

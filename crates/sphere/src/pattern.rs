@@ -185,6 +185,35 @@ impl MeshPattern {
         values
     }
 
+    /// Raises every edge weight `w_ij = −K_ij` to at least `fraction` times
+    /// the mean |w_ij|, adjusting the diagonals so rows still sum to zero.
+    /// Positive weights make a Dirichlet solve with a convex boundary a
+    /// Tutte/Floater embedding, fold-free in exact arithmetic.
+    #[allow(clippy::needless_range_loop)] // slot indexes both row_idx and values
+    pub(crate) fn clamp_to_positive_weights(&self, values: &mut [f64], fraction: f64) {
+        let n = self.vertex_count;
+        let (mut sum, mut count) = (0.0, 0usize);
+        for j in 0..n {
+            for slot in self.col_ptr[j]..self.col_ptr[j + 1] - 1 {
+                sum += values[slot].abs();
+                count += 1;
+            }
+        }
+        let floor = fraction * sum / count.max(1) as f64;
+        for j in 0..n {
+            for slot in self.col_ptr[j]..self.col_ptr[j + 1] - 1 {
+                let weight = -values[slot];
+                if weight < floor {
+                    let raise = floor - weight;
+                    values[slot] = -floor;
+                    let i = self.row_idx[slot];
+                    values[self.diag_slot(i)] += raise;
+                    values[self.diag_slot(j)] += raise;
+                }
+            }
+        }
+    }
+
     /// Turns the rows and columns of the `fixed` vertices into identity rows
     /// (keeping their slots as explicit zeros, so the pattern does not change)
     /// and returns the right-hand side `[x | y]` (column-major, 2 columns) of
@@ -275,6 +304,45 @@ mod tests {
         for s in row_sums {
             assert!(s.abs() < 1e-9, "row sum {s}");
         }
+    }
+
+    #[test]
+    #[allow(clippy::needless_range_loop)]
+    fn clamping_makes_weights_positive_and_keeps_rows_summing_to_zero() {
+        let (positions, triangles) = icosphere(1);
+        let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
+        // Mixed signs: some edges get negative weights (K_ij > 0).
+        let couplings: Vec<[f64; 3]> = (0..triangles.len())
+            .map(|f| {
+                if f % 3 == 0 {
+                    [3.0, -1.0, -1.0]
+                } else {
+                    [-1.0, -1.0, -1.0]
+                }
+            })
+            .collect();
+        let mut values = pattern.assemble(&triangles, &couplings);
+        assert!(
+            values.iter().any(|&v| v > 0.0 && v < 10.0),
+            "test needs a negative weight"
+        );
+        pattern.clamp_to_positive_weights(&mut values, 0.01);
+        let mut row_sums = vec![0.0; positions.len()];
+        for j in 0..positions.len() {
+            for slot in pattern.col_ptr()[j]..pattern.col_ptr()[j + 1] {
+                let i = pattern.row_idx()[slot];
+                row_sums[i] += values[slot];
+                if i != j {
+                    assert!(
+                        values[slot] < 0.0,
+                        "edge ({i}, {j}) still has weight {}",
+                        -values[slot]
+                    );
+                    row_sums[j] += values[slot];
+                }
+            }
+        }
+        assert!(row_sums.iter().all(|s| s.abs() < 1e-9), "{row_sums:?}");
     }
 
     #[test]

@@ -21,6 +21,9 @@ use crate::linear::{PatternCholesky, SolveFailure};
 use crate::pattern::MeshPattern;
 use crate::stereo::centre_plane;
 
+/// Smallest edge weight, relative to the mean, when positive weights are asked for.
+pub(crate) const POSITIVE_WEIGHT_FLOOR: f64 = 1e-3;
+
 /// The mesh and its reusable solver state, as seen by the methods.
 pub(crate) struct Problem<'a> {
     /// Surface positions.
@@ -47,16 +50,23 @@ impl Problem<'_> {
     /// Solves the SPD system with per-face `couplings` (see
     /// [`MeshPattern::assemble`]) and Dirichlet values `targets` at the
     /// vertices where `fixed` is true; returns the planar position of every
-    /// vertex.
+    /// vertex. With `positive_weights`, edge weights are first raised to at
+    /// least [`POSITIVE_WEIGHT_FLOOR`] times their mean (see
+    /// [`MeshPattern::clamp_to_positive_weights`]).
     pub(crate) fn solve_dirichlet(
         &self,
         couplings: &[[f64; 3]],
         fixed: &[bool],
         targets: &[[f64; 2]],
+        positive_weights: bool,
     ) -> Result<Vec<[f64; 2]>, SolveFailure> {
         let mut values = self.pattern.assemble(self.triangles, couplings);
         if values.iter().any(|v| !v.is_finite()) {
             return Err(SolveFailure::NonFinite);
+        }
+        if positive_weights {
+            self.pattern
+                .clamp_to_positive_weights(&mut values, POSITIVE_WEIGHT_FLOOR);
         }
         let mut rhs = self.pattern.apply_dirichlet(&mut values, fixed, targets);
         self.cholesky()?.solve(self.pattern, &values, &mut rhs, 2)?;

@@ -35,6 +35,14 @@ pub struct Quality {
     pub degenerate_faces: usize,
 }
 
+/// `det[a, b, c] = a · (b × c)`, evaluated as `a · ((b − a) × (c − a))`
+/// (equal in exact arithmetic) so that its rounding error scales with the
+/// triangle's size rather than with |a||b||c|: the direct form gives random
+/// signs for triangles with edges below ~1e-8 on the unit sphere.
+pub(crate) fn orientation(a: &Vec3, b: &Vec3, c: &Vec3) -> f64 {
+    a.dot(&(b - a).cross(&(c - a)))
+}
+
 /// The three corner angles (radians) of the triangle `p`.
 fn corner_angles(p: [&Vec3; 3]) -> [f64; 3] {
     let mut out = [0.0; 3];
@@ -67,7 +75,7 @@ fn face_measures(surface: &[Vec3], sphere: &[Vec3], tri: &[u32; 3]) -> (f64, f64
     ];
     let surface_area = 0.5 * (s[1] - s[0]).cross(&(s[2] - s[0])).norm();
     let chord_area = 0.5 * (q[1] - q[0]).cross(&(q[2] - q[0])).norm();
-    let det = q[0].dot(&q[1].cross(q[2]));
+    let det = orientation(q[0], q[1], q[2]);
     let flipped = det <= 0.0 || det.is_nan();
     (
         errors[0] + errors[1] + errors[2],
@@ -88,7 +96,7 @@ pub(crate) fn count_flips(sphere: &[Vec3], triangles: &[[u32; 3]]) -> usize {
                 &sphere[t[1] as usize],
                 &sphere[t[2] as usize],
             );
-            let det = a.dot(&b.cross(c));
+            let det = orientation(a, b, c);
             det <= 0.0 || det.is_nan()
         })
         .count()
@@ -144,6 +152,19 @@ mod tests {
         assert!(q.mean_log_area_ratio < 1e-12);
         assert!(q.centroid_distance < 1e-12);
         assert_eq!(q.degenerate_faces, 0);
+    }
+
+    #[test]
+    fn orientation_of_tiny_triangles_is_exact_enough() {
+        let a = Vec3::new(0.3, -0.2, 0.9).normalize();
+        let (u, v) = (Vec3::new(0.9, 0.3, -0.23), Vec3::new(-0.2, 0.95, -0.0));
+        for scale in [1e-3, 1e-6, 1e-9, 1e-11] {
+            let b = (a + u * scale).normalize();
+            let c = (a + v * scale).normalize();
+            let expected = a.dot(&u.cross(&v)).signum();
+            assert_eq!(orientation(&a, &b, &c).signum(), expected, "scale {scale}");
+            assert_eq!(orientation(&a, &c, &b).signum(), -expected, "scale {scale}");
+        }
     }
 
     #[test]

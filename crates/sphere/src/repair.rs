@@ -12,7 +12,7 @@
 use empiq_mesh::Vec3;
 
 use crate::pattern::MeshPattern;
-use crate::quality::count_flips;
+use crate::quality::{count_flips, orientation};
 
 /// At most this many rounds.
 const MAX_ROUNDS: usize = 60;
@@ -25,8 +25,11 @@ fn flipped_faces(sphere: &[Vec3], triangles: &[[u32; 3]]) -> Vec<usize> {
         .iter()
         .enumerate()
         .filter(|(_, t)| {
-            let det =
-                sphere[t[0] as usize].dot(&sphere[t[1] as usize].cross(&sphere[t[2] as usize]));
+            let det = orientation(
+                &sphere[t[0] as usize],
+                &sphere[t[1] as usize],
+                &sphere[t[2] as usize],
+            );
             det <= 0.0 || det.is_nan()
         })
         .map(|(f, _)| f)

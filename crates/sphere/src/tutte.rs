@@ -43,7 +43,7 @@ pub(crate) fn tutte(problem: &Problem<'_>) -> Result<TutteOutput, SolveFailure> 
     let (fixed, targets) = triangle_boundary(n, problem.triangles[big], corners);
     // Each edge lies in two faces: −1/2 from each.
     let couplings = vec![[-0.5; 3]; problem.triangles.len()];
-    let mut z = problem.solve_dirichlet(&couplings, &fixed, &targets)?;
+    let mut z = problem.solve_dirichlet(&couplings, &fixed, &targets, false)?;
     let folds = planar_folds(&z, problem.triangles, big);
     centre_and_balance_scale(&mut z, problem.triangles, big);
     let sphere: Vec<Vec3> = z.par_iter().map(|&p| inverse_north(p)).collect();
