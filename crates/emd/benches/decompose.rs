@@ -1,6 +1,8 @@
 //! Benchmarks of issue 4 (group "emd"), release profile, on a 10,242-vertex bumpy,
-//! sheared icosphere (a proxy of similar size for the david mesh, 10,671 vertices,
-//! whose real run the CLI benchmarks wire up):
+//! sheared, rippled icosphere (`support::detailed_sphere(5, 0.05)`): a proxy for the
+//! david mesh (10,671 vertices) of similar size whose radius has about as many
+//! extrema at the first sift (73 maxima, 78 minima; david: 78 maxima). The real david
+//! run is wired up by the CLI benchmarks.
 //! * `default_10k`: the default options (envelope, stop rule) to the residual;
 //! * `paper_kriging_fixed10_imfs11_10k`: the paper-faithful work, kriging-linear,
 //!   fixed:10, at most 11 IMFs (target: ≤ 0.37 s for david).
@@ -14,7 +16,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use empiq_emd::{EmdOptions, EnvelopeKind, Signal, StopRule, decompose};
 
 fn emd(c: &mut Criterion) {
-    let (mesh, sphere) = support::bumpy_sphere(5, 0.04);
+    let (mesh, sphere) = support::detailed_sphere(5, 0.05);
     let radius = Signal::radius(&mesh, None)
         .unwrap()
         .channels

@@ -94,6 +94,8 @@ const PIVOT_RATIO: f64 = 1e-13;
 /// Interpolation error (relative to max|z|, at least 1) above which an unregularised
 /// fit is redone with a nugget.
 const INTERPOLATION_TOLERANCE: f64 = 1e-8;
+/// Dense systems smaller than this are factored sequentially.
+const SEQUENTIAL_BELOW: usize = 768;
 /// Tolerance on |p + q|∞ for two unit vectors to count as antipodal.
 const ANTIPODAL_TOLERANCE: f64 = 1e-10;
 
@@ -274,6 +276,9 @@ pub(crate) fn lu_solve(
 ) -> bool {
     let m = rhs.len();
     debug_assert_eq!(matrix.len(), m * m);
+    // Splitting small factorisations across tasks costs more than it saves; the
+    // choice depends only on m, so results stay independent of the pool size.
+    let par = if m < SEQUENTIAL_BELOW { Par::Seq } else { par };
     perm.resize(m, 0);
     perm_inv.resize(m, 0);
     let mut a = MatMut::from_column_major_slice_mut(matrix, m, m);
