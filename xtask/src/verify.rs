@@ -12,9 +12,9 @@
 //!    IMFs and residual sum back to the signal within 1e-12·max|x|; the IMF
 //!    count and the extrema at the start of each IMF are recorded, and a count
 //!    that does not fall from one IMF to the next is noted;
-//! 4. **emq**: a `.emq` round trip is bit-exact (SKIPPED until `empiq_io::emq` exists);
-//! 5. **reconstruct**: the mesh rebuilt from the decomposition equals the input
-//!    within 1e-9 × its bounding-box diagonal (the maximum error is reported).
+//! 4. **emq**: writing the result as `.emq` and reading it back is bit-exact;
+//! 5. **reconstruct**: the mesh rebuilt from the file read back equals the
+//!    input within 1e-9 × its bounding-box diagonal (the maximum error is reported).
 //!
 //! A mesh passes when no step fails; the task exits non-zero otherwise. A
 //! panic in a library is caught and reported as that mesh's failure, so one
@@ -28,8 +28,9 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use empiquency::corpus::{Corpus, Entry, Expect};
 use empiquency::emd::{Decomposition, EmdOptions, Signal, decompose};
+use empiquency::io::emq::{self, EmqFile, Provenance};
 use empiquency::mesh::{SphereMesh, analyze, geometry::bounding_box_diagonal, weld};
-use empiquency::sphere::{ParamOptions, parametrize};
+use empiquency::sphere::{ParamOptions, SphericalParametrization, parametrize};
 use serde_json::{Value, json};
 
 use crate::args::Args;
@@ -56,7 +57,6 @@ const GEOMETRY_TOLERANCE: f64 = 1e-9;
 enum Outcome {
     Pass(String),
     Fail(String),
-    Skipped(String),
 }
 
 /// A step's name and outcome.
@@ -129,13 +129,6 @@ impl MeshResult {
         });
     }
 
-    fn skip(&mut self, name: &'static str, detail: impl Into<String>) {
-        self.steps.push(Step {
-            name,
-            outcome: Outcome::Skipped(detail.into()),
-        });
-    }
-
     fn failures(&self) -> Vec<String> {
         self.steps
             .iter()
@@ -196,22 +189,6 @@ pub fn run(mut args: Args) -> Result<ExitCode> {
             for note in &r.notes {
                 println!("  {}: {note}", r.label);
             }
-        }
-    }
-    let skipped: Vec<String> = results
-        .iter()
-        .flat_map(|r| &r.steps)
-        .filter_map(|s| match &s.outcome {
-            Outcome::Skipped(why) => Some(format!("{}: {why}", s.name)),
-            _ => None,
-        })
-        .collect::<std::collections::BTreeSet<_>>()
-        .into_iter()
-        .collect();
-    if !skipped.is_empty() {
-        println!("\nskipped steps:");
-        for s in &skipped {
-            println!("  {s}");
         }
     }
     if !failed.is_empty() {
@@ -482,18 +459,17 @@ fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
             }
         };
     let seconds = start.elapsed().as_secs_f64();
-    let Some(reconstruction) = check_decomposition(&decomposition, x, seconds, result) else {
+    if !check_decomposition(&decomposition, x, seconds, result) {
+        return;
+    }
+
+    // 4. The .emq round trip, bit-exact.
+    let Some(back) = emq_round_trip(mesh, &map, &signal, decomposition, result) else {
         return;
     };
 
-    // 4. The .emq round trip.
-    result.skip(
-        "emq",
-        "SKIPPED (not implemented): empiq_io::emq does not exist yet",
-    );
-
-    // 5. Reconstruct the mesh (from the in-memory decomposition until .emq exists).
-    let positions = match signal.positions(&[&reconstruction]) {
+    // 5. Reconstruct the mesh from what the file holds.
+    let positions = match back.reconstruct_positions() {
         Ok(p) => p,
         Err(e) => {
             result.fail("reconstruct", e.to_string());
@@ -508,7 +484,7 @@ fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
     let diagonal = bounding_box_diagonal(mesh.positions());
     let relative = error / diagonal;
     result.geometry_error = Some(relative);
-    if relative <= GEOMETRY_TOLERANCE {
+    if positions.len() == mesh.vertex_count() && relative <= GEOMETRY_TOLERANCE {
         result.pass(
             "reconstruct",
             format!("max vertex error {} × bbox diagonal", sig3(relative)),
@@ -517,20 +493,112 @@ fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
         result.fail(
             "reconstruct",
             format!(
-                "max vertex error {} × bbox diagonal exceeds {GEOMETRY_TOLERANCE:e}",
+                "{} positions, max vertex error {} × bbox diagonal (limit {GEOMETRY_TOLERANCE:e})",
+                positions.len(),
                 sig3(relative)
             ),
         );
     }
 }
 
-/// Step 3's checks; returns Σ IMFs + residual when the decomposition is usable.
+/// Step 4: writes the decomposition as `.emq`, reads it back and checks that
+/// nothing changed: every array bit for bit, the decoded file equal to the
+/// written one, and re-encoding it gives the bytes on disk. Returns the file
+/// read back.
+fn emq_round_trip(
+    mesh: &SphereMesh,
+    map: &SphericalParametrization,
+    signal: &Signal,
+    decomposition: Decomposition,
+    result: &mut MeshResult,
+) -> Option<EmqFile> {
+    let provenance = Provenance {
+        tool_version: format!("xtask verify {}", env!("CARGO_PKG_VERSION")),
+        input_file: Some(result.path.clone()),
+        created: emq::creation_time_now(),
+    };
+    let options = decomposition.options.clone();
+    let file = match EmqFile::from_parts(mesh, map, signal, &[decomposition], &options, provenance)
+    {
+        Ok(f) => f,
+        Err(e) => {
+            result.fail("emq", format!("assembling the file: {e}"));
+            return None;
+        }
+    };
+    let path = std::env::temp_dir().join(format!(
+        "empiq-verify-{}-{}.emq",
+        std::process::id(),
+        result.label.replace(['/', ':'], "_")
+    ));
+    let outcome = (|| -> Result<(EmqFile, Vec<u8>), String> {
+        emq::write_emq(&path, &file).map_err(|e| format!("writing: {e}"))?;
+        let on_disk = std::fs::read(&path).map_err(|e| format!("reading back the bytes: {e}"))?;
+        let back = emq::read_emq(&path).map_err(|e| format!("reading: {e}"))?;
+        Ok((back, on_disk))
+    })();
+    let _ = std::fs::remove_file(&path);
+    let (back, on_disk) = match outcome {
+        Ok(x) => x,
+        Err(e) => {
+            result.fail("emq", e);
+            return None;
+        }
+    };
+    let mut differences = Vec::new();
+    let bits = |a: &[f64], b: &[f64]| {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    };
+    let flat = |v: &[empiquency::mesh::Vec3]| -> Vec<f64> {
+        v.iter().flat_map(|p| [p.x, p.y, p.z]).collect()
+    };
+    if !bits(&flat(&back.positions), &flat(&file.positions)) {
+        differences.push("positions".to_owned());
+    }
+    if back.triangles != file.triangles {
+        differences.push("triangles".to_owned());
+    }
+    if !bits(&flat(&back.sphere), &flat(&file.sphere)) {
+        differences.push("sphere".to_owned());
+    }
+    for (c, (a, b)) in back.channels.iter().zip(&file.channels).enumerate() {
+        if !bits(&a.imfs, &b.imfs) {
+            differences.push(format!("channel {c} IMFs"));
+        }
+        if !bits(&a.residual, &b.residual) {
+            differences.push(format!("channel {c} residual"));
+        }
+    }
+    if back != file {
+        differences.push("the decoded file differs from the written one".to_owned());
+    }
+    match emq::encode_emq(&back) {
+        Ok(bytes) if bytes == on_disk => {}
+        Ok(_) => differences.push("re-encoding the file read back gives other bytes".to_owned()),
+        Err(e) => differences.push(format!("re-encoding failed: {e}")),
+    }
+    if differences.is_empty() {
+        result.pass(
+            "emq",
+            format!("{} bytes, bit-exact round trip", on_disk.len()),
+        );
+        Some(back)
+    } else {
+        result.fail(
+            "emq",
+            format!("round trip changed: {}", differences.join(", ")),
+        );
+        None
+    }
+}
+
+/// Step 3's checks; true when the decomposition is usable.
 fn check_decomposition(
     d: &Decomposition,
     x: &[f64],
     seconds: f64,
     result: &mut MeshResult,
-) -> Option<Vec<f64>> {
+) -> bool {
     let v = x.len();
     let k = d.imf_count();
     if d.vertex_count != v || d.imfs.len() != k * v || d.residual.len() != v {
@@ -543,21 +611,21 @@ fn check_decomposition(
                 d.residual.len()
             ),
         );
-        return None;
+        return false;
     }
     if let Some(i) = d.imfs.iter().position(|c| !c.is_finite()) {
         result.fail(
             "decompose",
             format!("IMF {} vertex {} is {}", i / v + 1, i % v, d.imfs[i]),
         );
-        return None;
+        return false;
     }
     if let Some(i) = d.residual.iter().position(|c| !c.is_finite()) {
         result.fail(
             "decompose",
             format!("the residual at vertex {i} is {}", d.residual[i]),
         );
-        return None;
+        return false;
     }
     let reconstruction = d.reconstruct();
     let error = reconstruction
@@ -605,7 +673,7 @@ fn check_decomposition(
                 sig3(error / scale)
             ),
         );
-        Some(reconstruction)
+        true
     } else {
         result.fail(
             "decompose",
@@ -614,7 +682,7 @@ fn check_decomposition(
                 sig3(error / scale)
             ),
         );
-        None
+        false
     }
 }
 
@@ -666,7 +734,6 @@ fn json_report(datasets: &[Dataset], results: &[MeshResult], quick: bool, second
                     let (status, detail) = match &s.outcome {
                         Outcome::Pass(d) => ("pass", d),
                         Outcome::Fail(d) => ("fail", d),
-                        Outcome::Skipped(d) => ("skipped", d),
                     };
                     json!({"step": s.name, "status": status, "detail": detail})
                 })

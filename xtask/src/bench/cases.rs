@@ -10,10 +10,16 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail, ensure};
-use empiquency::emd::{EmdOptions, EnvelopeKind, Signal, StopRule, decompose};
+use empiquency::emd::{
+    Decomposition, EmdOptions, EnvelopeKind, ExtremaCount, ImfDiagnostics, Signal, StopReason,
+    StopRule, decompose,
+};
+use empiquency::io::emq::{self, EmqFile, Provenance};
 use empiquency::mesh::{SphereMesh, Vec3};
 use empiquency::render::{Colouring, Panel, RenderOptions, render_panel};
-use empiquency::sphere::{ParamOptions, SphericalParametrization, parametrize};
+use empiquency::sphere::{
+    Method, ParamOptions, ParamReport, SphericalParametrization, parametrize,
+};
 use serde_json::{Map, Value, json};
 
 use super::meshes::{corpus_soup, subdivided, validated, with_noise};
@@ -45,6 +51,8 @@ pub struct Case {
     /// Address-space limit of the child process, so a runaway case fails
     /// instead of exhausting the shared machine.
     pub memory_cap_bytes: u64,
+    /// Wall-clock limit of the child process; a case stopped there misses its target.
+    pub time_limit_seconds: u64,
     /// The work.
     pub run: fn(usize) -> Result<Sample>,
 }
@@ -88,6 +96,7 @@ pub fn all() -> Vec<Case> {
         target_note,
         runs,
         memory_cap_bytes: 8 * GB,
+        time_limit_seconds: 300,
         run,
     };
     vec![
@@ -187,21 +196,21 @@ pub fn all() -> Vec<Case> {
         case(
             "emq-write",
             5,
-            ".emq write, 1M vertices, 12 IMFs",
+            ".emq atomic write, turbineblade ×2 (≈1.59M V), 12 IMFs",
             None,
             None,
-            "near disk speed",
+            "near disk speed: ≤ 2 × a raw atomic write of the same bytes",
             3,
             emq_write,
         ),
         case(
             "emq-read",
             5,
-            ".emq read + validate, 1M vertices, 12 IMFs",
+            ".emq read + validate, turbineblade ×2 (≈1.59M V), 12 IMFs",
             None,
             None,
-            "near disk speed",
-            3,
+            "near disk speed: ≤ 2 × fs::read of the same file",
+            5,
             emq_read,
         ),
         case(
@@ -216,6 +225,7 @@ pub fn all() -> Vec<Case> {
         ),
         Case {
             memory_cap_bytes: 12 * GB,
+            time_limit_seconds: 900,
             ..case(
                 "scale-1m",
                 8,
@@ -230,7 +240,7 @@ pub fn all() -> Vec<Case> {
         case(
             "scale-sift-134k",
             8,
-            "time per sift, igea + noise (134,345 V), default options, 2 IMFs",
+            "time per sift, igea + noise (134,345 V), default envelope, 2 sifts of IMF 1",
             None,
             None,
             "",
@@ -239,10 +249,11 @@ pub fn all() -> Vec<Case> {
         ),
         Case {
             memory_cap_bytes: 10 * GB,
+            time_limit_seconds: 600,
             ..case(
                 "scale-sift-537k",
                 8,
-                "time per sift, igea ×1 subdivided + noise (≈537k V), default options, 2 IMFs",
+                "time per sift, igea ×1 subdivided + noise (≈537k V), default envelope, 2 sifts of IMF 1",
                 None,
                 None,
                 "",
@@ -252,10 +263,11 @@ pub fn all() -> Vec<Case> {
         },
         Case {
             memory_cap_bytes: 12 * GB,
+            time_limit_seconds: 900,
             ..case(
                 "scale-sift-2.1m",
                 8,
-                "time per sift, igea ×2 subdivided + noise (≈2.15M V), default options, 2 IMFs",
+                "time per sift, igea ×2 subdivided + noise (≈2.15M V), default envelope, 2 sifts of IMF 1",
                 None,
                 None,
                 "",
@@ -436,19 +448,171 @@ fn decompose_default_lion(runs: usize) -> Result<Sample> {
     Ok(s)
 }
 
-fn not_implemented(what: &str) -> Result<Sample> {
-    Ok(Sample {
-        skipped: Some(format!("SKIPPED (not implemented): {what}")),
+/// IMFs in the `.emq` benchmark file.
+const EMQ_IMFS: usize = 12;
+
+/// A 12-IMF radius `.emq` of turbineblade ×2 (≈1.59M vertices). The sphere is
+/// the central projection (evaluated, not parametrised: this measures IO) and
+/// the IMFs are fixed-seed random values; the layout does not care.
+fn emq_file() -> Result<EmqFile> {
+    let mesh = validated(subdivided(corpus_soup(TURBINE)?, 2))?;
+    let signal = Signal::radius(&mesh, None)?;
+    let directions = match &signal.geometry {
+        empiquency::emd::SignalGeometry::Radial { directions, .. } => directions.clone(),
+        _ => bail!("the radius signal has directions"),
+    };
+    let quality = empiquency::sphere::evaluate(&mesh, &directions)?;
+    let map = SphericalParametrization {
+        positions: directions,
+        report: ParamReport {
+            requested: Method::External,
+            method: Method::External,
+            iterations: 0,
+            seconds: 0.0,
+            quality,
+            diagnostics: Default::default(),
+        },
+    };
+    let v = mesh.vertex_count();
+    let mut rng = empiquency::mesh::shapes::SplitMix64::new(super::meshes::NOISE_SEED);
+    let imfs: Vec<f64> = (0..EMQ_IMFS * v).map(|_| rng.next_f64() - 0.5).collect();
+    let x = &signal.channels[0].values;
+    let mut residual = x.clone();
+    for k in 0..EMQ_IMFS {
+        for (r, c) in residual.iter_mut().zip(&imfs[k * v..(k + 1) * v]) {
+            *r -= c;
+        }
+    }
+    let count = ExtremaCount {
+        maxima: 1000,
+        minima: 1000,
+    };
+    let diagnostics = ImfDiagnostics {
+        sifts: 2,
+        stop: StopReason::FixedCount,
+        first_sift: count,
+        last_sift: count,
+        imf_extrema: count,
+        rms: 0.29,
+        energy: 0.083 * v as f64,
+        regularised: false,
+        max_nugget: 0.0,
+        max_interpolation_error: 0.0,
+    };
+    let options = EmdOptions::default();
+    let decomposition = Decomposition {
+        vertex_count: v,
+        imfs,
+        residual,
+        diagnostics: vec![diagnostics; EMQ_IMFS],
+        orthogonality_index: 0.0,
+        reconstruction_error: 0.0,
+        signal_max_abs: x.iter().fold(0.0, |m: f64, a| m.max(a.abs())),
+        options: options.clone(),
+        timings: Default::default(),
+    };
+    let provenance = Provenance {
+        tool_version: "xtask bench".to_owned(),
+        input_file: Some(TURBINE.to_owned()),
+        created: emq::rfc3339_utc(0),
+    };
+    Ok(EmqFile::from_parts(
+        &mesh,
+        &map,
+        &signal,
+        &[decomposition],
+        &options,
+        provenance,
+    )?)
+}
+
+/// Where the benchmark writes its `.emq` (on the disk of the workspace, not a tmpfs).
+fn emq_path() -> Result<std::path::PathBuf> {
+    let dir = empiquency::corpus::workspace_root()
+        .join("target")
+        .join("tmp");
+    std::fs::create_dir_all(&dir)?;
+    Ok(dir.join(format!("xtask-bench-{}.emq", std::process::id())))
+}
+
+/// Records size and throughput, and misses "near disk speed" when the `.emq`
+/// operation takes over twice the raw file operation on the same bytes.
+fn emq_figures(s: &mut Sample, v: usize, size: usize, raw: &[f64], what: &str) {
+    let (Some(ours), Some(raw)) = (super::median(&s.seconds), super::median(raw)) else {
+        return;
+    };
+    let mb = size as f64 / 1e6;
+    s.figure("vertices", v, format!("{v} V, {EMQ_IMFS} IMFs"));
+    s.figure("megabytes", mb, format!("{mb:.0} MB"));
+    s.figure(
+        "megabytes_per_second",
+        mb / ours,
+        format!("{:.0} MB/s", mb / ours),
+    );
+    s.figure(
+        "raw_seconds",
+        raw,
+        format!("raw {what} {:.3} s ({:.0} MB/s)", raw, mb / raw),
+    );
+    if ours > 2.0 * raw {
+        s.misses
+            .push(format!("{ours:.3} s > 2 × raw {what} {raw:.3} s"));
+    }
+}
+
+fn emq_write(runs: usize) -> Result<Sample> {
+    let file = emq_file()?;
+    let path = emq_path()?;
+    let bytes = emq::encode_emq(&file)?;
+    let measured = (|| -> Result<_> {
+        let (raw, ()) = timed(runs, || {
+            empiquency::io::atomic::write_atomic(&path, |w| std::io::Write::write_all(w, &bytes))?;
+            Ok(())
+        })?;
+        let (seconds, ()) = timed(runs, || Ok(emq::write_emq(&path, &file)?))?;
+        Ok((raw, seconds, std::fs::read(&path)?))
+    })();
+    let _ = std::fs::remove_file(&path);
+    let (raw, seconds, written) = measured?;
+    ensure!(
+        written == bytes,
+        "write_emq wrote other bytes than encode_emq"
+    );
+    let mut s = Sample {
+        seconds,
         ..Sample::default()
-    })
+    };
+    emq_figures(
+        &mut s,
+        file.vertex_count(),
+        bytes.len(),
+        &raw,
+        "atomic write",
+    );
+    Ok(s)
 }
 
-fn emq_write(_runs: usize) -> Result<Sample> {
-    not_implemented("empiq_io::emq does not exist yet")
-}
-
-fn emq_read(_runs: usize) -> Result<Sample> {
-    not_implemented("empiq_io::emq does not exist yet")
+fn emq_read(runs: usize) -> Result<Sample> {
+    let file = emq_file()?;
+    let path = emq_path()?;
+    emq::write_emq(&path, &file)?;
+    let measured = (|| -> Result<_> {
+        let (raw, size) = timed(runs, || Ok(std::fs::read(&path)?.len()))?;
+        let (seconds, back) = timed(runs, || Ok(emq::read_emq(&path)?))?;
+        Ok((raw, size, seconds, back))
+    })();
+    let _ = std::fs::remove_file(&path);
+    let (raw, size, seconds, back) = measured?;
+    ensure!(
+        back == file,
+        "the file read back differs from the one written"
+    );
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    emq_figures(&mut s, file.vertex_count(), size, &raw, "fs::read");
+    Ok(s)
 }
 
 fn render_lion(runs: usize) -> Result<Sample> {
@@ -530,12 +694,15 @@ fn scale_1m(runs: usize) -> Result<Sample> {
     Ok(s)
 }
 
-/// Seconds per sift of the first two IMFs with the default options, set-up excluded.
+/// Seconds per sift with the default envelope, set-up excluded: two sifts of
+/// the first IMF (`fixed:2`, one IMF), since the cost of a sift does not depend
+/// on the stopping rule and the first IMF has the most extrema.
 fn sift_rate(subdivisions: u32) -> Result<Sample> {
     let mesh = validated(with_noise(subdivided(corpus_soup(IGEA)?, subdivisions)))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
     let options = EmdOptions {
-        max_imfs: 2,
+        stop: StopRule::Fixed(2),
+        max_imfs: 1,
         ..EmdOptions::default()
     };
     let (seconds, d) = timed(1, || {
@@ -606,7 +773,7 @@ mod tests {
                 "{} has no target",
                 c.id
             );
-            assert!(c.runs >= 1 && c.memory_cap_bytes >= GB);
+            assert!(c.runs >= 1 && c.memory_cap_bytes >= GB && c.time_limit_seconds >= 60);
         }
     }
 

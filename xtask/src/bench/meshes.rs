@@ -7,12 +7,14 @@
 //! few extrema; issue 8 asks for noise "so that the first IMFs have many
 //! extrema": every vertex moves along its direction from the surface centroid
 //! by up to ±[`NOISE_AMPLITUDE`] × the mean edge length, from a fixed seed.
+//! Measured on igea's radius: 0.01 leaves 554 extrema at 134k vertices and
+//! 894 at 537k; 0.2 gives about 6,500 and 25,000 ("tens of thousands").
 
 use anyhow::{Context, Result};
 use empiquency::mesh::{SphereMesh, TriangleSoup, geometry::surface_centroid, shapes};
 
 /// Largest radial displacement, as a fraction of the mean edge length.
-pub const NOISE_AMPLITUDE: f64 = 0.01;
+pub const NOISE_AMPLITUDE: f64 = 0.2;
 /// The seed of the noise.
 pub const NOISE_SEED: u64 = 0x00E3_B1C0_2026;
 

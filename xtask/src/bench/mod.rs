@@ -32,6 +32,7 @@ use std::io::BufRead;
 use std::os::unix::process::ExitStatusExt;
 use std::path::PathBuf;
 use std::process::{Command, ExitCode, Stdio};
+use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, anyhow, bail};
 use empiquency::corpus::workspace_root;
@@ -124,7 +125,8 @@ pub fn run(mut args: Args) -> Result<ExitCode> {
     }
 
     let machine_line = machine::description();
-    println!("machine: {machine_line}");
+    let load = machine::load_average().unwrap_or_else(|| "unknown".into());
+    println!("machine: {machine_line}; load average at start {load}");
     let mut measured = Vec::new();
     for case in &selected {
         eprintln!("== {} ({})", case.id, case.what);
@@ -173,7 +175,14 @@ pub fn run(mut args: Args) -> Result<ExitCode> {
     println!("threads per case: {threads} (rayon default: one per core)");
 
     if !no_write {
-        let path = write_record(&all, &measured, growth.as_ref(), &machine_line, threads)?;
+        let path = write_record(
+            &all,
+            &measured,
+            growth.as_ref(),
+            &machine_line,
+            &load,
+            threads,
+        )?;
         println!("rewrote {}", path.display());
     }
     let bad = measured
@@ -229,6 +238,9 @@ fn measure(case: &Case, runs: usize) -> Measured<'_> {
     };
     match spawn_case(case, runs) {
         Ok(result) => absorb(&mut m, &result),
+        Err(e) if e.to_string().contains("time limit") => {
+            m.verdict = Verdict::Miss(vec![format!("{e:#}")]);
+        }
         Err(e) => m.verdict = Verdict::Error(format!("{e:#}")),
     }
     m
@@ -252,15 +264,41 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
         .spawn()
         .context("starting the case's process")?;
     let stdout = child.stdout.take().context("the child's stdout")?;
-    let mut result = None;
-    for line in std::io::BufReader::new(stdout).lines() {
-        let line = line.context("reading the child's output")?;
-        match line.strip_prefix(RESULT_PREFIX) {
-            Some(json) => result = Some(serde_json::from_str::<Value>(json)?),
-            None => println!("   {line}"),
+    // Read the child's output on a thread, so that this one can enforce the time limit.
+    let reader = std::thread::spawn(move || -> Result<Option<Value>> {
+        let mut result = None;
+        for line in std::io::BufReader::new(stdout).lines() {
+            let line = line.context("reading the child's output")?;
+            match line.strip_prefix(RESULT_PREFIX) {
+                Some(json) => result = Some(serde_json::from_str::<Value>(json)?),
+                None => println!("   {line}"),
+            }
         }
-    }
-    let status = child.wait()?;
+        Ok(result)
+    });
+    let started = Instant::now();
+    let limit = Duration::from_secs(case.time_limit_seconds);
+    let status = loop {
+        if let Some(status) = child.try_wait()? {
+            break status;
+        }
+        if started.elapsed() > limit {
+            // The child is this process's own: `sh` exec'd into xtask, same pid.
+            child
+                .kill()
+                .context("stopping the case at its time limit")?;
+            child.wait()?;
+            let _ = reader.join();
+            bail!(
+                "stopped after {} s, the case's time limit",
+                case.time_limit_seconds
+            );
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let result = reader
+        .join()
+        .map_err(|_| anyhow!("the output reader panicked"))??;
     if let Some(result) = result {
         return Ok(result);
     }
@@ -498,6 +536,7 @@ fn write_record(
     measured: &[Measured<'_>],
     growth: Option<&Growth>,
     machine_line: &str,
+    load: &str,
     threads: u64,
 ) -> Result<PathBuf> {
     let path = workspace_root().join("docs").join("PERFORMANCE.md");
@@ -545,7 +584,8 @@ fn write_record(
     let mut order: Vec<String> = all.iter().map(|c| c.id.to_owned()).collect();
     order.push(GROWTH_ID.to_owned());
     let preamble = format!(
-        "Last run {date} on {machine_line}; {threads} threads per case; release build, \
+        "Last run {date} on {machine_line} (load average {load} at the start: other \
+         builds share the machine); {threads} threads per case; release build, \
          one process per case, set-up untimed; peak RSS is the process's VmHWM. \
          Million-vertex meshes are midpoint subdivisions of corpus meshes \
          (the scaling cases add radial noise of ±{} mean edge lengths, seed {:#x}).",
