@@ -4,7 +4,7 @@
 //! per-process high-water mark, so it is only meaningful in a fresh process.
 //!
 //! ```text
-//! cargo run --release -p empiq-sphere --example million -- [MESH] [SUBDIVISIONS] [nd|amd] [SOUTH_FRACTION]
+//! cargo run --release -p empiq-sphere --example million -- [MESH] [SUBDIVISIONS] [auto|nd|amd] [SOUTH_FRACTION]
 //! ```
 //!
 //! Default: `../shared/data/genus0/vtk-data/turbineblade.ply` midpoint-subdivided
@@ -39,8 +39,9 @@ fn main() {
         .unwrap_or(2);
     let ordering = match args.next().as_deref() {
         Some("amd") => FillOrdering::Amd,
-        Some("nd") | None => FillOrdering::NestedDissection,
-        Some(other) => panic!("unknown ordering {other} (nd or amd)"),
+        Some("nd") => FillOrdering::NestedDissection,
+        Some("auto") | None => FillOrdering::Auto,
+        Some(other) => panic!("unknown ordering {other} (auto, nd or amd)"),
     };
     let south_fraction: f64 = args
         .next()

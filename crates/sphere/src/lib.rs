@@ -123,12 +123,19 @@ pub enum Sweep {
 /// Fill-reducing ordering of the sparse Cholesky factorisations.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum FillOrdering {
-    /// Geometric nested dissection (recursive coordinate bisection); the default.
+    /// Nested dissection below [`AUTO_ORDERING_SWITCH`] vertices, AMD from
+    /// there on (the faster of the two in our measurements, see
+    /// docs/PARAMETRIZATION.md); the default.
     #[default]
+    Auto,
+    /// Geometric nested dissection (recursive coordinate bisection).
     NestedDissection,
     /// faer's approximate minimum degree.
     Amd,
 }
+
+/// Vertex count from which [`FillOrdering::Auto`] picks AMD.
+pub const AUTO_ORDERING_SWITCH: usize = 250_000;
 
 /// Options of [`parametrize`]. Fields that a method does not use are ignored.
 #[derive(Clone, Debug, PartialEq)]
@@ -169,7 +176,7 @@ impl Default for ParamOptions {
             tolerance: 1e-7,
             south_fraction: 0.05,
             balance: true,
-            ordering: FillOrdering::NestedDissection,
+            ordering: FillOrdering::Auto,
             external_sphere: None,
         }
     }
