@@ -5,7 +5,9 @@
 //! [`StopRule`], capped by `max_sifts`, or when h runs out of extrema (fewer than two
 //! maxima or minima); h is then an IMF and is subtracted from the remainder. IMFs are
 //! extracted until `max_imfs`, or until the remainder has fewer than two maxima or
-//! fewer than two minima: that remainder is the residual.
+//! fewer than two minima, or until a sifted IMF is at the signal's rounding level
+//! (max|c| ≤ 64ε·max|x|, e.g. a constant remainder, whose envelopes reproduce it):
+//! that remainder is the residual.
 //!
 //! The residual is recomputed at the end as x − Σ_k c_k with a compensated
 //! (Neumaier) sum of the IMFs, so that summing the IMFs in order and then the residual
@@ -235,6 +237,9 @@ pub fn envelope_pair(
     })
 }
 
+/// IMFs with max|c| ≤ ROUNDING_LEVEL · max|x| are rounding noise and end the extraction.
+const ROUNDING_LEVEL: f64 = 64.0 * f64::EPSILON;
+
 /// Per-chunk statistics of one sift's update.
 #[derive(Clone, Copy, Default)]
 struct SiftStats {
@@ -322,6 +327,7 @@ impl Decomposer {
             ..Default::default()
         };
 
+        let signal_scale = max_abs(x);
         let mut remainder = x.to_vec();
         let mut imfs: Vec<f64> = Vec::new();
         let mut diagnostics = Vec::new();
@@ -456,6 +462,12 @@ impl Decomposer {
                     diag.stop = reason;
                     break;
                 }
+            }
+            // An IMF at the rounding level of the signal (a constant or linear-like
+            // remainder whose envelopes reproduce it) carries nothing: stop, and the
+            // remainder is the residual.
+            if max_abs(&h) <= ROUNDING_LEVEL * signal_scale {
+                break 'imfs;
             }
             let t = Instant::now();
             diag.imf_extrema = ExtremaCount {

@@ -389,6 +389,24 @@ fn radius_and_xyz_signals_rebuild_the_mesh() {
     ));
 }
 
+/// A constant has plateau extrema (by index) but nothing to extract: no IMF at the
+/// rounding level is produced, and the residual is the signal itself.
+#[test]
+fn a_constant_signal_is_its_own_residual() {
+    let mesh = icosphere(3);
+    let sphere = mesh.positions().to_vec();
+    for envelope in EnvelopeKind::ALL {
+        let o = EmdOptions {
+            envelope,
+            ..Default::default()
+        };
+        let x = vec![2.5; mesh.vertex_count()];
+        let d = run(&mesh, &sphere, &x, &o);
+        assert_eq!(d.imf_count(), 0, "{envelope}: {:?}", d.diagnostics);
+        assert_eq!(d.residual, x, "{envelope}");
+    }
+}
+
 #[test]
 fn bad_input_is_rejected_with_the_offending_index() {
     let mesh = icosphere(2);
