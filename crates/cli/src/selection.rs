@@ -128,7 +128,7 @@ mod tests {
             ("4..2", "empty"),
             ("x", "not an IMF"),
         ] {
-            let err = parse_selection(text, 5).err().expect(text);
+            let err = parse_selection(text, 5).expect_err(text);
             assert!(err.message.contains(why), "{text}: {}", err.message);
             assert_eq!(err.code, 2);
         }
