@@ -134,7 +134,11 @@ pub fn run(mut args: Args) -> Result<ExitCode> {
         eprintln!("   {}", summary(&m));
         measured.push(m);
     }
-    let growth = growth_row(&measured);
+    let record_path = workspace_root().join("docs").join("PERFORMANCE.md");
+    let recorded = std::fs::read_to_string(&record_path)
+        .map(|d| record::existing_rows(&d))
+        .unwrap_or_default();
+    let growth = growth_row(&measured, &recorded);
 
     let mut t = Table::new(&[
         "case",
@@ -494,20 +498,58 @@ fn log_slope(points: &[(f64, f64)]) -> f64 {
     num / den
 }
 
-/// The growth exponent of the time per sift over the scale-sift cases of this
-/// run, against that of V log V over the same sizes (issue 8).
-fn growth_row(measured: &[Measured<'_>]) -> Option<Growth> {
-    let mut points: Vec<(f64, f64)> = measured
+/// A scaling point `(V, seconds per sift)` from a recorded row's details
+/// ("537374 V, 38.086 s/sift, …"), if the row passed.
+fn recorded_point(line: &str) -> Option<(f64, f64)> {
+    let cells = record::cells(line);
+    let result = cells.get(8)?;
+    if result != "PASS" {
+        return None;
+    }
+    let details = cells.get(9)?;
+    let number_before = |unit: &str| -> Option<f64> {
+        details
+            .split(", ")
+            .find_map(|part| part.strip_suffix(unit))
+            .and_then(|n| n.trim().parse().ok())
+    };
+    Some((number_before(" V")?, number_before(" s/sift")?))
+}
+
+/// The growth exponent of the time per sift over the scale-sift cases (those
+/// of this run, and the passed rows of earlier runs still in the record for
+/// sizes not run now), against that of V log V over the same sizes (issue 8).
+fn growth_row(measured: &[Measured<'_>], recorded: &BTreeMap<String, String>) -> Option<Growth> {
+    let mut points: Vec<(f64, f64)> = Vec::new();
+    let mut dates = Vec::new();
+    for m in measured
         .iter()
-        .filter(|m| m.case.id.starts_with("scale-sift") && m.verdict == Verdict::Pass)
-        .filter_map(|m| {
-            Some((
-                m.figures.get("vertices")?.as_f64()?,
-                m.figures.get("seconds_per_sift")?.as_f64()?,
-            ))
-        })
-        .collect();
-    if points.len() < 2 {
+        .filter(|m| m.case.id.starts_with("scale-sift"))
+    {
+        if m.verdict == Verdict::Pass
+            && let (Some(v), Some(t)) = (
+                m.figures.get("vertices").and_then(Value::as_f64),
+                m.figures.get("seconds_per_sift").and_then(Value::as_f64),
+            )
+        {
+            points.push((v, t));
+        }
+    }
+    let run_now: Vec<&str> = measured.iter().map(|m| m.case.id).collect();
+    for (id, line) in recorded {
+        if id.starts_with("scale-sift")
+            && !run_now.contains(&id.as_str())
+            && let Some(point) = recorded_point(line)
+        {
+            points.push(point);
+            dates.extend(record::cells(line).get(10).cloned());
+        }
+    }
+    if points.len() < 2
+        || measured
+            .iter()
+            .all(|m| !m.case.id.starts_with("scale-sift"))
+    {
         return None;
     }
     points.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -518,6 +560,13 @@ fn growth_row(measured: &[Measured<'_>]) -> Option<Growth> {
         .iter()
         .map(|(v, t)| format!("{:.0}k V: {} s", v / 1000.0, sig3(*t)))
         .collect();
+    dates.sort();
+    dates.dedup();
+    let earlier = if dates.is_empty() {
+        String::new()
+    } else {
+        format!(" (with recorded points of {})", dates.join(", "))
+    };
     Some(Growth {
         target: format!("exponent ≤ V log V's ({limit:.3})"),
         measured: format!("exponent {exponent:.3}"),
@@ -526,7 +575,7 @@ fn growth_row(measured: &[Measured<'_>]) -> Option<Growth> {
         } else {
             Verdict::Miss(vec![format!("{exponent:.3} > {limit:.3}")])
         },
-        details: format!("time per sift, {}", sizes.join("; ")),
+        details: format!("time per sift, {}{earlier}", sizes.join("; ")),
     })
 }
 
@@ -649,6 +698,18 @@ mod tests {
             json!({"seconds": [1.0], "peak_rss_bytes": 1u64, "misses": ["3 flipped triangles"]}),
         );
         assert!(matches!(m.verdict, Verdict::Miss(_)));
+    }
+
+    #[test]
+    fn scaling_points_are_read_back_from_passed_rows() {
+        let mut cells: Vec<String> = record::COLUMNS.iter().map(|_| "-".to_owned()).collect();
+        cells[1] = "`scale-sift-537k`".into();
+        cells[8] = "PASS".into();
+        cells[9] = "537374 V, 38.086 s/sift, setup 4.59 s, 2 sifts".into();
+        let line = record::row(&cells);
+        assert_eq!(recorded_point(&line), Some((537374.0, 38.086)));
+        cells[8] = "MISS (x)".into();
+        assert_eq!(recorded_point(&record::row(&cells)), None);
     }
 
     fn measure_from(case: &Case, result: Value) -> Measured<'_> {

@@ -75,6 +75,21 @@ pub fn rewrite(
     )
 }
 
+/// The generated table lines of a document, by case id.
+pub fn existing_rows(document: &str) -> BTreeMap<String, String> {
+    split(document).map_or_else(BTreeMap::new, |(_, region, _)| table_rows(&region))
+}
+
+/// The cells of a table line, unescaped of nothing (cells never contain `|`).
+pub fn cells(line: &str) -> Vec<String> {
+    line.trim()
+        .trim_start_matches('|')
+        .trim_end_matches('|')
+        .split(" | ")
+        .map(|c| c.trim().to_owned())
+        .collect()
+}
+
 /// (text before BEGIN, the region between the markers, text from after END).
 fn split(document: &str) -> Option<(String, String, String)> {
     let begin = document.find(BEGIN)?;
@@ -116,6 +131,18 @@ mod tests {
         let mut cells: Vec<String> = COLUMNS.iter().map(|_| value.to_owned()).collect();
         cells[1] = format!("`{id}`");
         row(&cells)
+    }
+
+    #[test]
+    fn rows_are_found_again_by_id_and_split_into_cells() {
+        let rows = BTreeMap::from([("a".to_owned(), line("a", "x y"))]);
+        let doc = rewrite(None, "p", &rows, &["a".to_owned()]);
+        let found = existing_rows(&doc);
+        assert_eq!(found.len(), 1);
+        let c = cells(&found["a"]);
+        assert_eq!(c.len(), COLUMNS.len());
+        assert_eq!((c[0].as_str(), c[1].as_str()), ("x y", "`a`"));
+        assert!(existing_rows("no markers").is_empty());
     }
 
     #[test]
