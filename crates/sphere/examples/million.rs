@@ -4,7 +4,7 @@
 //! per-process high-water mark, so it is only meaningful in a fresh process.
 //!
 //! ```text
-//! cargo run --release -p empiq-sphere --example million -- [MESH] [SUBDIVISIONS] [auto|nd|amd] [SOUTH_FRACTION]
+//! cargo run --release -p empiq-sphere --example million -- [MESH] [SUBDIVISIONS] [amd|nd] [SOUTH_FRACTION]
 //! ```
 //!
 //! Default: `../shared/data/genus0/vtk-data/turbineblade.ply` midpoint-subdivided
@@ -38,10 +38,9 @@ fn main() {
         .map(|s| s.parse().expect("subdivision count"))
         .unwrap_or(2);
     let ordering = match args.next().as_deref() {
-        Some("amd") => FillOrdering::Amd,
+        Some("amd") | None => FillOrdering::Amd,
         Some("nd") => FillOrdering::NestedDissection,
-        Some("auto") | None => FillOrdering::Auto,
-        Some(other) => panic!("unknown ordering {other} (auto, nd or amd)"),
+        Some(other) => panic!("unknown ordering {other} (amd or nd)"),
     };
     let south_fraction: f64 = args
         .next()

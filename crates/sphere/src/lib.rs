@@ -123,19 +123,14 @@ pub enum Sweep {
 /// Fill-reducing ordering of the sparse Cholesky factorisations.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum FillOrdering {
-    /// Nested dissection below [`AUTO_ORDERING_SWITCH`] vertices, AMD from
-    /// there on (the faster of the two in our measurements, see
-    /// docs/PARAMETRIZATION.md); the default.
+    /// faer's approximate minimum degree; the default (faster on brain,
+    /// lion and the 1.6M-vertex benchmark, see docs/PARAMETRIZATION.md).
     #[default]
-    Auto,
-    /// Geometric nested dissection (recursive coordinate bisection).
-    NestedDissection,
-    /// faer's approximate minimum degree.
     Amd,
+    /// Geometric nested dissection (recursive coordinate bisection): faster
+    /// on smooth scans such as igea, slower on folded or thin shapes.
+    NestedDissection,
 }
-
-/// Vertex count from which [`FillOrdering::Auto`] picks AMD.
-pub const AUTO_ORDERING_SWITCH: usize = 250_000;
 
 /// Options of [`parametrize`]. Fields that a method does not use are ignored.
 #[derive(Clone, Debug, PartialEq)]
@@ -176,7 +171,7 @@ impl Default for ParamOptions {
             tolerance: 1e-7,
             south_fraction: 0.05,
             balance: true,
-            ordering: FillOrdering::Auto,
+            ordering: FillOrdering::Amd,
             external_sphere: None,
         }
     }

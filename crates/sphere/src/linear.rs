@@ -67,13 +67,8 @@ impl PatternCholesky {
         let structure =
             SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
         let faer_error = |e| SolveFailure::Faer(format!("{e:?}"));
-        let ordering = match ordering {
-            FillOrdering::Auto if n < crate::AUTO_ORDERING_SWITCH => FillOrdering::NestedDissection,
-            FillOrdering::Auto => FillOrdering::Amd,
-            other => other,
-        };
         let symbolic = match ordering {
-            FillOrdering::Auto | FillOrdering::Amd => factorize_symbolic_cholesky(
+            FillOrdering::Amd => factorize_symbolic_cholesky(
                 structure,
                 Side::Upper,
                 SymmetricOrdering::Amd,

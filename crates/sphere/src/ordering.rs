@@ -4,9 +4,10 @@
 //! small separators (a plane cuts a surface along curves of O(√n) vertices).
 //! Nested dissection, eliminating each half before the separator between
 //! them, bounds the fill by O(n log n) and the work by O(n^1.5) and yields
-//! large dense supernodes. Measured against faer's AMD on these meshes
-//! (see docs/PARAMETRIZATION.md) it factors faster and its ordering costs a
-//! fraction of AMD's.
+//! large dense supernodes. Measured against faer's AMD (see
+//! docs/PARAMETRIZATION.md) it is faster on smooth scans (igea) but slower
+//! on folded or thin shapes (brain, the subdivided turbine blade), where
+//! coordinate cuts make long separators; so it is an option, not the default.
 //!
 //! Algorithm (recursive coordinate bisection): split the vertex set at the
 //! median of each coordinate axis (ties broken by vertex index) and keep the
