@@ -19,6 +19,12 @@
 //! * The spline's linear drift needs four non-coplanar extrema; with fewer, or when
 //!   that system is singular, the constant drift is used instead (not flagged: the
 //!   interpolation stays exact).
+//! * Evaluation is V·n kernel values per fit, the cost of the paper-faithful runs.
+//!   Consecutive sifts share most extrema, so the kernel column φ(·, p_j) of each
+//!   centre is cached over all vertices (up to 256 MiB per engine) and only new
+//!   centres are computed; the envelope is then a weighted sum of columns in centre
+//!   order (more centres than fit fall back to direct evaluation). Either way the
+//!   result depends only on the data, not on the pool.
 //! * Φ and the evaluation use the same φ code with the same argument order, so the
 //!   interpolation error at the extrema is only the solve's rounding.
 
@@ -94,6 +100,9 @@ const PIVOT_RATIO: f64 = 1e-13;
 /// Interpolation error (relative to max|z|, at least 1) above which an unregularised
 /// fit is redone with a nugget.
 const INTERPOLATION_TOLERANCE: f64 = 1e-8;
+/// Memory for cached kernel columns per engine (V values per centre); more centres
+/// than fit are evaluated directly.
+const COLUMN_CACHE_BYTES: usize = 256 << 20;
 /// Dense systems smaller than this are factored sequentially.
 const SEQUENTIAL_BELOW: usize = 768;
 /// Tolerance on |p + q|∞ for two unit vectors to count as antipodal.
@@ -110,6 +119,7 @@ pub struct DenseEnvelope<K: Kernel> {
     perm_inv: Vec<usize>,
     centres: Vec<[f64; 3]>,
     soa: CentresSoa,
+    columns: ColumnCache,
     drift: usize,
     _kernel: K,
 }
@@ -144,6 +154,7 @@ impl<K: Kernel> DenseEnvelope<K> {
             perm_inv: Vec::new(),
             centres: Vec::new(),
             soa: CentresSoa::default(),
+            columns: ColumnCache::default(),
             drift: K::DRIFT,
             _kernel: K::default(),
         }
@@ -192,18 +203,122 @@ impl<K: Kernel> DenseEnvelope<K> {
         )
     }
 
-    /// e(q) = Σ w_i φ(q, p_i) + drift at every vertex.
-    fn evaluate(&self, out: &mut [f64]) {
+    /// e(q) = Σ w_i φ(q, p_i) + drift at every vertex: from cached kernel columns
+    /// when they fit in the cache budget, else directly.
+    fn evaluate(&self, out: &mut [f64], slots: Option<&[u32]>) {
         let n = self.centres.len();
         let (weights, drift) = self.solution.split_at(n);
-        let centres = &self.soa;
         let points = &self.points;
+        if let Some(slots) = slots {
+            let v = points.len();
+            let data = &self.columns.data;
+            out.par_chunks_mut(256).enumerate().for_each(|(c, chunk)| {
+                let first = c * 256;
+                let mut acc = [0.0_f64; 256];
+                let acc = &mut acc[..chunk.len()];
+                for (&slot, &w) in slots.iter().zip(weights) {
+                    let column = &data[slot as usize * v + first..][..chunk.len()];
+                    for (a, k) in acc.iter_mut().zip(column) {
+                        *a += w * k;
+                    }
+                }
+                for (k, (o, a)) in chunk.iter_mut().zip(acc.iter()).enumerate() {
+                    *o = a + drift_value(&points[first + k], drift);
+                }
+            });
+            return;
+        }
+        let centres = &self.soa;
         out.par_chunks_mut(256).enumerate().for_each(|(c, chunk)| {
             for (k, o) in chunk.iter_mut().enumerate() {
                 let q = points[c * 256 + k];
                 *o = kernel_sum::<K>(q, centres, weights) + drift_value(&q, drift);
             }
         });
+    }
+
+    /// Makes the kernel column of every current centre available in the cache, reusing
+    /// those of centres that were already centres in the previous fit (consecutive
+    /// sifts share most extrema). Returns the slot of each centre, or `None` when the
+    /// columns would exceed the cache budget.
+    fn prepare_columns(&mut self, vertices: &[u32]) -> Option<Vec<u32>> {
+        let v = self.points.len();
+        let capacity = COLUMN_CACHE_BYTES / (8 * v.max(1));
+        let cache = &mut self.columns;
+        if vertices.len() > capacity {
+            cache.clear();
+            return None;
+        }
+        // Free the slots of centres that are gone.
+        let mut kept = Vec::with_capacity(vertices.len());
+        for &(vertex, slot) in &cache.slot_of {
+            if vertices.binary_search(&vertex).is_ok() {
+                kept.push((vertex, slot));
+            } else {
+                cache.free.push(slot);
+            }
+        }
+        let mut slots = Vec::with_capacity(vertices.len());
+        let mut fresh: Vec<(u32, u32)> = Vec::new();
+        let mut next = 0;
+        for &vertex in vertices {
+            while next < kept.len() && kept[next].0 < vertex {
+                next += 1;
+            }
+            let slot = if next < kept.len() && kept[next].0 == vertex {
+                kept[next].1
+            } else {
+                let slot = cache.free.pop().unwrap_or_else(|| {
+                    cache.slots += 1;
+                    (cache.slots - 1) as u32
+                });
+                fresh.push((slot, vertex));
+                slot
+            };
+            slots.push(slot);
+        }
+        cache.data.resize(cache.slots * v, 0.0);
+        cache.slot_of = vertices
+            .iter()
+            .copied()
+            .zip(slots.iter().copied())
+            .collect();
+        fresh.sort_unstable();
+        let points = &self.points;
+        cache
+            .data
+            .par_chunks_mut(v)
+            .enumerate()
+            .for_each(|(slot, column)| {
+                if let Ok(i) = fresh.binary_search_by_key(&(slot as u32), |f| f.0) {
+                    let p = points[fresh[i].1 as usize];
+                    for (k, q) in column.iter_mut().zip(points.iter()) {
+                        *k = K::phi(*q, p);
+                    }
+                }
+            });
+        Some(slots)
+    }
+}
+
+/// Kernel columns φ(q, p_j) over all vertices q for the centres of the last fit.
+#[derive(Default)]
+struct ColumnCache {
+    /// (centre vertex, slot), ascending by vertex.
+    slot_of: Vec<(u32, u32)>,
+    /// Slot-major columns, V values each.
+    data: Vec<f64>,
+    /// Slots allocated so far, and those free for reuse.
+    slots: usize,
+    free: Vec<u32>,
+}
+
+impl ColumnCache {
+    fn clear(&mut self) {
+        self.slot_of.clear();
+        self.free.clear();
+        self.slots = 0;
+        self.data = Vec::new();
     }
 }
 
@@ -386,7 +501,8 @@ impl<K: Kernel> Envelope for DenseEnvelope<K> {
         for _attempt in 0..6 {
             self.assemble(nugget);
             if self.factor_and_solve(values) {
-                self.evaluate(out);
+                let slots = self.prepare_columns(vertices);
+                self.evaluate(out, slots.as_deref());
                 let error = vertices
                     .iter()
                     .zip(values)
