@@ -14,7 +14,7 @@
 //! constrained vertices are replaced by the identity and their right-hand side by z.
 //! Q_FF is positive definite as soon as one vertex is constrained (Q's kernel is the
 //! constants on a connected mesh), so a plain sparse Cholesky (faer, AMD ordering)
-//! applies. The symbolic factorisation is computed once per operator and shared by the
+//! applies (AMD ordering by default, see [`FillOrdering`]). The symbolic factorisation is computed once per operator and shared by the
 //! upper and lower engines and by every channel; each fit then costs one numeric
 //! factorisation (skipped when the constraint set is unchanged) and one solve, into
 //! buffers allocated once.
@@ -49,10 +49,13 @@ use crate::error::EmdError;
 /// Fill-reducing ordering of the biharmonic factorisation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum FillOrdering {
-    /// faer's approximate minimum degree.
-    Amd,
-    /// Geometric nested dissection on the operator's positions (the default).
+    /// faer's approximate minimum degree (the default: on the conformal spheres of
+    /// lion and brain it fills 36–43% less than nested dissection and factors
+    /// 1.6–2.4× faster).
     #[default]
+    Amd,
+    /// Geometric nested dissection on the operator's positions (6–11% less fill than
+    /// AMD on uniform icospheres, worse on crowded parametrisations).
     NestedDissection,
 }
 

@@ -4,7 +4,10 @@
 //! leaves a factor about 19 times denser than Q on icospheres. Meshes have small
 //! separators (a plane cuts a surface along a curve of O(√V) vertices), so nested
 //! dissection bounds fill by O(V log V) and work by O(V^1.5), with large dense
-//! supernodes. Measured in docs/EMD.md.
+//! supernodes. Measured (docs/EMD.md): 6–11% less fill than AMD on uniform
+//! icospheres, but 36–43% more on the crowded conformal spheres of real meshes (and
+//! worse still bisecting a folded surface such as the brain), so it is an option and
+//! AMD the default.
 //!
 //! Algorithm (recursive coordinate bisection on the sphere positions): split a part at
 //! the median of its widest coordinate (ties by vertex index), take as separator the
