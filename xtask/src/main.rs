@@ -2,7 +2,8 @@
 //!
 //! - `data`: regenerate the bundled meshes in `data/` ([`data`]);
 //! - `verify`: the whole pipeline over the datasets, checking what must hold ([`verify`]);
-//! - `bench`: the benchmarks the issues name, recorded in `docs/PERFORMANCE.md` ([`bench`]).
+//! - `bench`: the benchmarks the issues name, recorded in `docs/PERFORMANCE.md` ([`bench`]);
+//! - `images`: regenerate the README's figures in `docs/images/` ([`images`]).
 //!
 //! xtask links the project's crates directly instead of shelling out to the
 //! CLI, and keeps its own dependencies to anyhow and serde_json.
@@ -11,6 +12,7 @@ mod args;
 mod bench;
 mod data;
 mod dataset;
+mod images;
 mod machine;
 mod reason;
 mod table;
@@ -28,6 +30,7 @@ tasks:
   data      regenerate the bundled meshes in data/
   verify    run the pipeline over the datasets and check it ([--data DIR]... [--quick] [--json REPORT])
   bench     run the benchmarks and rewrite docs/PERFORMANCE.md ([--filter NAME] [--runs N] [--no-write])
+  images    regenerate the README's figures in docs/images/ (runs `empiq demo`)
 
 `cargo xtask <task> --help` describes a task's options.";
 
@@ -39,6 +42,11 @@ fn main() -> Result<ExitCode> {
         Some("data") => {
             rest.finish(USAGE)?;
             data::run()?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some("images") => {
+            rest.finish(USAGE)?;
+            images::run(&empiquency::corpus::workspace_root())?;
             Ok(ExitCode::SUCCESS)
         }
         Some("verify") => verify::run(rest),
