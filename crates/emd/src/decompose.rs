@@ -114,7 +114,9 @@ pub struct Decomposition {
     pub reconstruction_error: f64,
     /// max_v |x(v)|, the scale of `reconstruction_error`.
     pub signal_max_abs: f64,
-    /// The options used.
+    /// The options used. For the biharmonic envelope `domain` is `Surface` when the
+    /// parameter sphere's operator was numerically singular (a badly graded
+    /// parametrisation) and the decomposition was redone on the surface.
     pub options: EmdOptions,
     /// Seconds per phase.
     pub timings: PhaseTimes,
@@ -175,6 +177,10 @@ pub struct Decomposer {
     upper: Box<dyn Envelope>,
     lower: Box<dyn Envelope>,
     setup_seconds: f64,
+    /// For biharmonic on the sphere: the surface geometry to fall back to when the
+    /// sphere's operator is numerically singular.
+    surface_fallback: Option<(Vec<Vec3>, Vec<[u32; 3]>)>,
+    domain_used: Domain,
 }
 
 /// Normalised copies of the sphere positions, checked finite and nonzero.
@@ -257,6 +263,9 @@ impl Decomposer {
         options.validate()?;
         let (upper, lower) = envelope_pair(mesh, sphere, options)?;
         let mut this = Self::with_envelopes(mesh, options, upper, lower)?;
+        if options.envelope == EnvelopeKind::Biharmonic && options.domain == Domain::Sphere {
+            this.surface_fallback = Some((mesh.positions().to_vec(), mesh.triangles().to_vec()));
+        }
         this.setup_seconds = start.elapsed().as_secs_f64();
         Ok(this)
     }
@@ -278,6 +287,8 @@ impl Decomposer {
             upper,
             lower,
             setup_seconds: start.elapsed().as_secs_f64(),
+            surface_fallback: None,
+            domain_used: options.domain,
         })
     }
 
@@ -313,7 +324,37 @@ impl Decomposer {
         self.run(signal, progress)
     }
 
+    /// Runs the decomposition; a biharmonic fit that fails on the parameter sphere
+    /// (numerically singular operator of a badly graded parametrisation) restarts the
+    /// whole decomposition once with the surface operator, which the result's
+    /// `options.domain` then records.
     fn run(
+        &mut self,
+        x: &[f64],
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<Decomposition, EmdError> {
+        match self.run_once(x, progress) {
+            Err(EmdError::SolverFailed {
+                envelope: "biharmonic",
+                ..
+            }) if self.surface_fallback.is_some() => {
+                let start = Instant::now();
+                let (positions, triangles) = self.surface_fallback.take().expect("checked above");
+                let op = std::sync::Arc::new(BiharmonicOperator::new(
+                    &positions, &triangles, "surface",
+                )?);
+                let tasks = self.options.solver_tasks;
+                self.upper = Box::new(Biharmonic::new(op.clone(), tasks));
+                self.lower = Box::new(Biharmonic::new(op, tasks));
+                self.domain_used = Domain::Surface;
+                self.setup_seconds += start.elapsed().as_secs_f64();
+                self.run_once(x, progress)
+            }
+            other => other,
+        }
+    }
+
+    fn run_once(
         &mut self,
         x: &[f64],
         progress: &mut dyn FnMut(&Progress),
@@ -321,7 +362,10 @@ impl Decomposer {
         let start = Instant::now();
         let n = self.adjacency.vertex_count();
         check_signal(x, n, "signal")?;
-        let opts = self.options.clone();
+        let opts = EmdOptions {
+            domain: self.domain_used,
+            ..self.options.clone()
+        };
         let mut times = PhaseTimes {
             setup: self.setup_seconds,
             ..Default::default()

@@ -25,7 +25,9 @@
 //! conditions of the constrained problem reduce to the (k+1)² saddle system
 //! [G 1; 1ᵀ 0][μ; c] = [z; 0] with G_ij = (K⁻¹ e_j)_i over the constrained vertices,
 //! and f = c + Σ_j μ_j K⁻¹ e_j. The columns K⁻¹ e_j are cached across fits, so a sift
-//! whose extrema barely moved costs a few solves instead of a factorisation.
+//! whose extrema barely moved costs a few solves instead of a factorisation. When K
+//! does not factor or G is singular in floating point (strongly graded conformal
+//! spheres), the fit falls back to the constrained factorisation.
 
 use std::sync::{Arc, OnceLock};
 
@@ -608,19 +610,19 @@ impl Envelope for Biharmonic {
                 detail: "no vertex to interpolate".to_owned(),
             });
         }
-        if vertices.len() <= self.few_limit {
-            self.fit_few(vertices, values, out)?;
+        // The Green's-function path needs K = Q + ε e_0 e_0ᵀ to factor and G to be
+        // well conditioned; on badly graded parametrisations (cotangent weights and
+        // masses spanning many decades) either can fail numerically, and the fit then
+        // takes the constrained factorisation below (the choice depends on the data
+        // only, so it stays deterministic).
+        if vertices.len() <= self.few_limit
+            && self.fit_few(vertices, values, out).is_ok()
+            && check_range(out, values).is_ok()
+        {
             for (&j, &z) in vertices.iter().zip(values) {
                 out[j as usize] = z;
             }
-            return if let Some(i) = out.iter().position(|x| !x.is_finite()) {
-                Err(EmdError::SolverFailed {
-                    envelope: "biharmonic",
-                    detail: format!("non-finite envelope value at vertex {i}"),
-                })
-            } else {
-                Ok(EnvelopeFit::default())
-            };
+            return Ok(EnvelopeFit::default());
         }
         if !self.factored || self.previous != vertices {
             for &v in &self.previous {
@@ -660,12 +662,52 @@ impl Envelope for Biharmonic {
         for (&j, &z) in vertices.iter().zip(values) {
             out[j as usize] = z;
         }
-        if let Some(i) = out.iter().position(|x| !x.is_finite()) {
-            return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
-                detail: format!("non-finite envelope value at vertex {i}"),
-            });
-        }
+        check_range(out, values)?;
         Ok(EnvelopeFit::default())
+    }
+}
+
+/// Rejects envelopes that are not finite or exceed max|z| + 100·(max z − min z): the
+/// sign of a numerically singular operator (a badly graded mesh), not of a correct
+/// biharmonic interpolant.
+fn check_range(out: &[f64], values: &[f64]) -> Result<(), EmdError> {
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &z| {
+            (a.min(z), b.max(z))
+        });
+    // A biharmonic interpolant overshoots its data by a modest factor of their spread;
+    // a numerically singular solve is off by orders of magnitude.
+    let bound = lo.abs().max(hi.abs()) * (1.0 + 1e-9) + 100.0 * (hi - lo);
+    match out
+        .iter()
+        .position(|x| !(x.is_finite() && x.abs() <= bound))
+    {
+        None => Ok(()),
+        Some(i) => Err(EmdError::SolverFailed {
+            envelope: "biharmonic",
+            detail: format!(
+                "envelope value {} at vertex {i} is far outside the data range [{lo}, {hi}]: the \
+                 operator is numerically singular (badly graded mesh)",
+                out[i]
+            ),
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_check_rejects_blown_up_envelopes_only() {
+        let values = [1.0, 1.5, 0.5];
+        assert!(check_range(&[0.2, 1.7, 0.9], &values).is_ok());
+        assert!(check_range(&[1.5 + 99.0, 0.0], &values).is_ok());
+        assert!(check_range(&[1.5 + 101.0, 0.0], &values).is_err());
+        assert!(check_range(&[f64::NAN], &values).is_err());
+        // Constant data: only rounding-level deviations pass.
+        assert!(check_range(&[2.0, 2.0], &[2.0, 2.0]).is_ok());
+        assert!(check_range(&[2.001], &[2.0, 2.0]).is_err());
     }
 }
