@@ -356,3 +356,29 @@ fn export_and_render_write_their_files() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn param_writes_the_sphere_and_reports_no_flips() {
+    let dir = temp_dir("param");
+    let sphere = dir.join("sphere.ply");
+    let out = empiq(&[
+        "param",
+        &data("planet-small.obj"),
+        "-o",
+        sphere.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["quality"]["flipped_triangles"], 0, "{report}");
+    assert_eq!(report["method"], "conformal");
+    let check = empiq(&["info", sphere.to_str().unwrap(), "--json"]);
+    let info: serde_json::Value = serde_json::from_slice(&check.stdout).unwrap();
+    assert_eq!(info["vertices"], 642);
+    let bbox = &info["bounding_box"];
+    assert!(
+        bbox[1][0].as_f64().unwrap() <= 1.0 + 1e-12,
+        "on the unit sphere: {bbox}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

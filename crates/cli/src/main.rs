@@ -10,7 +10,6 @@ mod pipeline;
 mod progress;
 mod selection;
 mod signal_spec;
-mod wire;
 
 use clap::{Parser, Subcommand};
 

@@ -251,6 +251,12 @@ pub fn mesh_crc32(positions: &[Vec3], triangles: &[[u32; 3]]) -> u32 {
     h.finalize()
 }
 
+/// The parametrisation report as the JSON object the `.emq` metadata stores
+/// (`param_report` in `docs/emq-format.md`), for tools that print it.
+pub fn param_report_json(report: &ParamReport) -> serde_json::Value {
+    serde_json::to_value(convert::report_to_wire(report)).unwrap_or(serde_json::Value::Null)
+}
+
 /// Encodes `file` as `.emq` bytes. Fails (naming the problem) on data that
 /// would not load back: see the invariants of [`EmqFile`].
 pub fn encode_emq(file: &EmqFile) -> Result<Vec<u8>, EmqError> {
