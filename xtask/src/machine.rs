@@ -50,6 +50,11 @@ pub fn peak_rss_bytes() -> Option<u64> {
     proc_kib("/proc/self/status", "VmHWM:").map(|kib| kib * 1024)
 }
 
+/// Peak resident memory of another (running) process so far, in bytes.
+pub fn peak_rss_bytes_of(pid: u32) -> Option<u64> {
+    proc_kib(&format!("/proc/{pid}/status"), "VmHWM:").map(|kib| kib * 1024)
+}
+
 /// A `kB` field of a `/proc` file.
 fn proc_kib(file: &str, field: &str) -> Option<u64> {
     let text = std::fs::read_to_string(file).ok()?;
@@ -96,5 +101,6 @@ mod tests {
     fn this_process_has_a_peak_resident_size() {
         let peak = peak_rss_bytes().expect("Linux reports VmHWM");
         assert!(peak > 100_000, "{peak}");
+        assert_eq!(peak_rss_bytes_of(u32::MAX), None, "no such process");
     }
 }

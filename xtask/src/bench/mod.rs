@@ -175,7 +175,10 @@ pub fn run(mut args: Args) -> Result<ExitCode> {
         ]);
     }
     print!("\n{}", t.to_text());
-    let threads = measured.iter().find_map(|m| m.threads).unwrap_or(0);
+    let threads = measured
+        .iter()
+        .find_map(|m| m.threads)
+        .unwrap_or(machine::threads() as u64);
     println!("threads per case: {threads} (rayon default: one per core)");
 
     if !no_write {
@@ -242,7 +245,10 @@ fn measure(case: &Case, runs: usize) -> Measured<'_> {
     };
     match spawn_case(case, runs) {
         Ok(result) => absorb(&mut m, &result),
-        Err(e) if e.to_string().contains("time limit") => {
+        Err(e)
+            if e.to_string().contains("time limit")
+                || e.to_string().starts_with("out of memory") =>
+        {
             m.verdict = Verdict::Miss(vec![format!("{e:#}")]);
         }
         Err(e) => m.verdict = Verdict::Error(format!("{e:#}")),
@@ -264,9 +270,24 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
         .arg("--runs")
         .arg(runs.to_string())
         .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
+        .stderr(Stdio::piped())
         .spawn()
         .context("starting the case's process")?;
+    // Pass the child's stderr through, remembering whether an allocation failed.
+    let stderr = child.stderr.take().context("the child's stderr")?;
+    let allocation_failure = std::thread::spawn(move || {
+        let mut failure = None;
+        for line in std::io::BufReader::new(stderr)
+            .lines()
+            .map_while(Result::ok)
+        {
+            eprintln!("   {line}");
+            if line.starts_with("memory allocation of") {
+                failure = Some(line);
+            }
+        }
+        failure
+    });
     let stdout = child.stdout.take().context("the child's stdout")?;
     // Read the child's output on a thread, so that this one can enforce the time limit.
     let reader = std::thread::spawn(move || -> Result<Option<Value>> {
@@ -288,13 +309,16 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
         }
         if started.elapsed() > limit {
             // The child is this process's own: `sh` exec'd into xtask, same pid.
+            let peak = machine::peak_rss_bytes_of(child.id())
+                .map_or_else(String::new, |b| format!(", peak RSS {} so far", bytes(b)));
             child
                 .kill()
                 .context("stopping the case at its time limit")?;
             child.wait()?;
             let _ = reader.join();
+            let _ = allocation_failure.join();
             bail!(
-                "stopped after {} s, the case's time limit",
+                "stopped after {} s, the case's time limit{peak}",
                 case.time_limit_seconds
             );
         }
@@ -303,14 +327,16 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
     let result = reader
         .join()
         .map_err(|_| anyhow!("the output reader panicked"))??;
+    let allocation_failure = allocation_failure.join().ok().flatten();
     if let Some(result) = result {
         return Ok(result);
     }
     let cap = format!("{:.0} GB", case.memory_cap_bytes as f64 / 1e9);
+    if let Some(line) = allocation_failure {
+        bail!("out of memory: needs more than the {cap} address-space cap ({line})");
+    }
     match status.signal() {
-        Some(signal) => bail!(
-            "the case's process died of signal {signal} (6 = abort, as on an allocation beyond the {cap} address-space cap)"
-        ),
+        Some(signal) => bail!("the case's process died of signal {signal}"),
         None => bail!("the case's process exited with {status} without a result"),
     }
 }
@@ -542,7 +568,11 @@ fn growth_row(measured: &[Measured<'_>], recorded: &BTreeMap<String, String>) ->
             && let Some(point) = recorded_point(line)
         {
             points.push(point);
-            dates.extend(record::cells(line).get(10).cloned());
+            dates.extend(
+                record::cells(line)
+                    .get(10)
+                    .map(|d| d.split(',').next().unwrap_or("").to_owned()),
+            );
         }
     }
     if points.len() < 2
@@ -591,6 +621,7 @@ fn write_record(
     let path = workspace_root().join("docs").join("PERFORMANCE.md");
     let old = std::fs::read_to_string(&path).ok();
     let date = machine::today();
+    let stamp = format!("{date}, load {}", load.split(' ').next().unwrap_or("?"));
     let mut rows = BTreeMap::new();
     for m in measured {
         let c = m.case;
@@ -607,7 +638,7 @@ fn write_record(
                 m.peak_bytes.map_or_else(|| "-".into(), bytes),
                 verdict_cell(&m.verdict),
                 m.details.join(", "),
-                date.clone(),
+                stamp.clone(),
             ]),
         );
     }
@@ -626,7 +657,7 @@ fn write_record(
                 "-".into(),
                 verdict_cell(&g.verdict),
                 g.details.clone(),
-                date.clone(),
+                stamp.clone(),
             ]),
         );
     }

@@ -25,7 +25,7 @@ pub const COLUMNS: [&str; 11] = [
     "peak RSS",
     "result",
     "details",
-    "date",
+    "date, load",
 ];
 
 /// The document with its generated region replaced.
