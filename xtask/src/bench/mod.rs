@@ -303,14 +303,16 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
     });
     let started = Instant::now();
     let limit = Duration::from_secs(case.time_limit_seconds);
+    // The child's peak resident memory as last seen, for a child that dies
+    // before it can report its own.
+    let mut peak_seen = None;
     let status = loop {
         if let Some(status) = child.try_wait()? {
             break status;
         }
+        peak_seen = machine::peak_rss_bytes_of(child.id()).or(peak_seen);
         if started.elapsed() > limit {
             // The child is this process's own: `sh` exec'd into xtask, same pid.
-            let peak = machine::peak_rss_bytes_of(child.id())
-                .map_or_else(String::new, |b| format!(", peak RSS {} so far", bytes(b)));
             child
                 .kill()
                 .context("stopping the case at its time limit")?;
@@ -318,8 +320,9 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
             let _ = reader.join();
             let _ = allocation_failure.join();
             bail!(
-                "stopped after {} s, the case's time limit{peak}",
-                case.time_limit_seconds
+                "stopped after {} s, the case's time limit{}",
+                case.time_limit_seconds,
+                peak_note(peak_seen)
             );
         }
         std::thread::sleep(Duration::from_millis(100));
@@ -333,12 +336,20 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
     }
     let cap = format!("{:.0} GB", case.memory_cap_bytes as f64 / 1e9);
     if let Some(line) = allocation_failure {
-        bail!("out of memory: needs more than the {cap} address-space cap ({line})");
+        bail!(
+            "out of memory: needs more than the {cap} address-space cap ({line}{})",
+            peak_note(peak_seen)
+        );
     }
     match status.signal() {
         Some(signal) => bail!("the case's process died of signal {signal}"),
         None => bail!("the case's process exited with {status} without a result"),
     }
+}
+
+/// ", peak RSS … so far" for a stopped child, if its memory was seen.
+fn peak_note(peak: Option<u64>) -> String {
+    peak.map_or_else(String::new, |b| format!("; peak RSS {} so far", bytes(b)))
 }
 
 /// Fills a [`Measured`] from the child's JSON.
