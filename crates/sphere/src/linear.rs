@@ -9,7 +9,8 @@
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky,
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
@@ -107,19 +108,17 @@ impl PatternCholesky {
         rhs: &mut [f64],
         columns: usize,
     ) -> Result<(), SolveFailure> {
-        self.solve_with(pattern, values, rhs, columns, parallelism())
+        self.factor_with(pattern, values, parallelism())?
+            .solve_in_place(rhs, columns)
     }
 
-    fn solve_with(
+    fn factor_with(
         &self,
         pattern: &MeshPattern,
         values: &[f64],
-        rhs: &mut [f64],
-        columns: usize,
         par: Par,
-    ) -> Result<(), SolveFailure> {
+    ) -> Result<NumericCholesky<'_>, SolveFailure> {
         let n = pattern.vertex_count();
-        debug_assert_eq!(rhs.len(), n * columns);
         let structure =
             SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
         let matrix = SparseColMatRef::new(structure, values);
@@ -130,25 +129,57 @@ impl PatternCholesky {
         factor.resize(self.symbolic.len_val(), 0.0f64);
         let scratch = self
             .symbolic
-            .factorize_numeric_llt_scratch::<f64>(par, Default::default())
-            .or(self.symbolic.solve_in_place_scratch::<f64>(columns, par));
+            .factorize_numeric_llt_scratch::<f64>(par, Default::default());
         let mut buffer = MemBuffer::try_new(scratch)
             .map_err(|_| SolveFailure::Faer("out of memory for scratch".into()))?;
-        let stack = MemStack::new(&mut buffer);
-        let llt = self
-            .symbolic
+        self.symbolic
             .factorize_numeric_llt::<f64>(
                 &mut factor,
                 matrix,
                 Side::Upper,
                 LltRegularization::default(),
                 par,
-                stack,
+                MemStack::new(&mut buffer),
                 Default::default(),
             )
             .map_err(|_| SolveFailure::NotPositiveDefinite)?;
+        Ok(NumericCholesky {
+            symbolic: &self.symbolic,
+            values: factor,
+        })
+    }
+}
+
+/// A numeric Cholesky factor `P A Pᵀ = L Lᵀ` on a [`PatternCholesky`].
+pub(crate) struct NumericCholesky<'a> {
+    symbolic: &'a SymbolicCholesky<usize>,
+    values: Vec<f64>,
+}
+
+impl NumericCholesky<'_> {
+    /// Solves `A x = b` in place for the column-major right-hand sides in
+    /// `rhs` (`columns` columns).
+    ///
+    /// The triangular solves run serially (`Par::Seq`): faer's supernodal
+    /// solve walks the supernodes in order and only parallelises inside
+    /// each one, and with the many small supernodes of a mesh Laplacian the
+    /// rayon dispatch cost dominated (1.6M vertices, 2 columns: 2.7 s with
+    /// `Par::rayon(2)`, 0.55 s serial).
+    pub(crate) fn solve_in_place(
+        &self,
+        rhs: &mut [f64],
+        columns: usize,
+    ) -> Result<(), SolveFailure> {
+        let n = self.symbolic.nrows();
+        debug_assert_eq!(rhs.len(), n * columns);
+        let scratch = self
+            .symbolic
+            .solve_in_place_scratch::<f64>(columns, Par::Seq);
+        let mut buffer = MemBuffer::try_new(scratch)
+            .map_err(|_| SolveFailure::Faer("out of memory for scratch".into()))?;
+        let llt = LltRef::new(self.symbolic, &self.values);
         let rhs_view = MatMut::from_column_major_slice_mut(rhs, n, columns);
-        llt.solve_in_place_with_conj(Conj::No, rhs_view, par, MemStack::new(&mut buffer));
+        llt.solve_in_place_with_conj(Conj::No, rhs_view, Par::Seq, MemStack::new(&mut buffer));
         if rhs.iter().all(|x| x.is_finite()) {
             Ok(())
         } else {
@@ -261,11 +292,15 @@ mod tests {
             PatternCholesky::analyse(&pattern, &positions, FillOrdering::NestedDissection).unwrap();
         let mut serial = rhs.clone();
         solver
-            .solve_with(&pattern, &values, &mut serial, 2, Par::Seq)
+            .factor_with(&pattern, &values, Par::Seq)
+            .unwrap()
+            .solve_in_place(&mut serial, 2)
             .unwrap();
         let mut parallel = rhs.clone();
         solver
-            .solve_with(&pattern, &values, &mut parallel, 2, Par::rayon(2))
+            .factor_with(&pattern, &values, Par::rayon(2))
+            .unwrap()
+            .solve_in_place(&mut parallel, 2)
             .unwrap();
         assert!(
             serial
