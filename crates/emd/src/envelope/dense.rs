@@ -21,12 +21,16 @@
 //!   interpolation stays exact).
 //! * Evaluation is V·n kernel values per fit, the cost of the paper-faithful runs.
 //!   Consecutive sifts share most extrema, so the kernel column φ(·, p_j) of each
-//!   centre is cached over all vertices (up to 256 MiB per engine) and only new
+//!   centre is cached over all vertices ([`columns`]: least recently used, up to
+//!   64 MiB of earlier fits' columns and 256 MiB in all per engine) and only new
 //!   centres are computed; the envelope is then a weighted sum of columns in centre
 //!   order (more centres than fit fall back to direct evaluation). Either way the
 //!   result depends only on the data, not on the pool.
-//! * Φ and the evaluation use the same φ code with the same argument order, so the
+//! * Φ and the evaluation use the same φ values: Φ_ij is read from the cached column
+//!   of p_j at p_i (or computed by the same code with the same argument order), so the
 //!   interpolation error at the extrema is only the solve's rounding.
+
+mod columns;
 
 use std::sync::Arc;
 
@@ -35,8 +39,11 @@ use faer::Par;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::{MatMut, MatRef};
+use pulp::{Arch, Simd, WithSimd};
 use rayon::prelude::*;
+use std::marker::PhantomData;
 
+use self::columns::{ColumnCache, EVAL_CHUNK, FillColumn, PointsSoa};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::acos_fast;
@@ -103,6 +110,8 @@ const INTERPOLATION_TOLERANCE: f64 = 1e-8;
 /// Memory for cached kernel columns per engine (V values per centre); more centres
 /// than fit are evaluated directly.
 const COLUMN_CACHE_BYTES: usize = 256 << 20;
+/// Of which columns of earlier fits' centres (that may come back) may keep.
+const RETAINED_COLUMN_BYTES: usize = 64 << 20;
 /// Dense systems smaller than this are factored sequentially.
 const SEQUENTIAL_BELOW: usize = 768;
 /// Tolerance on |p + q|∞ for two unit vectors to count as antipodal.
@@ -111,6 +120,7 @@ const ANTIPODAL_TOLERANCE: f64 = 1e-10;
 /// Dense kernel interpolation engine, generic over the kernel.
 pub struct DenseEnvelope<K: Kernel> {
     points: Arc<[[f64; 3]]>,
+    points_soa: PointsSoa,
     max_extrema: usize,
     par: Par,
     matrix: Vec<f64>,
@@ -118,8 +128,10 @@ pub struct DenseEnvelope<K: Kernel> {
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
     centres: Vec<[f64; 3]>,
-    soa: CentresSoa,
+    soa: PointsSoa,
     columns: ColumnCache,
+    /// Cache slot of each centre's column, when they fit.
+    slots: Vec<u32>,
     drift: usize,
     _kernel: K,
 }
@@ -145,6 +157,7 @@ impl<K: Kernel> DenseEnvelope<K> {
         solver_tasks: usize,
     ) -> Self {
         Self {
+            points_soa: PointsSoa::new(&points),
             points,
             max_extrema,
             par: par_of(solver_tasks),
@@ -153,8 +166,9 @@ impl<K: Kernel> DenseEnvelope<K> {
             perm: Vec::new(),
             perm_inv: Vec::new(),
             centres: Vec::new(),
-            soa: CentresSoa::default(),
+            soa: PointsSoa::default(),
             columns: ColumnCache::default(),
+            slots: Vec::new(),
             drift: K::DRIFT,
             _kernel: K::default(),
         }
@@ -166,16 +180,19 @@ impl<K: Kernel> DenseEnvelope<K> {
         let m = n + self.drift;
         self.matrix.clear();
         self.matrix.resize(m * m, 0.0);
-        let centres = &self.centres;
+        let (centres, soa) = (&self.centres, &self.soa);
         self.matrix
             .par_chunks_mut(m)
             .enumerate()
             .for_each(|(j, col)| {
                 if j < n {
                     let pj = centres[j];
-                    for (i, pi) in centres.iter().enumerate() {
-                        col[i] = K::phi(*pi, pj);
-                    }
+                    Arch::new().dispatch(FillColumn::<K> {
+                        points: soa,
+                        centre: pj,
+                        out: &mut col[..n],
+                        _kernel: PhantomData,
+                    });
                     col[j] += nugget;
                     drift_into(&pj, &mut col[n..]);
                 } else {
@@ -204,136 +221,67 @@ impl<K: Kernel> DenseEnvelope<K> {
     }
 
     /// e(q) = Σ w_i φ(q, p_i) + drift at every vertex: from cached kernel columns
-    /// when they fit in the cache budget, else directly.
-    fn evaluate(&self, out: &mut [f64], slots: Option<&[u32]>) {
+    /// when `cached`, else directly.
+    fn evaluate(&self, out: &mut [f64], cached: bool) {
         let n = self.centres.len();
         let (weights, drift) = self.solution.split_at(n);
         let points = &self.points;
-        if let Some(slots) = slots {
-            let v = points.len();
-            let data = &self.columns.data;
-            out.par_chunks_mut(256).enumerate().for_each(|(c, chunk)| {
-                let first = c * 256;
-                let mut acc = [0.0_f64; 256];
-                let acc = &mut acc[..chunk.len()];
-                for (&slot, &w) in slots.iter().zip(weights) {
-                    let column = &data[slot as usize * v + first..][..chunk.len()];
-                    for (a, k) in acc.iter_mut().zip(column) {
-                        *a += w * k;
+        if cached {
+            let (columns, slots, v) = (&self.columns, &self.slots, points.len());
+            out.par_chunks_mut(EVAL_CHUNK)
+                .enumerate()
+                .for_each(|(c, chunk)| {
+                    let first = c * EVAL_CHUNK;
+                    let mut acc = [0.0_f64; EVAL_CHUNK];
+                    let acc = &mut acc[..chunk.len()];
+                    columns.weighted_sum(v, first, slots, weights, acc);
+                    for (k, (o, a)) in chunk.iter_mut().zip(acc.iter()).enumerate() {
+                        *o = a + drift_value(&points[first + k], drift);
                     }
-                }
-                for (k, (o, a)) in chunk.iter_mut().zip(acc.iter()).enumerate() {
-                    *o = a + drift_value(&points[first + k], drift);
-                }
-            });
+                });
             return;
         }
         let centres = &self.soa;
-        out.par_chunks_mut(256).enumerate().for_each(|(c, chunk)| {
-            for (k, o) in chunk.iter_mut().enumerate() {
-                let q = points[c * 256 + k];
-                *o = kernel_sum::<K>(q, centres, weights) + drift_value(&q, drift);
-            }
-        });
-    }
-
-    /// Makes the kernel column of every current centre available in the cache, reusing
-    /// those of centres that were already centres in the previous fit (consecutive
-    /// sifts share most extrema). Returns the slot of each centre, or `None` when the
-    /// columns would exceed the cache budget.
-    fn prepare_columns(&mut self, vertices: &[u32]) -> Option<Vec<u32>> {
-        let v = self.points.len();
-        let capacity = COLUMN_CACHE_BYTES / (8 * v.max(1));
-        let cache = &mut self.columns;
-        if vertices.len() > capacity {
-            cache.clear();
-            return None;
-        }
-        // Free the slots of centres that are gone.
-        let mut kept = Vec::with_capacity(vertices.len());
-        for &(vertex, slot) in &cache.slot_of {
-            if vertices.binary_search(&vertex).is_ok() {
-                kept.push((vertex, slot));
-            } else {
-                cache.free.push(slot);
-            }
-        }
-        let mut slots = Vec::with_capacity(vertices.len());
-        let mut fresh: Vec<(u32, u32)> = Vec::new();
-        let mut next = 0;
-        for &vertex in vertices {
-            while next < kept.len() && kept[next].0 < vertex {
-                next += 1;
-            }
-            let slot = if next < kept.len() && kept[next].0 == vertex {
-                kept[next].1
-            } else {
-                let slot = cache.free.pop().unwrap_or_else(|| {
-                    cache.slots += 1;
-                    (cache.slots - 1) as u32
-                });
-                fresh.push((slot, vertex));
-                slot
-            };
-            slots.push(slot);
-        }
-        cache.data.resize(cache.slots * v, 0.0);
-        cache.slot_of = vertices
-            .iter()
-            .copied()
-            .zip(slots.iter().copied())
-            .collect();
-        fresh.sort_unstable();
-        let points = &self.points;
-        cache
-            .data
-            .par_chunks_mut(v)
+        out.par_chunks_mut(EVAL_CHUNK)
             .enumerate()
-            .for_each(|(slot, column)| {
-                if let Ok(i) = fresh.binary_search_by_key(&(slot as u32), |f| f.0) {
-                    let p = points[fresh[i].1 as usize];
-                    for (k, q) in column.iter_mut().zip(points.iter()) {
-                        *k = K::phi(*q, p);
-                    }
-                }
+            .for_each(|(c, chunk)| {
+                Arch::new().dispatch(DirectChunk::<K> {
+                    points: &points[c * EVAL_CHUNK..][..chunk.len()],
+                    centres,
+                    weights,
+                    drift,
+                    out: chunk,
+                    _kernel: PhantomData,
+                });
             });
-        Some(slots)
     }
 }
 
-/// Kernel columns φ(q, p_j) over all vertices q for the centres of the last fit.
-#[derive(Default)]
-struct ColumnCache {
-    /// (centre vertex, slot), ascending by vertex.
-    slot_of: Vec<(u32, u32)>,
-    /// Slot-major columns, V values each.
-    data: Vec<f64>,
-    /// Slots allocated so far, and those free for reuse.
-    slots: usize,
-    free: Vec<u32>,
+/// One evaluation chunk computed directly: e(q) = Σ w_i φ(q, p_i) + drift.
+struct DirectChunk<'a, K> {
+    points: &'a [[f64; 3]],
+    centres: &'a PointsSoa,
+    weights: &'a [f64],
+    drift: &'a [f64],
+    out: &'a mut [f64],
+    _kernel: PhantomData<K>,
 }
 
-impl ColumnCache {
-    fn clear(&mut self) {
-        self.slot_of.clear();
-        self.free.clear();
-        self.slots = 0;
-        self.data = Vec::new();
+impl<K: Kernel> WithSimd for DirectChunk<'_, K> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) {
+        for (o, q) in self.out.iter_mut().zip(self.points) {
+            *o = kernel_sum::<K>(*q, self.centres, self.weights) + drift_value(q, self.drift);
+        }
     }
-}
-
-/// Centres in structure-of-arrays form, so the evaluation loop loads contiguous lanes.
-#[derive(Default)]
-struct CentresSoa {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    z: Vec<f64>,
 }
 
 /// Σ_i w_i φ(q, p_i) with eight independent accumulators (so the loop vectorises) added
 /// in a fixed order.
 #[inline(always)]
-fn kernel_sum<K: Kernel>(q: [f64; 3], c: &CentresSoa, weights: &[f64]) -> f64 {
+fn kernel_sum<K: Kernel>(q: [f64; 3], c: &PointsSoa, weights: &[f64]) -> f64 {
     const LANES: usize = 8;
     let mut acc = [0.0_f64; LANES];
     let n = weights.len();
@@ -482,14 +430,7 @@ impl<K: Kernel> Envelope for DenseEnvelope<K> {
         self.centres.clear();
         self.centres
             .extend(vertices.iter().map(|&v| self.points[v as usize]));
-        for (coordinate, k) in [
-            (&mut self.soa.x, 0),
-            (&mut self.soa.y, 1),
-            (&mut self.soa.z, 2),
-        ] {
-            coordinate.clear();
-            coordinate.extend(self.centres.iter().map(|p| p[k]));
-        }
+        self.soa.assign(&self.centres);
         let scale = values.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
         let mut nugget = 0.0;
         if K::ANTIPODAL_SINGULAR && antipodal_pairs(&self.centres) >= 2 {
@@ -498,11 +439,18 @@ impl<K: Kernel> Envelope for DenseEnvelope<K> {
         // Linear drift needs four non-coplanar points; fewer (or coplanar) extrema fall
         // back to a constant drift before any nugget is tried.
         self.drift = if vertices.len() >= 4 { K::DRIFT } else { 1 };
+        let v = self.points.len();
+        let cached = self.columns.prepare::<K>(
+            &self.points_soa,
+            vertices,
+            RETAINED_COLUMN_BYTES / (8 * v.max(1)),
+            COLUMN_CACHE_BYTES / (8 * v.max(1)),
+            &mut self.slots,
+        );
         for _attempt in 0..6 {
             self.assemble(nugget);
             if self.factor_and_solve(values) {
-                let slots = self.prepare_columns(vertices);
-                self.evaluate(out, slots.as_deref());
+                self.evaluate(out, cached);
                 let error = vertices
                     .iter()
                     .zip(values)
