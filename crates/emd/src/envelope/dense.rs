@@ -111,7 +111,7 @@ const INTERPOLATION_TOLERANCE: f64 = 1e-8;
 /// than fit are evaluated directly.
 const COLUMN_CACHE_BYTES: usize = 256 << 20;
 /// Of which columns of earlier fits' centres (that may come back) may keep.
-const RETAINED_COLUMN_BYTES: usize = 64 << 20;
+const RETAINED_COLUMN_BYTES: usize = 32 << 20;
 /// Dense systems smaller than this are factored sequentially.
 const SEQUENTIAL_BELOW: usize = 768;
 /// Tolerance on |p + q|∞ for two unit vectors to count as antipodal.

@@ -25,7 +25,7 @@ use rayon::prelude::*;
 use super::Kernel;
 
 /// Vertices per evaluation chunk (fixed, so sums do not depend on the pool).
-pub(super) const EVAL_CHUNK: usize = 256;
+pub(super) const EVAL_CHUNK: usize = 1024;
 
 /// Marks "no slot" / "no vertex".
 const NONE: u32 = u32::MAX;
@@ -160,9 +160,11 @@ impl ColumnCache {
             *slot = self.slot_of_vertex[vertex as usize];
         }
         if self.data.len() < self.slots() * v {
-            // Room for the whole capacity at once, zeroed lazily by the allocator, so
-            // new columns are first touched by their (parallel) fill, not by a memset.
-            let mut grown = vec![0.0; capacity * v];
+            // Room for the whole capacity at once (at least doubling, so growing by a
+            // few centres per fit does not copy every time), zeroed lazily by the
+            // allocator: new columns are first touched by their parallel fill.
+            let slots = capacity.max(2 * self.data.len() / v).min(max_slots);
+            let mut grown = vec![0.0; slots * v];
             grown[..self.data.len()].copy_from_slice(&self.data);
             self.data = grown;
         }
@@ -250,11 +252,29 @@ impl WithSimd for WeightedSum<'_> {
     #[inline(always)]
     fn with_simd<S: Simd>(self, _simd: S) {
         let len = self.acc.len();
-        self.acc.fill(0.0);
-        for (&slot, &w) in self.slots.iter().zip(self.weights) {
+        let column = |slot: u32| {
             let start = slot as usize * self.vertex_count + self.first;
-            let column = &self.data[start..start + len];
-            for (a, k) in self.acc.iter_mut().zip(column) {
+            &self.data[start..start + len]
+        };
+        self.acc.fill(0.0);
+        // Four columns per pass over `acc` (fewer loads and stores of it), added one
+        // after the other: the same order, hence the same bits, as one at a time.
+        let mut slots = self.slots.chunks_exact(4);
+        let mut weights = self.weights.chunks_exact(4);
+        for (s, w) in (&mut slots).zip(&mut weights) {
+            let four = self
+                .acc
+                .iter_mut()
+                .zip(column(s[0]))
+                .zip(column(s[1]))
+                .zip(column(s[2]))
+                .zip(column(s[3]));
+            for ((((a, k0), k1), k2), k3) in four {
+                *a = (((*a + w[0] * k0) + w[1] * k1) + w[2] * k2) + w[3] * k3;
+            }
+        }
+        for (&slot, &w) in slots.remainder().iter().zip(weights.remainder()) {
+            for (a, k) in self.acc.iter_mut().zip(column(slot)) {
                 *a += w * k;
             }
         }
