@@ -38,6 +38,7 @@ use empiq_mesh::Vec3;
 use faer::Par;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
+use faer::perm::PermRef;
 use faer::{MatMut, MatRef};
 use pulp::{Arch, Simd, WithSimd};
 use rayon::prelude::*;
@@ -132,6 +133,9 @@ pub struct DenseEnvelope<K: Kernel> {
     columns: ColumnCache,
     /// Cache slot of each centre's column, when they fit.
     slots: Vec<u32>,
+    /// (nugget bits, drift) and centres of the system whose LU factors `matrix` holds.
+    factored: Option<(u64, usize)>,
+    factored_vertices: Vec<u32>,
     drift: usize,
     _kernel: K,
 }
@@ -169,6 +173,8 @@ impl<K: Kernel> DenseEnvelope<K> {
             soa: PointsSoa::default(),
             columns: ColumnCache::default(),
             slots: Vec::new(),
+            factored: None,
+            factored_vertices: Vec::new(),
             drift: K::DRIFT,
             _kernel: K::default(),
         }
@@ -204,18 +210,36 @@ impl<K: Kernel> DenseEnvelope<K> {
             });
     }
 
-    /// LU-factors and solves; returns false when a pivot is (relatively) tiny or the
-    /// solution is not finite.
-    fn factor_and_solve(&mut self, values: &[f64]) -> bool {
+    /// Solves for `values` at `vertices` with the given nugget, reusing the LU factors
+    /// of the previous fit when its system was the same (same centres, nugget and
+    /// drift: later sifts often keep every extremum); returns false when a pivot is
+    /// (relatively) tiny or the solution is not finite.
+    fn factor_and_solve(&mut self, vertices: &[u32], values: &[f64], nugget: f64) -> bool {
+        let key = (nugget.to_bits(), self.drift);
+        if self.factored != Some(key) || self.factored_vertices != vertices {
+            self.factored = None;
+            self.assemble(nugget);
+            if !lu_factor(
+                &mut self.matrix,
+                &mut self.perm,
+                &mut self.perm_inv,
+                self.par,
+            ) {
+                return false;
+            }
+            self.factored = Some(key);
+            self.factored_vertices.clear();
+            self.factored_vertices.extend_from_slice(vertices);
+        }
         let m = values.len() + self.drift;
         self.solution.clear();
         self.solution.extend_from_slice(values);
         self.solution.resize(m, 0.0);
-        lu_solve(
-            &mut self.matrix,
+        lu_solve_factored(
+            &self.matrix,
             &mut self.solution,
-            &mut self.perm,
-            &mut self.perm_inv,
+            &self.perm,
+            &self.perm_inv,
             self.par,
         )
     }
@@ -337,11 +361,27 @@ pub(crate) fn lu_solve(
     perm_inv: &mut Vec<usize>,
     par: Par,
 ) -> bool {
-    let m = rhs.len();
+    debug_assert_eq!(matrix.len(), rhs.len() * rhs.len());
+    lu_factor(matrix, perm, perm_inv, par) && lu_solve_factored(matrix, rhs, perm, perm_inv, par)
+}
+
+/// Splitting small factorisations across tasks costs more than it saves; the choice
+/// depends only on m, so results stay independent of the pool size.
+fn par_for(m: usize, par: Par) -> Par {
+    if m < SEQUENTIAL_BELOW { Par::Seq } else { par }
+}
+
+/// Overwrites the m × m column-major `matrix` by its partial-pivoting LU factors and
+/// the row permutation; false when a pivot is below `PIVOT_RATIO` times the largest.
+fn lu_factor(
+    matrix: &mut [f64],
+    perm: &mut Vec<usize>,
+    perm_inv: &mut Vec<usize>,
+    par: Par,
+) -> bool {
+    let m = matrix.len().isqrt();
     debug_assert_eq!(matrix.len(), m * m);
-    // Splitting small factorisations across tasks costs more than it saves; the
-    // choice depends only on m, so results stay independent of the pool size.
-    let par = if m < SEQUENTIAL_BELOW { Par::Seq } else { par };
+    let par = par_for(m, par);
     perm.resize(m, 0);
     perm_inv.resize(m, 0);
     let mut a = MatMut::from_column_major_slice_mut(matrix, m, m);
@@ -351,7 +391,7 @@ pub(crate) fn lu_solve(
         par,
         Default::default(),
     ));
-    let (_, p) = factor::lu_in_place(
+    factor::lu_in_place(
         a.as_mut(),
         perm,
         perm_inv,
@@ -365,10 +405,22 @@ pub(crate) fn lu_solve(
         lo = lo.min(d);
         hi = hi.max(d);
     }
-    if lo.is_nan() || lo <= PIVOT_RATIO * hi {
-        return false;
-    }
-    let lu: MatRef<'_, f64> = a.as_ref();
+    !(lo.is_nan() || lo <= PIVOT_RATIO * hi)
+}
+
+/// Solves with the factors of [`lu_factor`] in place of `rhs`; false when the solution
+/// is not finite.
+fn lu_solve_factored(
+    lu: &[f64],
+    rhs: &mut [f64],
+    perm: &[usize],
+    perm_inv: &[usize],
+    par: Par,
+) -> bool {
+    let m = rhs.len();
+    let par = par_for(m, par);
+    let lu = MatRef::from_column_major_slice(lu, m, m);
+    let p = PermRef::new_checked(perm, perm_inv, m);
     let mut mem = MemBuffer::new(solve::solve_in_place_scratch::<usize, f64>(m, 1, par));
     let x = MatMut::from_column_major_slice_mut(rhs, m, 1);
     solve::solve_in_place(lu, lu, p, x, par, MemStack::new(&mut mem));
@@ -448,8 +500,7 @@ impl<K: Kernel> Envelope for DenseEnvelope<K> {
             &mut self.slots,
         );
         for _attempt in 0..6 {
-            self.assemble(nugget);
-            if self.factor_and_solve(values) {
+            if self.factor_and_solve(vertices, values, nugget) {
                 self.evaluate(out, cached);
                 let error = vertices
                     .iter()
