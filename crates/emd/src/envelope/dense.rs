@@ -22,7 +22,7 @@
 //! * Evaluation is V·n kernel values per fit, the cost of the paper-faithful runs.
 //!   Consecutive sifts share most extrema, so the kernel column φ(·, p_j) of each
 //!   centre is cached over all vertices ([`columns`]: least recently used, up to
-//!   64 MiB of earlier fits' columns and 256 MiB in all per engine) and only new
+//!   32 MiB of earlier fits' columns and 256 MiB in all per engine) and only new
 //!   centres are computed; the envelope is then a weighted sum of columns in centre
 //!   order (more centres than fit fall back to direct evaluation). Either way the
 //!   result depends only on the data, not on the pool.
@@ -550,5 +550,47 @@ mod tests {
         assert_eq!(antipodal_pairs(&pts), 2);
         assert_eq!(antipodal_pairs(&pts[..3]), 1);
         assert_eq!(antipodal_pairs(&[[0.6, 0.8, 0.0], [-0.6, -0.8, 1e-9]]), 0);
+    }
+
+    /// An engine that reuses its LU factors and cached columns (same centres, new
+    /// values; then a partly new centre set) gives the same bits as fresh engines.
+    #[test]
+    fn refits_match_fresh_engines_bit_for_bit() {
+        let sphere: Vec<Vec3> = (0..400)
+            .map(|i| {
+                let t = i as f64 * 2.399_963;
+                let z = 1.0 - 2.0 * (i as f64 + 0.5) / 400.0;
+                let r = (1.0 - z * z).sqrt();
+                Vec3::new(r * t.cos(), r * t.sin(), z)
+            })
+            .collect();
+        let first: Vec<u32> = (0..400).step_by(9).collect();
+        // Half of the first centres and some new ones.
+        let mut second: Vec<u32> = (0..200).step_by(9).chain((4..400).step_by(18)).collect();
+        second.sort_unstable();
+        let values =
+            |vs: &[u32], k: f64| -> Vec<f64> { vs.iter().map(|&v| (v as f64 * k).sin()).collect() };
+        let mut reused = KrigingLinear::new(&sphere, 1000, 1);
+        let mut out = vec![0.0; sphere.len()];
+        for (vertices, k) in [
+            (&first, 0.1),
+            (&first, 0.37),
+            (&second, 0.37),
+            (&first, 0.5),
+        ] {
+            let z = values(vertices, k);
+            let fit = reused.fit(vertices, &z, &mut out).unwrap();
+            let mut fresh_out = vec![0.0; sphere.len()];
+            let fresh = KrigingLinear::new(&sphere, 1000, 1)
+                .fit(vertices, &z, &mut fresh_out)
+                .unwrap();
+            assert_eq!(fit, fresh);
+            assert!(fit.max_interpolation_error < 1e-9);
+            assert!(
+                out.iter()
+                    .zip(&fresh_out)
+                    .all(|(a, b)| a.to_bits() == b.to_bits())
+            );
+        }
     }
 }
