@@ -184,18 +184,31 @@ pub(crate) fn flash(
     let positions = problem.positions;
     let triangles = problem.triangles;
     let n = positions.len();
-    let big = most_regular_face(positions, triangles);
-    let face = triangles[big];
-
-    // North step: similar copy of the big triangle as the boundary.
-    let a = positions[face[1] as usize] - positions[face[0] as usize];
-    let b = positions[face[2] as usize] - positions[face[0] as usize];
-    let a2 = a.norm_squared();
-    let third = [a.dot(&b) / a2, a.cross(&b).norm() / a2];
-    let (fixed, targets) = triangle_boundary(n, face, [[0.0, 0.0], [1.0, 0.0], third]);
-    let couplings = cotangent_couplings(positions, triangles);
-    let mut z = problem.solve_dirichlet(&couplings, &fixed, &targets, positive_weights)?;
-    drop(couplings);
+    // The symbolic analysis (ordering: serial, seconds at 1M vertices) runs
+    // while the other thread sets up the north system; both are
+    // deterministic, so the overlap changes no result. An analysis failure
+    // is reported again by `solve_system`.
+    let (_, set_up) = rayon::join(
+        || problem.cholesky().is_ok(),
+        || {
+            let big = most_regular_face(positions, triangles);
+            let face = triangles[big];
+            // North step: similar copy of the big triangle as the boundary.
+            let a = positions[face[1] as usize] - positions[face[0] as usize];
+            let b = positions[face[2] as usize] - positions[face[0] as usize];
+            let a2 = a.norm_squared();
+            let third = [a.dot(&b) / a2, a.cross(&b).norm() / a2];
+            let (fixed, targets) = triangle_boundary(n, face, [[0.0, 0.0], [1.0, 0.0], third]);
+            let couplings = cotangent_couplings(positions, triangles);
+            problem
+                .dirichlet_system(&couplings, &fixed, &targets, positive_weights)
+                .map(|system| (big, system))
+        },
+    );
+    let (big, system) = set_up?;
+    // One factor allocation serves both steps.
+    let mut storage = Vec::new();
+    let mut z = problem.solve_system(system, &mut storage)?;
     centre_and_balance_scale(&mut z, triangles, big);
     let north: Vec<Vec3> = z.par_iter().map(|&p| inverse_north(p)).collect();
     if north.iter().any(|p| !p.iter().all(|x| x.is_finite())) {
@@ -222,7 +235,10 @@ pub(crate) fn flash(
             fixed[v as usize] = true;
         }
         solves += 1;
-        match problem.solve_dirichlet(&couplings, &fixed, &plane, positive_weights) {
+        let solved = problem
+            .dirichlet_system(&couplings, &fixed, &plane, positive_weights)
+            .and_then(|system| problem.solve_system(system, &mut storage));
+        match solved {
             Ok(w) => {
                 let sphere: Vec<Vec3> = w.par_iter().map(|&p| inverse_south(p)).collect();
                 if sphere.iter().all(|p| p.iter().all(|x| x.is_finite())) {

@@ -14,6 +14,7 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
+use rayon::prelude::*;
 
 use crate::FillOrdering;
 use crate::ordering::nested_dissection;
@@ -101,6 +102,7 @@ impl PatternCholesky {
 
     /// Factors the SPD matrix with `values` on `pattern` and solves in place
     /// for the column-major right-hand sides in `rhs` (`columns` columns).
+    #[cfg(test)]
     pub(crate) fn solve(
         &self,
         pattern: &MeshPattern,
@@ -108,25 +110,41 @@ impl PatternCholesky {
         rhs: &mut [f64],
         columns: usize,
     ) -> Result<(), SolveFailure> {
-        self.factor_with(pattern, values, parallelism())?
+        self.factor(pattern, values, Vec::new())?
             .solve_in_place(rhs, columns)
+    }
+
+    /// Numeric Cholesky factorisation of the SPD matrix with `values` on
+    /// `pattern` (upper triangle). The factor is written into `storage`
+    /// (e.g. [`NumericCholesky::into_storage`] of an earlier factor on this
+    /// analysis), which saves allocating and page-faulting it again.
+    pub(crate) fn factor(
+        &self,
+        pattern: &MeshPattern,
+        values: &[f64],
+        storage: Vec<f64>,
+    ) -> Result<NumericCholesky<'_>, SolveFailure> {
+        self.factor_with(pattern, values, storage, parallelism())
     }
 
     fn factor_with(
         &self,
         pattern: &MeshPattern,
         values: &[f64],
+        mut storage: Vec<f64>,
         par: Par,
     ) -> Result<NumericCholesky<'_>, SolveFailure> {
         let n = pattern.vertex_count();
         let structure =
             SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
         let matrix = SparseColMatRef::new(structure, values);
-        let mut factor = Vec::new();
-        factor
-            .try_reserve_exact(self.symbolic.len_val())
+        let len = self.symbolic.len_val();
+        storage.truncate(len);
+        storage
+            .try_reserve_exact(len - storage.len())
             .map_err(|_| SolveFailure::Faer("out of memory for the Cholesky factor".into()))?;
-        factor.resize(self.symbolic.len_val(), 0.0f64);
+        // faer zero-fills the factor itself; this only sets the length.
+        storage.resize(len, 0.0f64);
         let scratch = self
             .symbolic
             .factorize_numeric_llt_scratch::<f64>(par, Default::default());
@@ -134,7 +152,7 @@ impl PatternCholesky {
             .map_err(|_| SolveFailure::Faer("out of memory for scratch".into()))?;
         self.symbolic
             .factorize_numeric_llt::<f64>(
-                &mut factor,
+                &mut storage,
                 matrix,
                 Side::Upper,
                 LltRegularization::default(),
@@ -145,7 +163,7 @@ impl PatternCholesky {
             .map_err(|_| SolveFailure::NotPositiveDefinite)?;
         Ok(NumericCholesky {
             symbolic: &self.symbolic,
-            values: factor,
+            values: storage,
         })
     }
 }
@@ -160,11 +178,12 @@ impl NumericCholesky<'_> {
     /// Solves `A x = b` in place for the column-major right-hand sides in
     /// `rhs` (`columns` columns).
     ///
-    /// The triangular solves run serially (`Par::Seq`): faer's supernodal
-    /// solve walks the supernodes in order and only parallelises inside
-    /// each one, and with the many small supernodes of a mesh Laplacian the
-    /// rayon dispatch cost dominated (1.6M vertices, 2 columns: 2.7 s with
-    /// `Par::rayon(2)`, 0.55 s serial).
+    /// Each column is solved serially (`Par::Seq`), the columns in parallel
+    /// (rayon): faer's supernodal solve walks the supernodes in order and
+    /// only parallelises inside each one, and with the many small supernodes
+    /// of a mesh Laplacian the rayon dispatch cost dominated (1.6M vertices,
+    /// 2 columns: 2.7 s with `Par::rayon(2)`, 0.55 s serial). A column's
+    /// result does not depend on the thread that computes it.
     pub(crate) fn solve_in_place(
         &self,
         rhs: &mut [f64],
@@ -172,19 +191,33 @@ impl NumericCholesky<'_> {
     ) -> Result<(), SolveFailure> {
         let n = self.symbolic.nrows();
         debug_assert_eq!(rhs.len(), n * columns);
-        let scratch = self
-            .symbolic
-            .solve_in_place_scratch::<f64>(columns, Par::Seq);
+        if n == 0 {
+            return Ok(());
+        }
+        let failures: Vec<Option<SolveFailure>> = rhs
+            .par_chunks_mut(n)
+            .map(|column| self.solve_column(column).err())
+            .collect();
+        match failures.into_iter().flatten().next() {
+            Some(failure) => Err(failure),
+            None if rhs.iter().all(|x| x.is_finite()) => Ok(()),
+            None => Err(SolveFailure::NonFinite),
+        }
+    }
+
+    fn solve_column(&self, column: &mut [f64]) -> Result<(), SolveFailure> {
+        let scratch = self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
         let mut buffer = MemBuffer::try_new(scratch)
             .map_err(|_| SolveFailure::Faer("out of memory for scratch".into()))?;
         let llt = LltRef::new(self.symbolic, &self.values);
-        let rhs_view = MatMut::from_column_major_slice_mut(rhs, n, columns);
-        llt.solve_in_place_with_conj(Conj::No, rhs_view, Par::Seq, MemStack::new(&mut buffer));
-        if rhs.iter().all(|x| x.is_finite()) {
-            Ok(())
-        } else {
-            Err(SolveFailure::NonFinite)
-        }
+        let view = MatMut::from_column_major_slice_mut(column, column.len(), 1);
+        llt.solve_in_place_with_conj(Conj::No, view, Par::Seq, MemStack::new(&mut buffer));
+        Ok(())
+    }
+
+    /// The factor's storage, for reuse by [`PatternCholesky::factor`].
+    pub(crate) fn into_storage(self) -> Vec<f64> {
+        self.values
     }
 }
 
@@ -283,6 +316,47 @@ mod tests {
     }
 
     #[test]
+    fn reused_factor_storage_gives_the_same_solution() {
+        let (positions, triangles) = icosphere(3);
+        let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
+        let solver = PatternCholesky::analyse(&pattern, &positions, FillOrdering::Amd).unwrap();
+        let first = shifted_graph_laplacian(&pattern, &triangles);
+        // A second matrix on the same pattern: heavier diagonal.
+        let second: Vec<f64> = first.iter().map(|v| v * 1.5).collect();
+        let rhs: Vec<f64> = positions.iter().flat_map(|p| [p.x, p.z]).collect();
+        let mut fresh = rhs.clone();
+        solver
+            .factor(&pattern, &second, Vec::new())
+            .unwrap()
+            .solve_in_place(&mut fresh, 2)
+            .unwrap();
+        let storage = solver
+            .factor(&pattern, &first, Vec::new())
+            .unwrap()
+            .into_storage();
+        let mut reused = rhs.clone();
+        solver
+            .factor(&pattern, &second, storage)
+            .unwrap()
+            .solve_in_place(&mut reused, 2)
+            .unwrap();
+        assert!(
+            fresh
+                .iter()
+                .zip(&reused)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        );
+        // And it is the solution of the second system, not the first.
+        let residual = multiply(&pattern, &second, &reused[..positions.len()]);
+        let err = residual
+            .iter()
+            .zip(&rhs[..positions.len()])
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-10, "residual {err}");
+    }
+
+    #[test]
     fn solves_are_bit_identical_serial_and_parallel() {
         let (positions, triangles) = icosphere(4);
         let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
@@ -292,13 +366,13 @@ mod tests {
             PatternCholesky::analyse(&pattern, &positions, FillOrdering::NestedDissection).unwrap();
         let mut serial = rhs.clone();
         solver
-            .factor_with(&pattern, &values, Par::Seq)
+            .factor_with(&pattern, &values, Vec::new(), Par::Seq)
             .unwrap()
             .solve_in_place(&mut serial, 2)
             .unwrap();
         let mut parallel = rhs.clone();
         solver
-            .factor_with(&pattern, &values, Par::rayon(2))
+            .factor_with(&pattern, &values, Vec::new(), Par::rayon(2))
             .unwrap()
             .solve_in_place(&mut parallel, 2)
             .unwrap();

@@ -47,19 +47,19 @@ impl Problem<'_> {
             .map_err(Clone::clone)
     }
 
-    /// Solves the SPD system with per-face `couplings` (see
-    /// [`MeshPattern::assemble`]) and Dirichlet values `targets` at the
-    /// vertices where `fixed` is true; returns the planar position of every
-    /// vertex. With `positive_weights`, edge weights are first raised to at
-    /// least [`POSITIVE_WEIGHT_FLOOR`] times their mean (see
-    /// [`MeshPattern::clamp_to_positive_weights`]).
-    pub(crate) fn solve_dirichlet(
+    /// Assembles the SPD Dirichlet system with per-face `couplings` (see
+    /// [`MeshPattern::assemble`]) and values `targets` at the vertices where
+    /// `fixed` is true: the matrix values (identity rows at the fixed
+    /// vertices) and the right-hand side `[x | y]`. With `positive_weights`,
+    /// edge weights are first raised to at least [`POSITIVE_WEIGHT_FLOOR`]
+    /// times their mean (see [`MeshPattern::clamp_to_positive_weights`]).
+    pub(crate) fn dirichlet_system(
         &self,
         couplings: &[[f64; 3]],
         fixed: &[bool],
         targets: &[[f64; 2]],
         positive_weights: bool,
-    ) -> Result<Vec<[f64; 2]>, SolveFailure> {
+    ) -> Result<DirichletSystem, SolveFailure> {
         let mut values = self.pattern.assemble(self.triangles, couplings);
         if values.iter().any(|v| !v.is_finite()) {
             return Err(SolveFailure::NonFinite);
@@ -68,11 +68,49 @@ impl Problem<'_> {
             self.pattern
                 .clamp_to_positive_weights(&mut values, POSITIVE_WEIGHT_FLOOR);
         }
-        let mut rhs = self.pattern.apply_dirichlet(&mut values, fixed, targets);
-        self.cholesky()?.solve(self.pattern, &values, &mut rhs, 2)?;
+        let rhs = self.pattern.apply_dirichlet(&mut values, fixed, targets);
+        Ok(DirichletSystem { values, rhs })
+    }
+
+    /// Factors and solves `system`; returns the planar position of every
+    /// vertex. The factor is written into `storage` and left there for the
+    /// next solve on this pattern (see [`PatternCholesky::factor`]).
+    pub(crate) fn solve_system(
+        &self,
+        system: DirichletSystem,
+        storage: &mut Vec<f64>,
+    ) -> Result<Vec<[f64; 2]>, SolveFailure> {
+        let DirichletSystem { values, mut rhs } = system;
+        let factor = self
+            .cholesky()?
+            .factor(self.pattern, &values, std::mem::take(storage))?;
+        drop(values);
+        let solved = factor.solve_in_place(&mut rhs, 2);
+        *storage = factor.into_storage();
+        solved?;
         let n = self.pattern.vertex_count();
         Ok((0..n).map(|i| [rhs[i], rhs[n + i]]).collect())
     }
+
+    /// [`Self::dirichlet_system`] then [`Self::solve_system`] with fresh storage.
+    pub(crate) fn solve_dirichlet(
+        &self,
+        couplings: &[[f64; 3]],
+        fixed: &[bool],
+        targets: &[[f64; 2]],
+        positive_weights: bool,
+    ) -> Result<Vec<[f64; 2]>, SolveFailure> {
+        let system = self.dirichlet_system(couplings, fixed, targets, positive_weights)?;
+        self.solve_system(system, &mut Vec::new())
+    }
+}
+
+/// An assembled Dirichlet system on the shared pattern.
+pub(crate) struct DirichletSystem {
+    /// Matrix values (upper triangle, identity rows at fixed vertices).
+    values: Vec<f64>,
+    /// Right-hand side, two column-major columns.
+    rhs: Vec<f64>,
 }
 
 /// The face whose edge lengths are closest to equal (Choi et al.'s "most
