@@ -127,11 +127,16 @@ impl Pipeline<'_> {
                 dense_matrix_bytes(n) + 64 * v as u64
             }
         };
+        let envelope = match self.emd.envelope {
+            EnvelopeKind::Biharmonic => {
+                format!("biharmonic ({} solver)", self.emd.solver.resolve(v))
+            }
+            other => other.to_string(),
+        };
         format!(
-            "estimate: {v} vertices, {} channel(s), {} envelope; about {} of memory; \
+            "estimate: {v} vertices, {} channel(s), {envelope} envelope; about {} of memory; \
              the progress bar shows the sift rate and an ETA",
             signal.channels.len(),
-            self.emd.envelope,
             human_bytes(memory)
         )
     }

@@ -18,18 +18,20 @@
 //! Determinism: every reduction runs over fixed chunks ([`crate::numeric`]); envelopes
 //! are deterministic by contract; so output bits do not depend on the rayon pool.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use empiq_mesh::{SphereMesh, Vec3};
 use rayon::prelude::*;
 
 use crate::envelope::{
-    Biharmonic, BiharmonicOperator, CubicChordKernel, DenseEnvelope, Envelope, GreatCircleKernel,
+    Biharmonic, BiharmonicCg, BiharmonicOperator, CubicChordKernel, DenseEnvelope, Envelope,
+    GreatCircleKernel, IterativeOperator,
 };
 use crate::error::EmdError;
 use crate::extrema::{Adjacency, ExtremaCount};
 use crate::numeric::{CHUNK, dot, max_abs, rms, sum_squares, two_sum};
-use crate::options::{Domain, EmdOptions, EnvelopeKind, StopRule};
+use crate::options::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, StopRule};
 use crate::signal::{Signal, check_signal};
 
 /// Why sifting of one IMF stopped.
@@ -181,6 +183,8 @@ pub struct Decomposer {
     /// sphere's operator is numerically singular.
     surface_fallback: Option<(Vec<Vec3>, Vec<[u32; 3]>)>,
     domain_used: Domain,
+    /// The biharmonic solver the engines use (`Auto` resolved), recorded in results.
+    solver_used: BiharmonicSolver,
 }
 
 /// Normalised copies of the sphere positions, checked finite and nonzero.
@@ -227,14 +231,34 @@ pub fn envelope_pair(
             Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
             Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
         ),
-        EnvelopeKind::Biharmonic => {
-            let op = match options.domain {
-                Domain::Sphere => BiharmonicOperator::new(&unit, mesh.triangles(), "sphere")?,
-                Domain::Surface => {
-                    BiharmonicOperator::new(mesh.positions(), mesh.triangles(), "surface")?
-                }
-            };
-            let op = std::sync::Arc::new(op);
+        EnvelopeKind::Biharmonic => match options.domain {
+            Domain::Sphere => biharmonic_pair(&unit, mesh.triangles(), "sphere", options)?,
+            Domain::Surface => {
+                biharmonic_pair(mesh.positions(), mesh.triangles(), "surface", options)?
+            }
+        },
+    })
+}
+
+/// The biharmonic engines over one geometry, with the solver `options.solver`
+/// resolves to on this mesh; `domain` names the geometry in errors.
+fn biharmonic_pair(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    domain: &'static str,
+    options: &EmdOptions,
+) -> Result<EnvelopePair, EmdError> {
+    Ok(match options.solver.resolve(positions.len()) {
+        BiharmonicSolver::Iterative => {
+            let op = Arc::new(IterativeOperator::new(positions, triangles, domain)?);
+            (
+                Box::new(BiharmonicCg::new(op.clone())),
+                Box::new(BiharmonicCg::new(op)),
+            )
+        }
+        _ => {
+            let op = Arc::new(BiharmonicOperator::new(positions, triangles, domain)?);
+            let tasks = options.solver_tasks;
             (
                 Box::new(Biharmonic::new(op.clone(), tasks)),
                 Box::new(Biharmonic::new(op, tasks)),
@@ -263,8 +287,12 @@ impl Decomposer {
         options.validate()?;
         let (upper, lower) = envelope_pair(mesh, sphere, options)?;
         let mut this = Self::with_envelopes(mesh, options, upper, lower)?;
-        if options.envelope == EnvelopeKind::Biharmonic && options.domain == Domain::Sphere {
-            this.surface_fallback = Some((mesh.positions().to_vec(), mesh.triangles().to_vec()));
+        if options.envelope == EnvelopeKind::Biharmonic {
+            this.solver_used = options.solver.resolve(mesh.vertex_count());
+            if options.domain == Domain::Sphere {
+                this.surface_fallback =
+                    Some((mesh.positions().to_vec(), mesh.triangles().to_vec()));
+            }
         }
         this.setup_seconds = start.elapsed().as_secs_f64();
         Ok(this)
@@ -289,6 +317,7 @@ impl Decomposer {
             setup_seconds: start.elapsed().as_secs_f64(),
             surface_fallback: None,
             domain_used: options.domain,
+            solver_used: options.solver,
         })
     }
 
@@ -340,12 +369,8 @@ impl Decomposer {
             }) if self.surface_fallback.is_some() => {
                 let start = Instant::now();
                 let (positions, triangles) = self.surface_fallback.take().expect("checked above");
-                let op = std::sync::Arc::new(BiharmonicOperator::new(
-                    &positions, &triangles, "surface",
-                )?);
-                let tasks = self.options.solver_tasks;
-                self.upper = Box::new(Biharmonic::new(op.clone(), tasks));
-                self.lower = Box::new(Biharmonic::new(op, tasks));
+                (self.upper, self.lower) =
+                    biharmonic_pair(&positions, &triangles, "surface", &self.options)?;
                 self.domain_used = Domain::Surface;
                 self.setup_seconds += start.elapsed().as_secs_f64();
                 self.run_once(x, progress)
@@ -364,6 +389,7 @@ impl Decomposer {
         check_signal(x, n, "signal")?;
         let opts = EmdOptions {
             domain: self.domain_used,
+            solver: self.solver_used,
             ..self.options.clone()
         };
         let mut times = PhaseTimes {

@@ -19,6 +19,7 @@ mod extrema;
 mod numeric;
 mod options;
 mod signal;
+mod sparse;
 
 pub use decompose::{
     Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, StopReason,
@@ -28,5 +29,7 @@ pub use envelope::{Envelope, EnvelopeFit};
 pub use error::{EmdError, ParseOptionError};
 pub use extrema::{Extrema, ExtremaCount};
 pub use numeric::acos_fast;
-pub use options::{DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind, RillingThresholds, StopRule};
+pub use options::{
+    BiharmonicSolver, DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind, RillingThresholds, StopRule,
+};
 pub use signal::{Channel, Signal, SignalGeometry};

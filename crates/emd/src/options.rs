@@ -90,6 +90,64 @@ impl FromStr for Domain {
     }
 }
 
+/// How the biharmonic envelope solves its constrained system (both give the same
+/// envelope up to the iterative tolerance; see docs/EMD.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum BiharmonicSolver {
+    /// Direct below [`BiharmonicSolver::AUTO_ITERATIVE_VERTICES`] vertices, iterative
+    /// from there: the direct solve is faster wherever its factor fits (3.6 s against
+    /// 17 s per sift on igea's conformal sphere, 134k vertices), and its factor needs
+    /// 3.5 GB at 537k vertices and more than 12 GB at 1.6M.
+    #[default]
+    Auto,
+    /// Sparse Cholesky of the constrained system, refactored when the extrema change:
+    /// exact to rounding, O(V^1.5) time and fill.
+    Direct,
+    /// Conjugate gradients preconditioned by multigrid, warm-started across sifts:
+    /// O(V) memory and time per iteration.
+    Iterative,
+}
+
+impl BiharmonicSolver {
+    /// Vertex count from which [`BiharmonicSolver::Auto`] picks the iterative solver.
+    pub const AUTO_ITERATIVE_VERTICES: usize = 1_000_000;
+
+    /// The solver `Auto` resolves to on a mesh of `vertices` (others map to themselves).
+    pub fn resolve(self, vertices: usize) -> Self {
+        match self {
+            Self::Auto if vertices >= Self::AUTO_ITERATIVE_VERTICES => Self::Iterative,
+            Self::Auto => Self::Direct,
+            other => other,
+        }
+    }
+}
+
+impl fmt::Display for BiharmonicSolver {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Auto => "auto",
+            Self::Direct => "direct",
+            Self::Iterative => "iterative",
+        })
+    }
+}
+
+impl FromStr for BiharmonicSolver {
+    type Err = ParseOptionError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "auto" => Ok(Self::Auto),
+            "direct" => Ok(Self::Direct),
+            "iterative" => Ok(Self::Iterative),
+            _ => Err(ParseOptionError {
+                what: "solver",
+                input: s.to_owned(),
+                detail: "expected auto, direct or iterative".to_owned(),
+            }),
+        }
+    }
+}
+
 /// Thresholds of Rilling, Flandrin & Gonçalvès (2003) on σ = |mean| / amplitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RillingThresholds {
@@ -245,6 +303,9 @@ pub struct EmdOptions {
     pub envelope: EnvelopeKind,
     /// Where the biharmonic envelope measures smoothness (ignored by the dense envelopes).
     pub domain: Domain,
+    /// How the biharmonic envelope is solved (ignored by the dense envelopes). A
+    /// finished decomposition records the solver `Auto` resolved to.
+    pub solver: BiharmonicSolver,
     /// When one IMF's sifting stops.
     pub stop: StopRule,
     /// Cap on sifts per IMF (the paper's 100). Reaching it is a diagnostic, not an error.
@@ -270,6 +331,7 @@ impl Default for EmdOptions {
         Self {
             envelope: EnvelopeKind::Biharmonic,
             domain: Domain::Sphere,
+            solver: BiharmonicSolver::Auto,
             stop: DEFAULT_STOP,
             max_sifts: 100,
             max_imfs: 64,
@@ -356,6 +418,24 @@ mod tests {
         for d in [Domain::Sphere, Domain::Surface] {
             assert_eq!(d.to_string().parse::<Domain>().unwrap(), d);
         }
+        for s in [
+            BiharmonicSolver::Auto,
+            BiharmonicSolver::Direct,
+            BiharmonicSolver::Iterative,
+        ] {
+            assert_eq!(s.to_string().parse::<BiharmonicSolver>().unwrap(), s);
+        }
+        assert!("cg".parse::<BiharmonicSolver>().is_err());
+        let auto = BiharmonicSolver::Auto;
+        assert_eq!(auto.resolve(10), BiharmonicSolver::Direct);
+        assert_eq!(
+            auto.resolve(BiharmonicSolver::AUTO_ITERATIVE_VERTICES),
+            BiharmonicSolver::Iterative
+        );
+        assert_eq!(
+            BiharmonicSolver::Direct.resolve(1 << 30),
+            BiharmonicSolver::Direct
+        );
         assert!("plane".parse::<Domain>().is_err());
     }
 

@@ -502,3 +502,60 @@ fn stopping_rules_and_caps_are_reported() {
         assert!((d.diagnostics[0].energy - energy).abs() <= 1e-9 * energy);
     }
 }
+
+/// The iterative solver decomposes like the direct one (same problem, solved to a
+/// 1e-10 relative residual), records which solver ran, and is deterministic.
+#[test]
+fn iterative_and_direct_solvers_agree() {
+    let (mesh, sphere) = bumpy_sphere(4, 0.05);
+    let x = smooth_random_field(&sphere, 11, 0.05);
+    let options = |solver| EmdOptions {
+        solver,
+        stop: StopRule::Fixed(3),
+        max_imfs: 3,
+        ..EmdOptions::default()
+    };
+    let direct = run(
+        &mesh,
+        &sphere,
+        &x,
+        &options(empiq_emd::BiharmonicSolver::Direct),
+    );
+    let iterative = run(
+        &mesh,
+        &sphere,
+        &x,
+        &options(empiq_emd::BiharmonicSolver::Iterative),
+    );
+    assert_eq!(
+        iterative.options.solver,
+        empiq_emd::BiharmonicSolver::Iterative
+    );
+    assert_eq!(direct.options.solver, empiq_emd::BiharmonicSolver::Direct);
+    assert_eq!(direct.imf_count(), iterative.imf_count());
+    let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let worst = direct
+        .imfs
+        .iter()
+        .zip(&iterative.imfs)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= 1e-6 * max_abs,
+        "IMFs differ by {worst:e} (max |x| {max_abs})"
+    );
+    assert!(lossless_error(&iterative, &x) <= 1e-12 * max_abs);
+    let again = run(
+        &mesh,
+        &sphere,
+        &x,
+        &options(empiq_emd::BiharmonicSolver::Iterative),
+    );
+    assert!(
+        again
+            .imfs
+            .iter()
+            .zip(&iterative.imfs)
+            .all(|(a, b)| a.to_bits() == b.to_bits())
+    );
+}

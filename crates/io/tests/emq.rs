@@ -10,8 +10,8 @@
 use std::path::{Path, PathBuf};
 
 use empiq_emd::{
-    Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount, ImfDiagnostics, PhaseTimes,
-    RillingThresholds, Signal, StopReason, StopRule,
+    BiharmonicSolver, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
+    ImfDiagnostics, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
 };
 use empiq_io::emq::{
     ChannelData, EmqError, EmqFile, FORMAT_MAJOR, FORMAT_MINOR, Provenance, SignalDescriptor,
@@ -183,6 +183,8 @@ fn golden_content() -> EmqFile {
         options: EmdOptions {
             envelope: EnvelopeKind::KrigingLinear,
             domain: Domain::Surface,
+            // Auto is also what a file without the field (the golden 1.0 file) reads as.
+            solver: BiharmonicSolver::Auto,
             stop: StopRule::Rilling(RillingThresholds {
                 theta1: 0.04,
                 theta2: 0.4,
@@ -1237,15 +1239,19 @@ fn the_pipeline_result_survives_the_file() {
         input_file: Some("planet.obj".to_owned()),
         created: empiq_io::emq::rfc3339_utc(1_798_761_600),
     };
+    // A decomposition records the options it ran with (the solver `Auto` resolved
+    // to), and the file stores those.
+    assert_eq!(decompositions[0].options.solver, BiharmonicSolver::Direct);
     let file = EmqFile::from_parts(
         &mesh,
         &sphere,
         &signal,
         &decompositions,
-        &options,
+        &decompositions[0].options,
         provenance,
     )
     .unwrap();
+    assert_eq!(file.options.solver, BiharmonicSolver::Direct);
     let back = decode_emq(&encode_emq(&file).unwrap(), "planet.emq").unwrap();
     assert_bit_identical(&file, &back);
 

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use empiq_emd::{Domain, EmdOptions, EnvelopeKind, StopRule};
+use empiq_emd::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, StopRule};
 use empiq_mesh::Vec3;
 
 use super::Context;
@@ -52,6 +52,9 @@ pub struct EmdArgs {
     /// biharmonic: measure smoothness on the parameter sphere (default) or the surface.
     #[arg(long)]
     pub domain: Option<Domain>,
+    /// biharmonic: auto (default: direct below 1,000,000 vertices, iterative above), direct (sparse Cholesky) or iterative (multigrid-preconditioned conjugate gradients, O(V) memory).
+    #[arg(long)]
+    pub solver: Option<BiharmonicSolver>,
     /// Stopping rule: rms:T, rms-rel:T, cauchy:T, snumber:S, rilling[:t1,t2,a], fixed:N.
     #[arg(long)]
     pub stop: Option<StopRule>,
@@ -75,6 +78,9 @@ impl EmdArgs {
         }
         if let Some(d) = self.domain {
             options.domain = d;
+        }
+        if let Some(s) = self.solver {
+            options.solver = s;
         }
         if let Some(s) = self.stop {
             options.stop = s;

@@ -47,6 +47,7 @@ use super::dense::{lu_solve, par_of};
 use super::ordering::nested_dissection;
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
+use crate::sparse::Csr;
 
 /// Fill-reducing ordering of the biharmonic factorisation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -100,42 +101,6 @@ impl std::fmt::Debug for BiharmonicOperator {
     }
 }
 
-/// A row-compressed sparse matrix (internal assembly format).
-struct Csr {
-    offsets: Vec<usize>,
-    cols: Vec<u32>,
-    vals: Vec<f64>,
-}
-
-impl Csr {
-    fn from_sprs(m: &sprs::CsMat<f64>) -> Self {
-        let m = if m.is_csr() { m.clone() } else { m.to_csr() };
-        let mut offsets = Vec::with_capacity(m.rows() + 1);
-        let mut cols = Vec::with_capacity(m.nnz());
-        let mut vals = Vec::with_capacity(m.nnz());
-        offsets.push(0);
-        for row in m.outer_iterator() {
-            let mut entries: Vec<(usize, f64)> = row.iter().map(|(c, v)| (c, *v)).collect();
-            entries.sort_unstable_by_key(|e| e.0);
-            for (c, v) in entries {
-                cols.push(c as u32);
-                vals.push(v);
-            }
-            offsets.push(cols.len());
-        }
-        Self {
-            offsets,
-            cols,
-            vals,
-        }
-    }
-
-    fn row(&self, i: usize) -> (&[u32], &[f64]) {
-        let r = self.offsets[i]..self.offsets[i + 1];
-        (&self.cols[r.clone()], &self.vals[r])
-    }
-}
-
 impl BiharmonicOperator {
     /// Assembles Q from the cotangent Laplacian and lumped mass of `positions` with the
     /// given triangles, and analyses its pattern. `domain` names the geometry in errors.
@@ -171,38 +136,22 @@ impl BiharmonicOperator {
         ordering: FillOrdering,
         points: &[[f64; 3]],
     ) -> Result<Self, EmdError> {
+        if points.len() != n {
+            return Err(EmdError::DegenerateOperator {
+                domain,
+                index: 0,
+                detail: format!("{} points for {n} vertices", points.len()),
+            });
+        }
+        let l = checked_operators(n, laplacian, mass, domain)?;
         let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
             domain,
             index,
             detail,
         };
-        if laplacian.rows() != n || laplacian.cols() != n || mass.len() != n || points.len() != n {
-            return Err(degenerate(
-                0,
-                format!(
-                    "operator shapes {}x{} and {} do not match {n} vertices",
-                    laplacian.rows(),
-                    laplacian.cols(),
-                    mass.len()
-                ),
-            ));
-        }
-        if let Some(i) = mass.iter().position(|m| !(m.is_finite() && *m > 0.0)) {
-            return Err(degenerate(
-                i,
-                format!("lumped mass {} (zero-area triangles around it?)", mass[i]),
-            ));
-        }
-        let l = Csr::from_sprs(laplacian);
-        if let Some(e) = l.vals.iter().position(|v| !v.is_finite()) {
-            let row = l.offsets.partition_point(|&o| o <= e) - 1;
-            return Err(degenerate(
-                row,
-                format!("Laplacian weight {} (degenerate triangle?)", l.vals[e]),
-            ));
-        }
         let lt = Csr::from_sprs(&laplacian.transpose_view().to_owned());
-        let q = multiply_lt_minv_l(n, &lt, &l, mass);
+        let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+        let q = lt.multiply_scaled(Some(&inverse_mass), &l);
         // Lower triangle in compressed columns: column j = row j of symmetric Q, rows ≥ j.
         let mut col_ptr = Vec::with_capacity(n + 1);
         let mut row_idx = Vec::new();
@@ -343,65 +292,46 @@ impl BiharmonicOperator {
     }
 }
 
-/// Q = Lᵀ M⁻¹ L, row by row: Q_i· = Σ_k (Lᵀ)_ik / m_k · L_k·, columns ascending. Rows are
-/// computed in parallel chunks and concatenated in order (deterministic).
-fn multiply_lt_minv_l(n: usize, lt: &Csr, l: &Csr, mass: &[f64]) -> Csr {
-    const ROWS: usize = 2048;
-    let blocks: Vec<(Vec<usize>, Vec<u32>, Vec<f64>)> = (0..n.div_ceil(ROWS))
-        .into_par_iter()
-        .map(|b| {
-            let mut dense = vec![0.0; 0];
-            let mut marker: Vec<u32> = Vec::new();
-            let mut touched: Vec<u32> = Vec::new();
-            let mut lens = Vec::new();
-            let mut cols = Vec::new();
-            let mut vals = Vec::new();
-            for i in b * ROWS..((b + 1) * ROWS).min(n) {
-                if dense.is_empty() {
-                    dense = vec![0.0; n];
-                    marker = vec![u32::MAX; n];
-                }
-                touched.clear();
-                let (ks, lik) = lt.row(i);
-                for (&k, &a) in ks.iter().zip(lik) {
-                    let scale = a / mass[k as usize];
-                    let (js, lkj) = l.row(k as usize);
-                    for (&j, &bkj) in js.iter().zip(lkj) {
-                        if marker[j as usize] != i as u32 {
-                            marker[j as usize] = i as u32;
-                            dense[j as usize] = 0.0;
-                            touched.push(j);
-                        }
-                        dense[j as usize] += scale * bkj;
-                    }
-                }
-                touched.sort_unstable();
-                for &j in &touched {
-                    cols.push(j);
-                    vals.push(dense[j as usize]);
-                }
-                lens.push(touched.len());
-            }
-            (lens, cols, vals)
-        })
-        .collect();
-    let mut offsets = Vec::with_capacity(n + 1);
-    offsets.push(0);
-    let total: usize = blocks.iter().map(|b| b.1.len()).sum();
-    let mut cols = Vec::with_capacity(total);
-    let mut vals = Vec::with_capacity(total);
-    for (lens, c, v) in blocks {
-        for len in lens {
-            offsets.push(offsets.last().unwrap() + len);
-        }
-        cols.extend(c);
-        vals.extend(v);
+/// Checks an assembled Laplacian and lumped mass for `n` vertices (shapes, positive
+/// finite masses, finite weights) and returns L in compressed rows. `domain` names
+/// the geometry in errors.
+pub(super) fn checked_operators(
+    n: usize,
+    laplacian: &sprs::CsMat<f64>,
+    mass: &[f64],
+    domain: &'static str,
+) -> Result<Csr, EmdError> {
+    let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
+        domain,
+        index,
+        detail,
+    };
+    if laplacian.rows() != n || laplacian.cols() != n || mass.len() != n {
+        return Err(degenerate(
+            0,
+            format!(
+                "operator shapes {}x{} and {} do not match {n} vertices",
+                laplacian.rows(),
+                laplacian.cols(),
+                mass.len()
+            ),
+        ));
     }
-    Csr {
-        offsets,
-        cols,
-        vals,
+    if let Some(i) = mass.iter().position(|m| !(m.is_finite() && *m > 0.0)) {
+        return Err(degenerate(
+            i,
+            format!("lumped mass {} (zero-area triangles around it?)", mass[i]),
+        ));
     }
+    let l = Csr::from_sprs(laplacian);
+    if let Some(e) = l.vals.iter().position(|v| !v.is_finite()) {
+        let row = l.offsets.partition_point(|&o| o <= e) - 1;
+        return Err(degenerate(
+            row,
+            format!("Laplacian weight {} (degenerate triangle?)", l.vals[e]),
+        ));
+    }
+    Ok(l)
 }
 
 /// Biharmonic envelope engine: shares an operator, owns its factor and scratch.

@@ -8,12 +8,15 @@
 
 mod biharmonic;
 mod dense;
+mod iterative;
+pub mod multilevel;
 mod ordering;
 
 pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS, FillOrdering};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
 };
+pub use iterative::{BiharmonicCg, CgReport, IterativeOperator};
 
 use crate::error::EmdError;
 

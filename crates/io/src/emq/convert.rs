@@ -7,8 +7,8 @@
 //! wraps them with the file name and byte offset.
 
 use empiq_emd::{
-    Channel, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount, ImfDiagnostics,
-    PhaseTimes, RillingThresholds, Signal, SignalGeometry, StopReason, StopRule,
+    BiharmonicSolver, Channel, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
+    ImfDiagnostics, PhaseTimes, RillingThresholds, Signal, SignalGeometry, StopReason, StopRule,
 };
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
 use empiq_sphere::{
@@ -314,6 +314,7 @@ pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
     OptionsMeta {
         envelope: o.envelope.name().to_owned(),
         domain: o.domain.to_string(),
+        solver: Some(o.solver.to_string()),
         stop: match o.stop {
             StopRule::Rms(threshold) => StopMeta::Rms { threshold },
             StopRule::RmsRel(threshold) => StopMeta::RmsRel { threshold },
@@ -491,6 +492,12 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
             .domain
             .parse::<Domain>()
             .map_err(|e| format!("options.domain: {e}"))?,
+        solver: match &o.solver {
+            None => BiharmonicSolver::Auto,
+            Some(name) => name
+                .parse::<BiharmonicSolver>()
+                .map_err(|e| format!("options.solver: {e}"))?,
+        },
         stop: match o.stop {
             StopMeta::Rms { threshold } => StopRule::Rms(threshold),
             StopMeta::RmsRel { threshold } => StopRule::RmsRel(threshold),

@@ -241,6 +241,10 @@ pub struct OptionsMeta {
     pub envelope: String,
     /// "sphere" or "surface".
     pub domain: String,
+    /// "auto", "direct" or "iterative"; absent in files written before the option
+    /// existed (read as "auto").
+    #[serde(default)]
+    pub solver: Option<String>,
     /// The stopping rule.
     pub stop: StopMeta,
     /// Cap on sifts per IMF.

@@ -1,0 +1,541 @@
+//! A smoothed-aggregation multigrid for the constrained biharmonic system Q_FF, the
+//! preconditioner of the iterative biharmonic envelope.
+//!
+//! Why: a sparse Cholesky of the biharmonic system costs O(V^1.5) time and more than
+//! 8 GB at a million vertices, and its pattern changes every sift. Multigrid costs
+//! O(V) per cycle with a hierarchy that depends only on the mesh: it is built once
+//! per decomposition, and each sift only updates the rows of its constraints.
+//!
+//! Method (Vaněk, Mandel & Brezina, "Algebraic multigrid by smoothed aggregation",
+//! Computing 56, 1996), with these fixed choices:
+//! - **Operators.** A = Q = L M⁻¹ L (positive semi-definite, kernel the constants;
+//!   L is the cotangent Laplacian with the libigl sign). Per fit the constrained
+//!   vertices C are eliminated: A′ = S A S + D_C diag(A), with S zeroing constrained
+//!   entries and D_C keeping them, so A′ acts as Q_FF on free vertices and as a
+//!   diagonal on constrained ones.
+//! - **Strength and aggregates** come from the guide −L (Q's 2-ring entries would
+//!   blur them). j is a strong neighbour of i when −a_ij ≥ θ·√(a_ii a_jj)
+//!   (θ = [`STRENGTH`]). Aggregates are formed greedily in vertex order: a vertex
+//!   whose strong neighbours are all free seeds an aggregate with them; left-over
+//!   vertices join the aggregate of their first aggregated strong neighbour, or seed
+//!   their own. The order is the data's, so the hierarchy is deterministic.
+//! - **Prolongation.** The piecewise-constant tentative prolongator (the constants
+//!   span the kernel) smoothed by one damped Jacobi step of the guide,
+//!   P = (I − ω D⁻¹A_guide) P_tent with ω = 4/(3ρ), ρ the Gershgorin bound on
+//!   ρ(D⁻¹A_guide). The guide is coarsened with the same P.
+//! - **Coarse operators.** Galerkin, A_{ℓ+1} = Pᵀ A′_ℓ P. Level 1's unconstrained
+//!   Pᵀ A P and A P are computed once; per fit the elimination changes only terms
+//!   with a constrained row, O(|C|) work (see `constrained_level_one`). Deeper
+//!   levels are recomputed from level 1.
+//! - **Cycle.** A symmetric V-cycle with [`SWEEPS`] ℓ1-Jacobi sweeps before and after
+//!   the coarse correction (x += D_ℓ1⁻¹ (b − A x), D_ℓ1 = Σ_j |a_ij|, convergent for
+//!   every SPD matrix) and a dense Cholesky on the coarsest level (at most
+//!   [`COARSEST`] unknowns). Started from zero it is a fixed symmetric positive
+//!   definite linear operator, so it can precondition conjugate gradients.
+
+use rayon::prelude::*;
+
+use crate::error::EmdError;
+use crate::sparse::Csr;
+
+/// Connection strength threshold θ of the aggregation.
+pub const STRENGTH: f64 = 0.08;
+/// Smoothing sweeps before and after each coarse correction.
+pub const SWEEPS: usize = 3;
+/// Largest coarsest level, solved by a dense Cholesky every fit.
+pub const COARSEST: usize = 400;
+/// A level that shrinks by less than this factor ends the coarsening.
+const MIN_SHRINK: f64 = 0.8;
+
+/// One coarse level: its transfer operators and its unpenalised Galerkin operator.
+#[derive(Debug)]
+struct Coarse {
+    /// Fine → this level's prolongator P (rows: finer level, columns: this level).
+    prolong: Csr,
+    /// Pᵀ, for restriction.
+    restrict: Csr,
+    /// Pᵀ A_finer P without constraints.
+    base: Csr,
+}
+
+/// The mesh-dependent part of the multigrid: built once, shared by every fit.
+#[derive(Debug)]
+pub struct Hierarchy {
+    /// The operator on the finest level.
+    fine: Csr,
+    /// Its diagonal (kept on constrained rows, which become a_cc·x_c = b_c).
+    fine_diagonal: Vec<f64>,
+    /// A·P of the first coarsening (per fit, the constrained rows of it give the
+    /// Galerkin update of level 1).
+    fine_times_prolong: Option<Csr>,
+    coarse: Vec<Coarse>,
+}
+
+impl Hierarchy {
+    /// Builds the hierarchy of `operator` (symmetric, positive semi-definite with the
+    /// constants as kernel, positive stored diagonal: −L or Q = L M⁻¹ L), whose
+    /// aggregates and prolongators follow `guide` (−L: the graph and kernel Q shares;
+    /// pass the operator itself for −L).
+    pub(crate) fn new(operator: Csr, guide: &Csr) -> Result<Self, EmdError> {
+        let fine_diagonal = operator.diagonal();
+        if let Some(i) = fine_diagonal
+            .iter()
+            .position(|d| !(d.is_finite() && *d > 0.0))
+        {
+            return Err(EmdError::DegenerateOperator {
+                domain: "multigrid",
+                index: i,
+                detail: format!("operator diagonal {} (isolated vertex?)", fine_diagonal[i]),
+            });
+        }
+        let mut coarse: Vec<Coarse> = Vec::new();
+        let mut fine_times_prolong = None;
+        let mut guide_level = guide.clone();
+        loop {
+            let current = coarse.last().map_or(&operator, |c| &c.base);
+            let n = current.n_rows();
+            if n <= COARSEST {
+                break;
+            }
+            let (aggregate, count) = aggregates(&guide_level);
+            if count as f64 > MIN_SHRINK * n as f64 || count == 0 {
+                break;
+            }
+            let prolong = smoothed_prolongator(&guide_level, &aggregate, count);
+            let restrict = prolong.transpose();
+            guide_level =
+                restrict.multiply_scaled(None, &guide_level.multiply_scaled(None, &prolong));
+            let product = current.multiply_scaled(None, &prolong);
+            let base = restrict.multiply_scaled(None, &product);
+            if coarse.is_empty() {
+                fine_times_prolong = Some(product);
+            }
+            coarse.push(Coarse {
+                prolong,
+                restrict,
+                base,
+            });
+        }
+        Ok(Self {
+            fine: operator,
+            fine_diagonal,
+            fine_times_prolong,
+            coarse,
+        })
+    }
+
+    /// Unknowns per level, finest first.
+    pub fn level_sizes(&self) -> Vec<usize> {
+        std::iter::once(self.fine.n_rows())
+            .chain(self.coarse.iter().map(|c| c.base.n_rows()))
+            .collect()
+    }
+
+    /// Stored entries of every level's operator and transfers (a memory measure).
+    pub fn stored_entries(&self) -> usize {
+        self.fine.nnz()
+            + self
+                .coarse
+                .iter()
+                .map(|c| c.prolong.nnz() + c.restrict.nnz() + c.base.nnz())
+                .sum::<usize>()
+    }
+}
+
+/// Σ_j |a_ij| per row.
+fn row_abs_sums(a: &Csr) -> Vec<f64> {
+    (0..a.n_rows())
+        .map(|i| a.row(i).1.iter().map(|v| v.abs()).sum())
+        .collect()
+}
+
+/// Greedy aggregation of the strong-connection graph (see the module doc). Returns
+/// each row's aggregate and the number of aggregates.
+fn aggregates(a: &Csr) -> (Vec<u32>, usize) {
+    const FREE: u32 = u32::MAX;
+    let n = a.n_rows();
+    let diagonal = &a.diagonal();
+    let strong = |i: usize| {
+        let (cs, vs) = a.row(i);
+        let di = diagonal[i];
+        cs.iter().zip(vs).filter_map(move |(&j, &v)| {
+            let j = j as usize;
+            (j != i && -v >= STRENGTH * (di * diagonal[j]).abs().sqrt()).then_some(j)
+        })
+    };
+    let mut aggregate = vec![FREE; n];
+    let mut count = 0u32;
+    for i in 0..n {
+        if aggregate[i] == FREE && strong(i).all(|j| aggregate[j] == FREE) {
+            aggregate[i] = count;
+            for j in strong(i) {
+                aggregate[j] = count;
+            }
+            count += 1;
+        }
+    }
+    let seeded = aggregate.clone();
+    for (i, slot) in aggregate.iter_mut().enumerate() {
+        if *slot == FREE
+            && let Some(j) = strong(i).find(|&j| seeded[j] != FREE)
+        {
+            *slot = seeded[j];
+        }
+    }
+    for i in 0..n {
+        if aggregate[i] == FREE {
+            aggregate[i] = count;
+            for j in strong(i) {
+                if aggregate[j] == FREE {
+                    aggregate[j] = count;
+                }
+            }
+            count += 1;
+        }
+    }
+    (aggregate, count as usize)
+}
+
+/// P = (I − ω D⁻¹ A) P_tent for the aggregates, ω = 4/(3ρ), ρ = max_i Σ_j |a_ij| / a_ii.
+fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize) -> Csr {
+    let n = a.n_rows();
+    let tentative = Csr {
+        n_cols: count,
+        offsets: (0..=n).collect(),
+        cols: aggregate.to_vec(),
+        vals: vec![1.0; n],
+    };
+    let diagonal = a.diagonal();
+    let rho = (0..n)
+        .filter(|&i| diagonal[i] > 0.0)
+        .map(|i| a.row(i).1.iter().map(|v| v.abs()).sum::<f64>() / diagonal[i])
+        .fold(0.0_f64, f64::max);
+    let omega = if rho > 0.0 { 4.0 / (3.0 * rho) } else { 0.0 };
+    let mut p = a.multiply_scaled(None, &tentative);
+    for i in 0..n {
+        // A row without a positive diagonal keeps its tentative (constant) entry.
+        let scale = if diagonal[i] > 0.0 {
+            omega / diagonal[i]
+        } else {
+            0.0
+        };
+        let range = p.offsets[i]..p.offsets[i + 1];
+        for k in range {
+            let own = if p.cols[k] == aggregate[i] { 1.0 } else { 0.0 };
+            p.vals[k] = own - scale * p.vals[k];
+        }
+    }
+    p
+}
+
+/// The per-fit part: penalised operators, smoother diagonals, the coarsest factor and
+/// the cycle's work vectors. One per envelope engine.
+pub struct ConstrainedCycle {
+    /// Whether each fine vertex is constrained.
+    is_constrained: Vec<bool>,
+    /// The constrained vertices, ascending.
+    constrained: Vec<u32>,
+    /// Constrained Galerkin operators of levels 1.. (pattern of the base operators).
+    ops: Vec<Csr>,
+    /// ℓ1 smoother diagonals, one per level.
+    l1: Vec<Vec<f64>>,
+    /// Lower Cholesky factor of the coarsest operator (dense, row-major), with its size.
+    coarsest: Vec<f64>,
+    coarsest_n: usize,
+    /// Per level: right-hand side, iterate, residual.
+    b: Vec<Vec<f64>>,
+    x: Vec<Vec<f64>>,
+    r: Vec<Vec<f64>>,
+}
+
+impl ConstrainedCycle {
+    /// Work space for `hierarchy` (no constraints yet: call [`Self::constrain`]).
+    pub fn new(hierarchy: &Hierarchy) -> Self {
+        let sizes = hierarchy.level_sizes();
+        let zeros = |_: &usize| Vec::new();
+        Self {
+            is_constrained: vec![false; sizes[0]],
+            constrained: Vec::new(),
+            ops: Vec::new(),
+            l1: sizes.iter().map(zeros).collect(),
+            coarsest: Vec::new(),
+            coarsest_n: 0,
+            b: sizes.iter().map(|&n| vec![0.0; n]).collect(),
+            x: sizes.iter().map(|&n| vec![0.0; n]).collect(),
+            r: sizes.iter().map(|&n| vec![0.0; n]).collect(),
+        }
+    }
+
+    /// Sets the constrained vertices (ascending ids) and rebuilds the coarse levels.
+    pub fn constrain(&mut self, hierarchy: &Hierarchy, vertices: &[u32]) -> Result<(), EmdError> {
+        for &v in &self.constrained {
+            self.is_constrained[v as usize] = false;
+        }
+        for &v in vertices {
+            self.is_constrained[v as usize] = true;
+        }
+        self.constrained.clear();
+        self.constrained.extend_from_slice(vertices);
+        let fine = &hierarchy.fine;
+        let constrained = &self.is_constrained;
+        self.l1[0] = (0..fine.n_rows())
+            .into_par_iter()
+            .with_min_len(4096)
+            .map(|i| {
+                if constrained[i] {
+                    return hierarchy.fine_diagonal[i];
+                }
+                let (cs, vs) = fine.row(i);
+                cs.iter()
+                    .zip(vs)
+                    .filter(|(j, _)| !constrained[**j as usize])
+                    .map(|(_, v)| v.abs())
+                    .sum()
+            })
+            .collect();
+        self.ops.clear();
+        for (level, coarse) in hierarchy.coarse.iter().enumerate() {
+            let op = if level == 0 {
+                self.constrained_level_one(hierarchy, coarse)
+            } else {
+                let finer = &self.ops[level - 1];
+                coarse
+                    .restrict
+                    .multiply_scaled(None, &finer.multiply_scaled(None, &coarse.prolong))
+            };
+            self.l1[level + 1] = row_abs_sums(&op);
+            self.ops.push(op);
+        }
+        self.factor_coarsest(hierarchy)
+    }
+
+    /// Pᵀ A′ P for A′ = S A S + D_C diag(A) (S zeroes constrained entries, D_C keeps
+    /// them): the base Pᵀ A P minus X + Xᵀ with X = Pᵀ D_C (A P), plus
+    /// Σ_{c,c′ ∈ C} a_cc′ p_c p_c′ᵀ and Σ_c a_cc p_c p_cᵀ. Every term involves a
+    /// constrained row, so the update costs O(|C|), and stays inside the base pattern.
+    fn constrained_level_one(&self, hierarchy: &Hierarchy, coarse: &Coarse) -> Csr {
+        let fine = &hierarchy.fine;
+        let product = hierarchy
+            .fine_times_prolong
+            .as_ref()
+            .expect("a coarse level implies its product");
+        let mut op = coarse.base.clone();
+        let mut add = |i: u32, j: u32, v: f64| {
+            let k = op
+                .find(i as usize, j)
+                .expect("constrained updates lie inside the pattern of Pᵀ A P");
+            op.vals[k] += v;
+        };
+        for &c in &self.constrained {
+            let (p_cols, p_vals) = coarse.prolong.row(c as usize);
+            let (ap_cols, ap_vals) = product.row(c as usize);
+            for (&i, &p) in p_cols.iter().zip(p_vals) {
+                for (&j, &q) in ap_cols.iter().zip(ap_vals) {
+                    add(i, j, -p * q);
+                    add(j, i, -p * q);
+                }
+            }
+            let (a_cols, a_vals) = fine.row(c as usize);
+            for (&d, &a) in a_cols.iter().zip(a_vals) {
+                let a = if d == c {
+                    a + hierarchy.fine_diagonal[c as usize]
+                } else {
+                    a
+                };
+                if !self.is_constrained[d as usize] {
+                    continue;
+                }
+                let (d_cols, d_vals) = coarse.prolong.row(d as usize);
+                for (&i, &p) in p_cols.iter().zip(p_vals) {
+                    for (&j, &q) in d_cols.iter().zip(d_vals) {
+                        add(i, j, a * p * q);
+                    }
+                }
+            }
+        }
+        op
+    }
+
+    /// Dense Cholesky of the coarsest operator (symmetrised from its lower triangle).
+    fn factor_coarsest(&mut self, hierarchy: &Hierarchy) -> Result<(), EmdError> {
+        let fine_only = self.ops.is_empty();
+        let op = self.ops.last().unwrap_or(&hierarchy.fine);
+        let n = op.n_rows();
+        // Lower triangle of the level's operator (A′ itself when there is one level),
+        // with `shift` added to the diagonal.
+        let assemble = |shift: f64| {
+            let mut a = vec![0.0; n * n];
+            for i in 0..n {
+                let (cs, vs) = op.row(i);
+                for (&j, &v) in cs.iter().zip(vs) {
+                    let j = j as usize;
+                    let eliminated =
+                        fine_only && (self.is_constrained[i] || self.is_constrained[j]);
+                    if j <= i && !eliminated {
+                        a[i * n + j] += v;
+                    }
+                }
+                if fine_only && self.is_constrained[i] {
+                    a[i * n + i] = hierarchy.fine_diagonal[i];
+                }
+                a[i * n + i] += shift;
+            }
+            a
+        };
+        let mut a = assemble(0.0);
+        if !dense_cholesky(&mut a, n) {
+            // Semi-definite in rounding (no constraint reached this level): shift.
+            let scale = (0..n).map(|i| a[i * n + i].abs()).fold(0.0_f64, f64::max);
+            let scale = op.diagonal().iter().fold(scale, |m, d| m.max(d.abs()));
+            a = assemble(1e-10 * scale);
+            if !dense_cholesky(&mut a, n) {
+                return Err(EmdError::SolverFailed {
+                    envelope: "biharmonic",
+                    detail: format!(
+                        "the coarsest multigrid level ({n} unknowns) is not positive definite"
+                    ),
+                });
+            }
+        }
+        self.coarsest = a;
+        self.coarsest_n = n;
+        Ok(())
+    }
+
+    /// y = A_ℓ x for level ℓ (level 0: A′ = S A S + D_C diag(A)).
+    fn apply(&self, hierarchy: &Hierarchy, level: usize, x: &[f64], y: &mut [f64]) {
+        if level == 0 {
+            let fine = &hierarchy.fine;
+            let constrained = &self.is_constrained;
+            y.par_iter_mut()
+                .enumerate()
+                .with_min_len(4096)
+                .for_each(|(i, y)| {
+                    if constrained[i] {
+                        *y = hierarchy.fine_diagonal[i] * x[i];
+                        return;
+                    }
+                    let (cs, vs) = fine.row(i);
+                    let mut s = 0.0;
+                    for (&j, &v) in cs.iter().zip(vs) {
+                        if !constrained[j as usize] {
+                            s += v * x[j as usize];
+                        }
+                    }
+                    *y = s;
+                });
+        } else {
+            self.ops[level - 1].apply(x, y);
+        }
+    }
+
+    /// One V-cycle from a zero guess: x[0] ≈ A₀⁻¹ b[0]. Reads `self.b[0]`, writes
+    /// `self.x[0]`.
+    fn vcycle(&mut self, hierarchy: &Hierarchy) {
+        let levels = hierarchy.coarse.len() + 1;
+        for level in 0..levels - 1 {
+            // First sweep from x = 0: x = D⁻¹ b, no product needed.
+            self.x[level]
+                .par_iter_mut()
+                .zip(self.b[level].par_iter())
+                .zip(self.l1[level].par_iter())
+                .with_min_len(4096)
+                .for_each(|((x, b), d)| *x = b / d);
+            for _ in 1..SWEEPS {
+                self.smooth(hierarchy, level);
+            }
+            self.residual(hierarchy, level);
+            hierarchy.coarse[level]
+                .restrict
+                .apply(&self.r[level], &mut self.b[level + 1]);
+        }
+        let last = levels - 1;
+        self.x[last].copy_from_slice(&self.b[last]);
+        dense_cholesky_solve(&self.coarsest, self.coarsest_n, &mut self.x[last]);
+        for level in (0..levels - 1).rev() {
+            let (finer, coarser) = self.x.split_at_mut(level + 1);
+            hierarchy.coarse[level]
+                .prolong
+                .apply(&coarser[0], &mut self.r[level]);
+            finer[level]
+                .par_iter_mut()
+                .zip(self.r[level].par_iter())
+                .with_min_len(4096)
+                .for_each(|(x, c)| *x += c);
+            for _ in 0..SWEEPS {
+                self.smooth(hierarchy, level);
+            }
+        }
+    }
+
+    /// r[ℓ] = b[ℓ] − A_ℓ x[ℓ].
+    fn residual(&mut self, hierarchy: &Hierarchy, level: usize) {
+        let mut r = std::mem::take(&mut self.r[level]);
+        self.apply(hierarchy, level, &self.x[level], &mut r);
+        r.par_iter_mut()
+            .zip(self.b[level].par_iter())
+            .with_min_len(4096)
+            .for_each(|(r, b)| *r = b - *r);
+        self.r[level] = r;
+    }
+
+    /// One ℓ1-Jacobi sweep on level ℓ.
+    fn smooth(&mut self, hierarchy: &Hierarchy, level: usize) {
+        self.residual(hierarchy, level);
+        self.x[level]
+            .par_iter_mut()
+            .zip(self.r[level].par_iter())
+            .zip(self.l1[level].par_iter())
+            .with_min_len(4096)
+            .for_each(|((x, r), d)| *x += r / d);
+    }
+
+    /// x ≈ (A₀)⁻¹ b by one V-cycle (a fixed SPD linear map of b).
+    pub fn solve(&mut self, hierarchy: &Hierarchy, b: &[f64], x: &mut [f64]) {
+        self.b[0].copy_from_slice(b);
+        self.vcycle(hierarchy);
+        x.copy_from_slice(&self.x[0]);
+    }
+}
+
+/// In-place lower Cholesky of a dense row-major n×n matrix (lower triangle read).
+/// Returns false when a pivot is not positive.
+fn dense_cholesky(a: &mut [f64], n: usize) -> bool {
+    for j in 0..n {
+        let mut d = a[j * n + j];
+        for k in 0..j {
+            d -= a[j * n + k] * a[j * n + k];
+        }
+        if !(d > 0.0 && d.is_finite()) {
+            return false;
+        }
+        let d = d.sqrt();
+        a[j * n + j] = d;
+        for i in j + 1..n {
+            let mut s = a[i * n + j];
+            for k in 0..j {
+                s -= a[i * n + k] * a[j * n + k];
+            }
+            a[i * n + j] = s / d;
+        }
+    }
+    true
+}
+
+/// Solves (G Gᵀ) x = b in place with the factor of [`dense_cholesky`].
+fn dense_cholesky_solve(g: &[f64], n: usize, x: &mut [f64]) {
+    for i in 0..n {
+        let mut s = x[i];
+        for k in 0..i {
+            s -= g[i * n + k] * x[k];
+        }
+        x[i] = s / g[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let mut s = x[i];
+        for k in i + 1..n {
+            s -= g[k * n + i] * x[k];
+        }
+        x[i] = s / g[i * n + i];
+    }
+}

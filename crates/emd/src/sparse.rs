@@ -1,0 +1,245 @@
+//! Compressed-row sparse matrices and the few kernels the biharmonic engines need.
+//!
+//! Why not sprs: the engines multiply small chains (Lᵀ M⁻¹ L, Pᵀ A P) and apply them
+//! millions of times, and need every product to be bit-identical whatever the rayon
+//! pool size. Here each output row is computed by one task in a fixed order and rows
+//! are concatenated in order, so results depend on the data only. Column indices are
+//! `u32` and sorted within rows.
+
+use rayon::prelude::*;
+
+/// Rows per parallel task (fixed, so that work splitting never changes results).
+const ROWS_PER_TASK: usize = 2048;
+
+/// A row-compressed sparse matrix with sorted column indices.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Csr {
+    pub(crate) n_cols: usize,
+    pub(crate) offsets: Vec<usize>,
+    pub(crate) cols: Vec<u32>,
+    pub(crate) vals: Vec<f64>,
+}
+
+impl Csr {
+    /// Converts an sprs matrix (either storage), sorting the columns of each row.
+    pub(crate) fn from_sprs(m: &sprs::CsMat<f64>) -> Self {
+        let m = if m.is_csr() { m.clone() } else { m.to_csr() };
+        let mut offsets = Vec::with_capacity(m.rows() + 1);
+        let mut cols = Vec::with_capacity(m.nnz());
+        let mut vals = Vec::with_capacity(m.nnz());
+        offsets.push(0);
+        let mut entries: Vec<(usize, f64)> = Vec::new();
+        for row in m.outer_iterator() {
+            entries.clear();
+            entries.extend(row.iter().map(|(c, v)| (c, *v)));
+            entries.sort_unstable_by_key(|e| e.0);
+            for &(c, v) in &entries {
+                cols.push(c as u32);
+                vals.push(v);
+            }
+            offsets.push(cols.len());
+        }
+        Self {
+            n_cols: m.cols(),
+            offsets,
+            cols,
+            vals,
+        }
+    }
+
+    /// Number of rows.
+    pub(crate) fn n_rows(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// Stored entries.
+    pub(crate) fn nnz(&self) -> usize {
+        self.vals.len()
+    }
+
+    /// Row i: its column indices and values.
+    pub(crate) fn row(&self, i: usize) -> (&[u32], &[f64]) {
+        let r = self.offsets[i]..self.offsets[i + 1];
+        (&self.cols[r.clone()], &self.vals[r])
+    }
+
+    /// Position of entry (i, j) in `vals`, if stored.
+    pub(crate) fn find(&self, i: usize, j: u32) -> Option<usize> {
+        let start = self.offsets[i];
+        self.cols[start..self.offsets[i + 1]]
+            .binary_search(&j)
+            .ok()
+            .map(|k| start + k)
+    }
+
+    /// The stored diagonal (0 where absent).
+    pub(crate) fn diagonal(&self) -> Vec<f64> {
+        (0..self.n_rows())
+            .map(|i| self.find(i, i as u32).map_or(0.0, |k| self.vals[k]))
+            .collect()
+    }
+
+    /// y = A x, rows in parallel (each row summed in column order).
+    pub(crate) fn apply(&self, x: &[f64], y: &mut [f64]) {
+        debug_assert_eq!(x.len(), self.n_cols);
+        y.par_iter_mut()
+            .enumerate()
+            .with_min_len(ROWS_PER_TASK)
+            .for_each(|(i, yi)| {
+                let (cs, vs) = self.row(i);
+                let mut s = 0.0;
+                for (&c, &v) in cs.iter().zip(vs) {
+                    s += v * x[c as usize];
+                }
+                *yi = s;
+            });
+    }
+
+    /// The transpose (counting sort, sequential: its order is the data's).
+    pub(crate) fn transpose(&self) -> Csr {
+        let mut counts = vec![0usize; self.n_cols + 1];
+        for &c in &self.cols {
+            counts[c as usize + 1] += 1;
+        }
+        for k in 0..self.n_cols {
+            counts[k + 1] += counts[k];
+        }
+        let offsets = counts.clone();
+        let mut next = counts;
+        let mut cols = vec![0u32; self.nnz()];
+        let mut vals = vec![0.0; self.nnz()];
+        for i in 0..self.n_rows() {
+            let (cs, vs) = self.row(i);
+            for (&c, &v) in cs.iter().zip(vs) {
+                let slot = next[c as usize];
+                next[c as usize] += 1;
+                cols[slot] = i as u32;
+                vals[slot] = v;
+            }
+        }
+        Csr {
+            n_cols: self.n_rows(),
+            offsets,
+            cols,
+            vals,
+        }
+    }
+
+    /// A · diag(scale) · B (scale `None` = identity), keeping every structurally
+    /// touched entry (no numeric dropping, so patterns are stable across values).
+    pub(crate) fn multiply_scaled(&self, scale: Option<&[f64]>, b: &Csr) -> Csr {
+        debug_assert_eq!(self.n_cols, b.n_rows());
+        let n = self.n_rows();
+        let width = b.n_cols;
+        let blocks: Vec<(Vec<usize>, Vec<u32>, Vec<f64>)> = (0..n.div_ceil(ROWS_PER_TASK))
+            .into_par_iter()
+            .map(|block| {
+                let mut dense = vec![0.0; width];
+                let mut marker = vec![u32::MAX; width];
+                let mut touched: Vec<u32> = Vec::new();
+                let (mut lens, mut cols, mut vals) = (Vec::new(), Vec::new(), Vec::new());
+                for i in block * ROWS_PER_TASK..((block + 1) * ROWS_PER_TASK).min(n) {
+                    touched.clear();
+                    let (ks, aik) = self.row(i);
+                    for (&k, &a) in ks.iter().zip(aik) {
+                        let s = scale.map_or(a, |s| a * s[k as usize]);
+                        let (js, bkj) = b.row(k as usize);
+                        for (&j, &bv) in js.iter().zip(bkj) {
+                            if marker[j as usize] != i as u32 {
+                                marker[j as usize] = i as u32;
+                                dense[j as usize] = 0.0;
+                                touched.push(j);
+                            }
+                            dense[j as usize] += s * bv;
+                        }
+                    }
+                    touched.sort_unstable();
+                    for &j in &touched {
+                        cols.push(j);
+                        vals.push(dense[j as usize]);
+                    }
+                    lens.push(touched.len());
+                }
+                (lens, cols, vals)
+            })
+            .collect();
+        let total: usize = blocks.iter().map(|b| b.1.len()).sum();
+        let mut offsets = Vec::with_capacity(n + 1);
+        offsets.push(0);
+        let mut cols = Vec::with_capacity(total);
+        let mut vals = Vec::with_capacity(total);
+        for (lens, c, v) in blocks {
+            for len in lens {
+                offsets.push(offsets.last().unwrap() + len);
+            }
+            cols.extend(c);
+            vals.extend(v);
+        }
+        Csr {
+            n_cols: width,
+            offsets,
+            cols,
+            vals,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn dense(m: &Csr) -> Vec<Vec<f64>> {
+        let mut d = vec![vec![0.0; m.n_cols]; m.n_rows()];
+        for (i, row) in d.iter_mut().enumerate() {
+            let (cs, vs) = m.row(i);
+            for (&c, &v) in cs.iter().zip(vs) {
+                row[c as usize] += v;
+            }
+        }
+        d
+    }
+
+    fn example(rows: usize, cols: usize, seed: u64) -> Csr {
+        let mut tri = sprs::TriMat::new((rows, cols));
+        let mut s = seed;
+        for i in 0..rows {
+            for _ in 0..3 {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let j = (s >> 33) as usize % cols;
+                tri.add_triplet(i, j, ((s >> 11) % 1000) as f64 / 100.0 - 5.0);
+            }
+        }
+        Csr::from_sprs(&tri.to_csr())
+    }
+
+    #[test]
+    fn products_and_transpose_match_dense_arithmetic() {
+        let a = example(7, 5, 1);
+        let b = example(5, 6, 2);
+        let scale = [1.0, -2.0, 0.5, 3.0, 1.5];
+        let product = dense(&a.multiply_scaled(Some(&scale), &b));
+        let (da, db) = (dense(&a), dense(&b));
+        for i in 0..7 {
+            for j in 0..6 {
+                let want: f64 = (0..5).map(|k| da[i][k] * scale[k] * db[k][j]).sum();
+                assert!((product[i][j] - want).abs() < 1e-12, "({i},{j})");
+            }
+        }
+        let t = dense(&a.transpose());
+        for i in 0..7 {
+            for j in 0..5 {
+                assert_eq!(t[j][i], da[i][j]);
+            }
+        }
+        let x: Vec<f64> = (0..5).map(|k| k as f64 - 1.5).collect();
+        let mut y = vec![0.0; 7];
+        a.apply(&x, &mut y);
+        for i in 0..7 {
+            let want: f64 = (0..5).map(|k| da[i][k] * x[k]).sum();
+            assert!((y[i] - want).abs() < 1e-12);
+        }
+        assert_eq!(a.find(0, a.row(0).0[0]), Some(a.offsets[0]));
+    }
+}
