@@ -168,23 +168,27 @@ impl ColumnCache {
             grown[..self.data.len()].copy_from_slice(&self.data);
             self.data = grown;
         }
+        if self.fill.is_empty() {
+            return true;
+        }
+        // The columns to compute, picked in slot order, then filled in parallel.
         self.fill.sort_unstable();
-        let fill = &self.fill;
-        self.data
-            .par_chunks_mut(v)
-            .enumerate()
-            .for_each(|(slot, column)| {
-                if let Ok(i) = fill.binary_search_by_key(&(slot as u32), |f| f.0) {
-                    let vertex = fill[i].1 as usize;
-                    let centre = [points.x[vertex], points.y[vertex], points.z[vertex]];
-                    Arch::new().dispatch(FillColumn::<K> {
-                        points,
-                        centre,
-                        out: column,
-                        _kernel: PhantomData,
-                    });
-                }
+        let mut pending = self.fill.iter().peekable();
+        let mut targets: Vec<(&mut [f64], u32)> = Vec::with_capacity(self.fill.len());
+        for (slot, column) in self.data.chunks_mut(v).enumerate() {
+            if let Some(&(_, vertex)) = pending.next_if(|f| f.0 as usize == slot) {
+                targets.push((column, vertex));
+            }
+        }
+        targets.into_par_iter().for_each(|(column, vertex)| {
+            let vertex = vertex as usize;
+            Arch::new().dispatch(FillColumn::<K> {
+                points,
+                centre: [points.x[vertex], points.y[vertex], points.z[vertex]],
+                out: column,
+                _kernel: PhantomData,
             });
+        });
         true
     }
 
