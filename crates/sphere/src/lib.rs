@@ -39,6 +39,7 @@ mod relax;
 mod repair;
 mod stereo;
 mod sums;
+mod supernodal;
 #[cfg(test)]
 mod test_shapes;
 mod tutte;

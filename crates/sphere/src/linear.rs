@@ -19,6 +19,7 @@ use rayon::prelude::*;
 use crate::FillOrdering;
 use crate::ordering::nested_dissection;
 use crate::pattern::MeshPattern;
+use crate::supernodal::SupernodalPlan;
 use empiq_mesh::Vec3;
 use faer::perm::PermRef;
 
@@ -48,6 +49,8 @@ impl std::fmt::Display for SolveFailure {
 #[derive(Debug)]
 pub(crate) struct PatternCholesky {
     symbolic: SymbolicCholesky<usize>,
+    /// The tree-parallel numeric factorisation's plan (`None`: faer's own).
+    plan: Option<SupernodalPlan>,
 }
 
 /// Parallelism used by faer. faer's parallel dense kernels split work over a
@@ -92,7 +95,8 @@ impl PatternCholesky {
             }
         }
         .map_err(faer_error)?;
-        Ok(Self { symbolic })
+        let plan = SupernodalPlan::new(&symbolic, pattern);
+        Ok(Self { symbolic, plan })
     }
 
     /// Number of stored values of the Cholesky factor (a memory estimate).
@@ -118,33 +122,53 @@ impl PatternCholesky {
     /// `pattern` (upper triangle). The factor is written into `storage`
     /// (e.g. [`NumericCholesky::into_storage`] of an earlier factor on this
     /// analysis), which saves allocating and page-faulting it again.
+    ///
+    /// Supernodal analyses use the tree-parallel factorisation of
+    /// [`SupernodalPlan`]; simplicial ones (small matrices) faer's.
     pub(crate) fn factor(
         &self,
         pattern: &MeshPattern,
         values: &[f64],
         storage: Vec<f64>,
     ) -> Result<NumericCholesky<'_>, SolveFailure> {
-        self.factor_with(pattern, values, storage, parallelism())
+        match &self.plan {
+            Some(plan) => {
+                let mut storage = self.factor_storage(storage)?;
+                plan.factor(values, &mut storage)?;
+                Ok(NumericCholesky {
+                    symbolic: &self.symbolic,
+                    values: storage,
+                })
+            }
+            _ => self.factor_with_faer(pattern, values, storage, parallelism()),
+        }
     }
 
-    fn factor_with(
-        &self,
-        pattern: &MeshPattern,
-        values: &[f64],
-        mut storage: Vec<f64>,
-        par: Par,
-    ) -> Result<NumericCholesky<'_>, SolveFailure> {
-        let n = pattern.vertex_count();
-        let structure =
-            SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
-        let matrix = SparseColMatRef::new(structure, values);
+    /// `storage` resized to the factor's length (its contents are overwritten).
+    fn factor_storage(&self, mut storage: Vec<f64>) -> Result<Vec<f64>, SolveFailure> {
         let len = self.symbolic.len_val();
         storage.truncate(len);
         storage
             .try_reserve_exact(len - storage.len())
             .map_err(|_| SolveFailure::Faer("out of memory for the Cholesky factor".into()))?;
-        // faer zero-fills the factor itself; this only sets the length.
+        // Both factorisations zero-fill the factor; this only sets the length.
         storage.resize(len, 0.0f64);
+        Ok(storage)
+    }
+
+    /// faer's own numeric factorisation (supernodes in sequence, `par` inside each).
+    fn factor_with_faer(
+        &self,
+        pattern: &MeshPattern,
+        values: &[f64],
+        storage: Vec<f64>,
+        par: Par,
+    ) -> Result<NumericCholesky<'_>, SolveFailure> {
+        let mut storage = self.factor_storage(storage)?;
+        let n = pattern.vertex_count();
+        let structure =
+            SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, pattern.row_idx());
+        let matrix = SparseColMatRef::new(structure, values);
         let scratch = self
             .symbolic
             .factorize_numeric_llt_scratch::<f64>(par, Default::default());
@@ -316,6 +340,47 @@ mod tests {
     }
 
     #[test]
+    fn tree_parallel_factor_matches_faer_and_is_bit_identical_across_threads() {
+        let (positions, triangles) = icosphere(5);
+        let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
+        let values = shifted_graph_laplacian(&pattern, &triangles);
+        let solver = PatternCholesky::analyse(&pattern, &positions, FillOrdering::Amd).unwrap();
+        assert!(solver.plan.is_some(), "expected a supernodal analysis");
+        let rhs: Vec<f64> = positions.iter().flat_map(|p| [p.x * p.y, p.z]).collect();
+        let mut reference = rhs.clone();
+        solver
+            .factor_with_faer(&pattern, &values, Vec::new(), Par::Seq)
+            .unwrap()
+            .solve_in_place(&mut reference, 2)
+            .unwrap();
+        let mut results = Vec::new();
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let (factor, x) = pool.install(|| {
+                let factor = solver.factor(&pattern, &values, Vec::new()).unwrap();
+                let mut x = rhs.clone();
+                factor.solve_in_place(&mut x, 2).unwrap();
+                (factor.into_storage(), x)
+            });
+            let err = x
+                .iter()
+                .zip(&reference)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(err < 1e-12, "{threads} threads: differs from faer by {err}");
+            results.push((factor, x));
+        }
+        for (factor, x) in &results[1..] {
+            let same =
+                |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(u, v)| u.to_bits() == v.to_bits());
+            assert!(same(factor, &results[0].0) && same(x, &results[0].1));
+        }
+    }
+
+    #[test]
     fn reused_factor_storage_gives_the_same_solution() {
         let (positions, triangles) = icosphere(3);
         let pattern = MeshPattern::new(positions.len(), &triangles).unwrap();
@@ -366,13 +431,13 @@ mod tests {
             PatternCholesky::analyse(&pattern, &positions, FillOrdering::NestedDissection).unwrap();
         let mut serial = rhs.clone();
         solver
-            .factor_with(&pattern, &values, Vec::new(), Par::Seq)
+            .factor_with_faer(&pattern, &values, Vec::new(), Par::Seq)
             .unwrap()
             .solve_in_place(&mut serial, 2)
             .unwrap();
         let mut parallel = rhs.clone();
         solver
-            .factor_with(&pattern, &values, Vec::new(), Par::rayon(2))
+            .factor_with_faer(&pattern, &values, Vec::new(), Par::rayon(2))
             .unwrap()
             .solve_in_place(&mut parallel, 2)
             .unwrap();
