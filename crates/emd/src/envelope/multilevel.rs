@@ -20,9 +20,9 @@
 //!   vertices join the aggregate of their first aggregated strong neighbour, or seed
 //!   their own. The order is the data's, so the hierarchy is deterministic.
 //! - **Prolongation.** The piecewise-constant tentative prolongator (the constants
-//!   span the kernel) smoothed by one damped Jacobi step of the guide,
-//!   P = (I − ω D⁻¹A_guide) P_tent with ω = 4/(3ρ), ρ the Gershgorin bound on
-//!   ρ(D⁻¹A_guide). The guide is coarsened with the same P.
+//!   span the kernel) smoothed by [`PROLONGATOR_SMOOTHING`] damped Jacobi steps of
+//!   the guide, P = (I − ω D⁻¹A_guide)^k P_tent with ω = 4/(3ρ), ρ the Gershgorin
+//!   bound on ρ(D⁻¹A_guide). The guide is coarsened with the same P.
 //! - **Coarse operators.** Galerkin, A_{ℓ+1} = Pᵀ A′_ℓ P. Level 1's unconstrained
 //!   Pᵀ A P and A P are computed once; per fit the elimination changes only terms
 //!   with a constrained row, O(|C|) work (see `constrained_level_one`). Deeper
@@ -40,10 +40,17 @@ use crate::sparse::Csr;
 
 /// Connection strength threshold θ of the aggregation.
 pub const STRENGTH: f64 = 0.08;
+/// Damped-Jacobi smoothings of the tentative prolongator (2: quadratic-like basis
+/// functions, which a fourth-order operator needs; 1 took 1.6× the iterations on
+/// lion's sphere).
+pub const PROLONGATOR_SMOOTHING: usize = 2;
 /// Smoothing sweeps before and after each coarse correction.
 pub const SWEEPS: usize = 3;
 /// Largest coarsest level, solved by a dense Cholesky every fit.
 pub const COARSEST: usize = 400;
+/// A coarsest level above this size (coarsening stalled) is refused: its dense
+/// factor would cost O(n³) every fit.
+const MAX_DENSE_COARSEST: usize = 3000;
 /// A level that shrinks by less than this factor ends the coarsening.
 const MIN_SHRINK: f64 = 0.8;
 
@@ -114,6 +121,16 @@ impl Hierarchy {
                 prolong,
                 restrict,
                 base,
+            });
+        }
+        let coarsest = coarse.last().map_or(&operator, |c| &c.base).n_rows();
+        if coarsest > MAX_DENSE_COARSEST {
+            return Err(EmdError::SolverFailed {
+                envelope: "biharmonic",
+                detail: format!(
+                    "multigrid coarsening stalled at {coarsest} unknowns (the mesh graph has \
+                     too few strong connections); use the direct solver"
+                ),
             });
         }
         Ok(Self {
@@ -196,10 +213,11 @@ fn aggregates(a: &Csr) -> (Vec<u32>, usize) {
     (aggregate, count as usize)
 }
 
-/// P = (I − ω D⁻¹ A) P_tent for the aggregates, ω = 4/(3ρ), ρ = max_i Σ_j |a_ij| / a_ii.
+/// P = (I − ω D⁻¹ A)^k P_tent for the aggregates (k = [`PROLONGATOR_SMOOTHING`]),
+/// ω = 4/(3ρ), ρ = max_i Σ_j |a_ij| / a_ii.
 fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize) -> Csr {
     let n = a.n_rows();
-    let tentative = Csr {
+    let mut p = Csr {
         n_cols: count,
         offsets: (0..=n).collect(),
         cols: aggregate.to_vec(),
@@ -211,19 +229,18 @@ fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize) -> Csr {
         .map(|i| a.row(i).1.iter().map(|v| v.abs()).sum::<f64>() / diagonal[i])
         .fold(0.0_f64, f64::max);
     let omega = if rho > 0.0 { 4.0 / (3.0 * rho) } else { 0.0 };
-    let mut p = a.multiply_scaled(None, &tentative);
-    for i in 0..n {
-        // A row without a positive diagonal keeps its tentative (constant) entry.
-        let scale = if diagonal[i] > 0.0 {
-            omega / diagonal[i]
-        } else {
-            0.0
-        };
-        let range = p.offsets[i]..p.offsets[i + 1];
-        for k in range {
-            let own = if p.cols[k] == aggregate[i] { 1.0 } else { 0.0 };
-            p.vals[k] = own - scale * p.vals[k];
+    for _ in 0..PROLONGATOR_SMOOTHING {
+        // The pattern of A·P contains P's (A has a stored diagonal).
+        let mut smoothed = a.multiply_scaled(None, &p);
+        for (i, &d) in diagonal.iter().enumerate() {
+            // A row without a positive diagonal keeps its entries.
+            let scale = if d > 0.0 { omega / d } else { 0.0 };
+            for k in smoothed.offsets[i]..smoothed.offsets[i + 1] {
+                let own = p.find(i, smoothed.cols[k]).map_or(0.0, |q| p.vals[q]);
+                smoothed.vals[k] = own - scale * smoothed.vals[k];
+            }
         }
+        p = smoothed;
     }
     p
 }
@@ -429,42 +446,43 @@ impl ConstrainedCycle {
         }
     }
 
-    /// One V-cycle from a zero guess: x[0] ≈ A₀⁻¹ b[0]. Reads `self.b[0]`, writes
-    /// `self.x[0]`.
-    fn vcycle(&mut self, hierarchy: &Hierarchy) {
-        let levels = hierarchy.coarse.len() + 1;
-        for level in 0..levels - 1 {
-            // First sweep from x = 0: x = D⁻¹ b, no product needed.
-            self.x[level]
-                .par_iter_mut()
-                .zip(self.b[level].par_iter())
-                .zip(self.l1[level].par_iter())
-                .with_min_len(4096)
-                .for_each(|((x, b), d)| *x = b / d);
-            for _ in 1..SWEEPS {
-                self.smooth(hierarchy, level);
-            }
-            self.residual(hierarchy, level);
-            hierarchy.coarse[level]
-                .restrict
-                .apply(&self.r[level], &mut self.b[level + 1]);
+    /// One V-cycle from a zero guess on `level`: x[ℓ] ≈ A_ℓ⁻¹ b[ℓ], a fixed symmetric
+    /// linear map of b. (A W-cycle, visiting each coarse level twice, saved 15% of
+    /// the iterations on lion and cost as much time.)
+    fn cycle(&mut self, hierarchy: &Hierarchy, level: usize) {
+        let last = hierarchy.coarse.len();
+        if level == last {
+            self.x[last].copy_from_slice(&self.b[last]);
+            dense_cholesky_solve(&self.coarsest, self.coarsest_n, &mut self.x[last]);
+            return;
         }
-        let last = levels - 1;
-        self.x[last].copy_from_slice(&self.b[last]);
-        dense_cholesky_solve(&self.coarsest, self.coarsest_n, &mut self.x[last]);
-        for level in (0..levels - 1).rev() {
-            let (finer, coarser) = self.x.split_at_mut(level + 1);
-            hierarchy.coarse[level]
-                .prolong
-                .apply(&coarser[0], &mut self.r[level]);
-            finer[level]
-                .par_iter_mut()
-                .zip(self.r[level].par_iter())
-                .with_min_len(4096)
-                .for_each(|(x, c)| *x += c);
-            for _ in 0..SWEEPS {
-                self.smooth(hierarchy, level);
-            }
+        // First sweep from x = 0: x = D⁻¹ b, no product needed.
+        self.x[level]
+            .par_iter_mut()
+            .zip(self.b[level].par_iter())
+            .zip(self.l1[level].par_iter())
+            .with_min_len(4096)
+            .for_each(|((x, b), d)| *x = b / d);
+        for _ in 1..SWEEPS {
+            self.smooth(hierarchy, level);
+        }
+        self.residual(hierarchy, level);
+        let coarse = level + 1;
+        hierarchy.coarse[level]
+            .restrict
+            .apply(&self.r[level], &mut self.b[coarse]);
+        self.cycle(hierarchy, coarse);
+        let (finer, coarser) = self.x.split_at_mut(coarse);
+        hierarchy.coarse[level]
+            .prolong
+            .apply(&coarser[0], &mut self.r[level]);
+        finer[level]
+            .par_iter_mut()
+            .zip(self.r[level].par_iter())
+            .with_min_len(4096)
+            .for_each(|(x, c)| *x += c);
+        for _ in 0..SWEEPS {
+            self.smooth(hierarchy, level);
         }
     }
 
@@ -493,7 +511,7 @@ impl ConstrainedCycle {
     /// x ≈ (A₀)⁻¹ b by one V-cycle (a fixed SPD linear map of b).
     pub fn solve(&mut self, hierarchy: &Hierarchy, b: &[f64], x: &mut [f64]) {
         self.b[0].copy_from_slice(b);
-        self.vcycle(hierarchy);
+        self.cycle(hierarchy, 0);
         x.copy_from_slice(&self.x[0]);
     }
 }

@@ -1,0 +1,73 @@
+//! Convergence probe of the iterative biharmonic envelope on a real mesh: conjugate
+//! gradient iterations and agreement with the direct solve for the extrema of the
+//! radius signal and for sparser constraint sets.
+//!
+//! `cargo run --release --example iterative_probe -- MESH [STRIDE...]`
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use empiquency::emd::envelope::{Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator};
+use empiquency::emd::{Envelope, Signal, find_extrema};
+use empiquency::mesh::SphereMesh;
+use empiquency::sphere::{ParamOptions, parametrize};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let path = args
+        .first()
+        .ok_or("usage: iterative_probe MESH [STRIDE...]")?;
+    let strides: Vec<usize> = args[1..]
+        .iter()
+        .map(|s| s.parse())
+        .collect::<Result<_, _>>()?;
+    let loaded = empiquency::io::read_mesh(path)?;
+    let mesh = SphereMesh::from_soup(loaded.soup)?;
+    let sphere = if std::env::var_os("PROBE_SURFACE").is_some() {
+        mesh.positions().to_vec()
+    } else {
+        parametrize(&mesh, &ParamOptions::default())?.positions
+    };
+    let x = Signal::radius(&mesh, None)?.channels.swap_remove(0).values;
+    let n = mesh.vertex_count();
+    let start = Instant::now();
+    let fast_op = Arc::new(IterativeOperator::new(&sphere, mesh.triangles(), "sphere")?);
+    println!(
+        "{n} vertices, levels {:?}, set-up {:.2} s",
+        fast_op.level_sizes(),
+        start.elapsed().as_secs_f64()
+    );
+    let exact_op = Arc::new(BiharmonicOperator::new(
+        &sphere,
+        mesh.triangles(),
+        "sphere",
+    )?);
+    let extrema = find_extrema(&mesh, &x)?;
+    let mut sets = vec![("maxima".to_owned(), extrema.maxima.clone())];
+    for &stride in &strides {
+        sets.push((
+            format!("stride {stride}"),
+            (0..n as u32).step_by(stride).collect(),
+        ));
+    }
+    for (name, vertices) in sets {
+        let values: Vec<f64> = vertices.iter().map(|&v| x[v as usize]).collect();
+        let (mut e, mut f) = (vec![0.0; n], vec![0.0; n]);
+        Biharmonic::new(exact_op.clone(), 2)
+            .with_few_constraints(0)
+            .fit(&vertices, &values, &mut e)?;
+        let t = Instant::now();
+        let mut engine = BiharmonicCg::new(fast_op.clone());
+        engine.fit(&vertices, &values, &mut f)?;
+        let seconds = t.elapsed().as_secs_f64();
+        let diff: f64 = e.iter().zip(&f).map(|(a, b)| (a - b) * (a - b)).sum();
+        let norm: f64 = e.iter().map(|a| a * a).sum();
+        println!(
+            "{name}: {} constraints, {} iterations, {seconds:.2} s, relative L2 {:.1e}",
+            vertices.len(),
+            engine.last_report().iterations,
+            (diff / norm).sqrt()
+        );
+    }
+    Ok(())
+}
