@@ -10,9 +10,10 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail, ensure};
+use empiquency::emd::envelope::{Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator};
 use empiquency::emd::{
-    Decomposition, EmdOptions, EnvelopeKind, ExtremaCount, ImfDiagnostics, Signal, StopReason,
-    StopRule, decompose,
+    BiharmonicSolver, Decomposition, EmdOptions, Envelope, EnvelopeKind, ExtremaCount,
+    ImfDiagnostics, Signal, StopReason, StopRule, decompose, find_extrema,
 };
 use empiquency::io::emq::{self, EmqFile, Provenance};
 use empiquency::mesh::{SphereMesh, Vec3};
@@ -240,7 +241,7 @@ pub fn all() -> Vec<Case> {
         case(
             "scale-sift-134k",
             8,
-            "time per sift, igea + noise (134,345 V), default envelope, 2 sifts of IMF 1",
+            "time per sift, igea + noise (134,345 V), iterative biharmonic, 2 sifts of IMF 1",
             None,
             None,
             "",
@@ -253,7 +254,7 @@ pub fn all() -> Vec<Case> {
             ..case(
                 "scale-sift-537k",
                 8,
-                "time per sift, igea ×1 subdivided + noise (≈537k V), default envelope, 2 sifts of IMF 1",
+                "time per sift, igea ×1 subdivided + noise (≈537k V), iterative biharmonic, 2 sifts of IMF 1",
                 None,
                 None,
                 "",
@@ -267,7 +268,7 @@ pub fn all() -> Vec<Case> {
             ..case(
                 "scale-sift-2.1m",
                 8,
-                "time per sift, igea ×2 subdivided + noise (≈2.15M V), default envelope, 2 sifts of IMF 1",
+                "time per sift, igea ×2 subdivided + noise (≈2.15M V), iterative biharmonic, 2 sifts of IMF 1",
                 None,
                 None,
                 "",
@@ -275,6 +276,16 @@ pub fn all() -> Vec<Case> {
                 scale_sift_2m,
             )
         },
+        case(
+            "scale-accuracy-134k",
+            8,
+            "iterative against direct biharmonic envelopes, igea + noise (134,345 V): upper and lower of sifts 1 and 2",
+            None,
+            None,
+            "relative L2 difference ≤ 1e-6 per envelope",
+            1,
+            scale_accuracy_134k,
+        ),
     ]
 }
 
@@ -694,15 +705,17 @@ fn scale_1m(runs: usize) -> Result<Sample> {
     Ok(s)
 }
 
-/// Seconds per sift with the default envelope, set-up excluded: two sifts of
-/// the first IMF (`fixed:2`, one IMF), since the cost of a sift does not depend
-/// on the stopping rule and the first IMF has the most extrema.
+/// Seconds per sift with the iterative biharmonic solver (the one that scales;
+/// the direct solve is the default below a million vertices), set-up excluded:
+/// two sifts of the first IMF (`fixed:2`, one IMF), since the cost of a sift does
+/// not depend on the stopping rule and the first IMF has the most extrema.
 fn sift_rate(subdivisions: u32) -> Result<Sample> {
     let mesh = validated(with_noise(subdivided(corpus_soup(IGEA)?, subdivisions)))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
     let options = EmdOptions {
         stop: StopRule::Fixed(2),
         max_imfs: 1,
+        solver: BiharmonicSolver::Iterative,
         ..EmdOptions::default()
     };
     let (seconds, d) = timed(1, || {
@@ -752,6 +765,77 @@ fn scale_sift_537k(_runs: usize) -> Result<Sample> {
 
 fn scale_sift_2m(_runs: usize) -> Result<Sample> {
     sift_rate(2)
+}
+
+/// The iterative envelope against the exact (direct) solution of the same system:
+/// upper and lower envelopes of the first sift of IMF 1, and of the second sift
+/// (whose h is computed from the exact envelopes, so both solvers see the same
+/// extrema; the iterative engines are warm-started as in a decomposition).
+fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
+    let mesh = validated(with_noise(corpus_soup(IGEA)?))?;
+    let (mesh, sphere, x) = decomposition_input(mesh)?;
+    let n = mesh.vertex_count();
+    let exact_op = std::sync::Arc::new(BiharmonicOperator::new(
+        &sphere,
+        mesh.triangles(),
+        "sphere",
+    )?);
+    let fast_op = std::sync::Arc::new(IterativeOperator::new(&sphere, mesh.triangles(), "sphere")?);
+    let mut exact: Vec<Biharmonic> = (0..2)
+        .map(|_| Biharmonic::new(exact_op.clone(), 2))
+        .collect();
+    let mut fast: Vec<BiharmonicCg> = (0..2).map(|_| BiharmonicCg::new(fast_op.clone())).collect();
+    let mut h = x.clone();
+    let (mut worst, mut iterations, mut fast_seconds, mut exact_seconds) =
+        (0.0_f64, Vec::new(), 0.0, 0.0);
+    let start = Instant::now();
+    for _sift in 0..2 {
+        let extrema = find_extrema(&mesh, &h)?;
+        let mut exact_envelopes = Vec::new();
+        for (side, vertices) in [&extrema.maxima, &extrema.minima].into_iter().enumerate() {
+            let values: Vec<f64> = vertices.iter().map(|&v| h[v as usize]).collect();
+            let (mut e, mut f) = (vec![0.0; n], vec![0.0; n]);
+            let t = Instant::now();
+            exact[side].fit(vertices, &values, &mut e)?;
+            exact_seconds += t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            fast[side].fit(vertices, &values, &mut f)?;
+            fast_seconds += t.elapsed().as_secs_f64();
+            iterations.push(fast[side].last_report().iterations);
+            let diff: f64 = e.iter().zip(&f).map(|(a, b)| (a - b) * (a - b)).sum();
+            let norm: f64 = e.iter().map(|a| a * a).sum();
+            worst = worst.max((diff / norm.max(f64::MIN_POSITIVE)).sqrt());
+            exact_envelopes.push(e);
+        }
+        for (i, v) in h.iter_mut().enumerate() {
+            *v -= 0.5 * (exact_envelopes[0][i] + exact_envelopes[1][i]);
+        }
+    }
+    let mut s = Sample {
+        seconds: vec![start.elapsed().as_secs_f64()],
+        ..Sample::default()
+    };
+    s.figure("vertices", n, format!("{n} V"));
+    s.figure(
+        "worst_relative_l2",
+        worst,
+        format!("worst relative L2 {worst:.1e}"),
+    );
+    s.figure(
+        "iterations",
+        json!(iterations),
+        format!("CG iterations {iterations:?}"),
+    );
+    s.figure(
+        "fit_seconds",
+        json!({"iterative": fast_seconds, "direct": exact_seconds}),
+        format!("fits: iterative {fast_seconds:.1} s, direct {exact_seconds:.1} s"),
+    );
+    if worst > 1e-6 {
+        s.misses
+            .push(format!("relative L2 difference {worst:.2e} > 1e-6"));
+    }
+    Ok(s)
 }
 
 #[cfg(test)]
