@@ -85,10 +85,15 @@ impl Adjacency {
                 let (mut is_max, mut is_min) = (true, true);
                 for &u in self.ring(v) {
                     let hu = h[u as usize];
-                    // (hv, v) > (hu, u) lexicographically, and the reverse.
-                    let above = hv > hu || (hv == hu && v > u as usize);
+                    // (hv, v) > (hu, u) lexicographically, and the reverse; `|` and
+                    // `&` instead of `||` and `&&` keep the comparison branch-free.
+                    let above = (hv > hu) | ((hv == hu) & (v > u as usize));
                     is_max &= above;
                     is_min &= !above;
+                    // Most vertices are neither after two or three neighbours.
+                    if !(is_max | is_min) {
+                        break;
+                    }
                 }
                 *flag = (u8::from(is_max) * IS_MAX) | (u8::from(is_min) * IS_MIN);
             });
