@@ -8,7 +8,7 @@
 //! ```
 //!
 //! Default: `../shared/data/genus0/vtk-data/turbineblade.ply` midpoint-subdivided
-//! twice (99,519 -> 1,592,282 vertices; new vertices at edge midpoints, not
+//! twice (99,519 -> 1,592,274 vertices; new vertices at edge midpoints, not
 //! projected). Prints vertices, seconds of the map alone, flips, distortion
 //! and VmHWM before and after the map.
 
