@@ -27,9 +27,10 @@
 //!   Pᵀ A P and A P are computed once; per fit the elimination changes only terms
 //!   with a constrained row, O(|C|) work (see `constrained_level_one`). Deeper
 //!   levels are recomputed from level 1.
-//! - **Cycle.** A symmetric V-cycle with [`SWEEPS`] ℓ1-Jacobi sweeps before and after
-//!   the coarse correction (x += D_ℓ1⁻¹ (b − A x), D_ℓ1 = Σ_j |a_ij|, convergent for
-//!   every SPD matrix) and a dense Cholesky on the coarsest level (at most
+//! - **Cycle.** A symmetric V-cycle with [`SWEEPS`] Chebyshev steps before and after
+//!   the coarse correction (diagonal preconditioner, interval [ρ/30, ρ] with ρ the
+//!   Gershgorin bound on D⁻¹A; on lion's sphere 4–20% fewer iterations than as
+//!   many ℓ1-Jacobi sweeps) and a dense Cholesky on the coarsest level (at most
 //!   [`COARSEST`] unknowns). Started from zero it is a fixed symmetric positive
 //!   definite linear operator, so it can precondition conjugate gradients.
 
@@ -44,8 +45,11 @@ pub const STRENGTH: f64 = 0.08;
 /// functions, which a fourth-order operator needs; 1 took 1.6× the iterations on
 /// lion's sphere).
 pub const PROLONGATOR_SMOOTHING: usize = 2;
-/// Smoothing sweeps before and after each coarse correction.
+/// Smoothing steps (products with the level's operator) before and after each
+/// coarse correction.
 pub const SWEEPS: usize = 3;
+/// The Chebyshev smoother damps the part [ρ/ratio, ρ] of D⁻¹A's spectrum.
+pub const CHEBYSHEV_RATIO: f64 = 30.0;
 /// Largest coarsest level, solved by a dense Cholesky every fit.
 pub const COARSEST: usize = 400;
 /// A coarsest level above this size (coarsening stalled) is refused: its dense
@@ -254,8 +258,10 @@ pub struct ConstrainedCycle {
     constrained: Vec<u32>,
     /// Constrained Galerkin operators of levels 1.. (pattern of the base operators).
     ops: Vec<Csr>,
-    /// ℓ1 smoother diagonals, one per level.
-    l1: Vec<Vec<f64>>,
+    /// Per level: the operator's diagonal (the smoother's preconditioner) and the
+    /// Gershgorin bound max_i Σ_j |a_ij| / a_ii on the spectrum of D⁻¹A.
+    diagonal: Vec<Vec<f64>>,
+    bound: Vec<f64>,
     /// Lower Cholesky factor of the coarsest operator (dense, row-major), with its size.
     coarsest: Vec<f64>,
     coarsest_n: usize,
@@ -263,6 +269,8 @@ pub struct ConstrainedCycle {
     b: Vec<Vec<f64>>,
     x: Vec<Vec<f64>>,
     r: Vec<Vec<f64>>,
+    /// Per level: the smoother's search direction.
+    d: Vec<Vec<f64>>,
 }
 
 impl ConstrainedCycle {
@@ -274,7 +282,9 @@ impl ConstrainedCycle {
             is_constrained: vec![false; sizes[0]],
             constrained: Vec::new(),
             ops: Vec::new(),
-            l1: sizes.iter().map(zeros).collect(),
+            diagonal: sizes.iter().map(zeros).collect(),
+            bound: vec![0.0; sizes.len()],
+            d: sizes.iter().map(|&n| vec![0.0; n]).collect(),
             coarsest: Vec::new(),
             coarsest_n: 0,
             b: sizes.iter().map(|&n| vec![0.0; n]).collect(),
@@ -295,7 +305,7 @@ impl ConstrainedCycle {
         self.constrained.extend_from_slice(vertices);
         let fine = &hierarchy.fine;
         let constrained = &self.is_constrained;
-        self.l1[0] = (0..fine.n_rows())
+        let row_sums: Vec<f64> = (0..fine.n_rows())
             .into_par_iter()
             .with_min_len(4096)
             .map(|i| {
@@ -310,6 +320,8 @@ impl ConstrainedCycle {
                     .sum()
             })
             .collect();
+        self.diagonal[0].clone_from(&hierarchy.fine_diagonal);
+        self.bound[0] = gershgorin(&row_sums, &self.diagonal[0]);
         self.ops.clear();
         for (level, coarse) in hierarchy.coarse.iter().enumerate() {
             let op = if level == 0 {
@@ -320,7 +332,8 @@ impl ConstrainedCycle {
                     .restrict
                     .multiply_scaled(None, &finer.multiply_scaled(None, &coarse.prolong))
             };
-            self.l1[level + 1] = row_abs_sums(&op);
+            self.diagonal[level + 1] = op.diagonal();
+            self.bound[level + 1] = gershgorin(&row_abs_sums(&op), &self.diagonal[level + 1]);
             self.ops.push(op);
         }
         self.factor_coarsest(hierarchy)
@@ -456,16 +469,7 @@ impl ConstrainedCycle {
             dense_cholesky_solve(&self.coarsest, self.coarsest_n, &mut self.x[last]);
             return;
         }
-        // First sweep from x = 0: x = D⁻¹ b, no product needed.
-        self.x[level]
-            .par_iter_mut()
-            .zip(self.b[level].par_iter())
-            .zip(self.l1[level].par_iter())
-            .with_min_len(4096)
-            .for_each(|((x, b), d)| *x = b / d);
-        for _ in 1..SWEEPS {
-            self.smooth(hierarchy, level);
-        }
+        self.smooth(hierarchy, level, true);
         self.residual(hierarchy, level);
         let coarse = level + 1;
         hierarchy.coarse[level]
@@ -481,9 +485,7 @@ impl ConstrainedCycle {
             .zip(self.r[level].par_iter())
             .with_min_len(4096)
             .for_each(|(x, c)| *x += c);
-        for _ in 0..SWEEPS {
-            self.smooth(hierarchy, level);
-        }
+        self.smooth(hierarchy, level, false);
     }
 
     /// r[ℓ] = b[ℓ] − A_ℓ x[ℓ].
@@ -497,15 +499,55 @@ impl ConstrainedCycle {
         self.r[level] = r;
     }
 
-    /// One ℓ1-Jacobi sweep on level ℓ.
-    fn smooth(&mut self, hierarchy: &Hierarchy, level: usize) {
-        self.residual(hierarchy, level);
-        self.x[level]
+    /// [`SWEEPS`] steps of Chebyshev iteration with the diagonal preconditioner on
+    /// level ℓ, on the interval [ρ/[`CHEBYSHEV_RATIO`], ρ] of D⁻¹A's spectrum (ρ the
+    /// Gershgorin bound), starting from x = 0 when `from_zero` (Saad, "Iterative
+    /// methods for sparse linear systems", 2nd ed., Algorithm 12.1). A fixed
+    /// polynomial in D⁻¹A, so the cycle stays symmetric.
+    fn smooth(&mut self, hierarchy: &Hierarchy, level: usize, from_zero: bool) {
+        let upper = self.bound[level];
+        let lower = upper / CHEBYSHEV_RATIO;
+        let (theta, delta) = ((upper + lower) / 2.0, (upper - lower) / 2.0);
+        let sigma = theta / delta;
+        let mut rho = 1.0 / sigma;
+        if from_zero {
+            self.x[level].fill(0.0);
+            self.r[level].copy_from_slice(&self.b[level]);
+        } else {
+            self.residual(hierarchy, level);
+        }
+        self.d[level]
             .par_iter_mut()
-            .zip(self.r[level].par_iter())
-            .zip(self.l1[level].par_iter())
+            .zip(
+                self.r[level]
+                    .par_iter()
+                    .zip(self.diagonal[level].par_iter()),
+            )
             .with_min_len(4096)
-            .for_each(|((x, r), d)| *x += r / d);
+            .for_each(|(d, (r, a))| *d = r / (a * theta));
+        for step in 0..SWEEPS {
+            self.x[level]
+                .par_iter_mut()
+                .zip(self.d[level].par_iter())
+                .with_min_len(4096)
+                .for_each(|(x, d)| *x += d);
+            if step + 1 == SWEEPS {
+                break;
+            }
+            self.residual(hierarchy, level);
+            let next = 1.0 / (2.0 * sigma - rho);
+            let (keep, add) = (next * rho, 2.0 * next / delta);
+            rho = next;
+            self.d[level]
+                .par_iter_mut()
+                .zip(
+                    self.r[level]
+                        .par_iter()
+                        .zip(self.diagonal[level].par_iter()),
+                )
+                .with_min_len(4096)
+                .for_each(|(d, (r, a))| *d = keep * *d + add * r / a);
+        }
     }
 
     /// x ≈ (A₀)⁻¹ b by one V-cycle (a fixed SPD linear map of b).
@@ -514,6 +556,17 @@ impl ConstrainedCycle {
         self.cycle(hierarchy, 0);
         x.copy_from_slice(&self.x[0]);
     }
+}
+
+/// max_i Σ_j |a_ij| / a_ii over rows with a positive diagonal: a bound on the
+/// spectrum of D⁻¹A (Gershgorin).
+fn gershgorin(row_sums: &[f64], diagonal: &[f64]) -> f64 {
+    row_sums
+        .iter()
+        .zip(diagonal)
+        .filter(|(_, d)| **d > 0.0)
+        .map(|(s, d)| s / d)
+        .fold(0.0_f64, f64::max)
 }
 
 /// In-place lower Cholesky of a dense row-major n×n matrix (lower triangle read).
