@@ -45,7 +45,7 @@ use rayon::prelude::*;
 
 use super::dense::{lu_solve, par_of};
 use super::ordering::nested_dissection;
-use super::{Envelope, EnvelopeFit};
+use super::{ConstraintSet, Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::sparse::Csr;
 
@@ -341,8 +341,7 @@ pub struct Biharmonic {
     values: Vec<f64>,
     factor: Vec<f64>,
     rhs: Vec<f64>,
-    constrained: Vec<bool>,
-    previous: Vec<u32>,
+    constraints: ConstraintSet,
     factored: bool,
     mem: MemBuffer,
     /// Cached columns K⁻¹ e_j (column-major, V each) for the vertices in `green_ids`.
@@ -370,8 +369,7 @@ impl Biharmonic {
             values: vec![0.0; op.entry_q.len()],
             factor: vec![0.0; op.symbolic.len_val()],
             rhs: vec![0.0; n],
-            constrained: vec![false; n],
-            previous: Vec::new(),
+            constraints: ConstraintSet::new(n),
             factored: false,
             mem: MemBuffer::new(scratch),
             green_ids: Vec::new(),
@@ -396,7 +394,7 @@ impl Biharmonic {
     /// Numeric factorisation of the pattern with constrained rows/columns set to identity.
     fn refactor(&mut self) -> Result<(), EmdError> {
         let op = &*self.op;
-        let constrained = &self.constrained;
+        let constraints = &self.constraints;
         self.values
             .par_iter_mut()
             .with_min_len(4096)
@@ -404,7 +402,7 @@ impl Biharmonic {
             .zip(op.entry_col.par_iter())
             .zip(op.entry_q.par_iter())
             .for_each(|(((v, &i), &j), &q)| {
-                *v = if constrained[i as usize] || constrained[j as usize] {
+                *v = if constraints.contains(i as usize) || constraints.contains(j as usize) {
                     if i == j { 1.0 } else { 0.0 }
                 } else {
                     q
@@ -554,15 +552,7 @@ impl Envelope for Biharmonic {
             }
             return Ok(EnvelopeFit::default());
         }
-        if !self.factored || self.previous != vertices {
-            for &v in &self.previous {
-                self.constrained[v as usize] = false;
-            }
-            for &v in vertices {
-                self.constrained[v as usize] = true;
-            }
-            self.previous.clear();
-            self.previous.extend_from_slice(vertices);
+        if self.constraints.replace(vertices) || !self.factored {
             self.factored = false;
             self.refactor()?;
             self.factored = true;
@@ -576,7 +566,7 @@ impl Envelope for Biharmonic {
         for (&j, &z) in vertices.iter().zip(values) {
             let (is, qs) = op.row(j as usize);
             for (&i, &q) in is.iter().zip(qs) {
-                if !self.constrained[i as usize] {
+                if !self.constraints.contains(i as usize) {
                     self.rhs[i as usize] -= q * z;
                 }
             }

@@ -141,9 +141,8 @@ pub struct CgReport {
 /// Iterative biharmonic envelope engine: shares an operator, owns its work space.
 pub struct BiharmonicCg {
     op: Arc<IterativeOperator>,
+    /// The multigrid cycle, which also holds the current constraints.
     cycle: ConstrainedCycle,
-    constrained: Vec<bool>,
-    vertices: Vec<u32>,
     /// The previous envelope (valid when `warm` is true).
     previous: Vec<f64>,
     warm: bool,
@@ -166,8 +165,6 @@ impl BiharmonicCg {
         let zeros = || vec![0.0; n];
         Self {
             cycle: ConstrainedCycle::new(&op.hierarchy),
-            constrained: vec![false; n],
-            vertices: Vec::new(),
             previous: zeros(),
             warm: false,
             tolerance: TOLERANCE,
@@ -213,7 +210,7 @@ impl BiharmonicCg {
             Vector::Direction => &self.direction,
         };
         self.op.apply_q(x, &mut self.scratch, &mut self.product);
-        Self::mask(&self.constrained, &mut self.product);
+        Self::mask(self.cycle.constraints().flags(), &mut self.product);
     }
 
     /// preconditioned = one multigrid V-cycle of Q_FF applied to the residual.
@@ -221,7 +218,7 @@ impl BiharmonicCg {
         let op = &*self.op;
         self.cycle
             .solve(&op.hierarchy, &self.residual, &mut self.preconditioned);
-        Self::mask(&self.constrained, &mut self.preconditioned);
+        Self::mask(self.cycle.constraints().flags(), &mut self.preconditioned);
     }
 }
 
@@ -250,15 +247,7 @@ impl Envelope for BiharmonicCg {
                 detail: "no vertex to interpolate".to_owned(),
             });
         }
-        if self.vertices != vertices {
-            for &v in &self.vertices {
-                self.constrained[v as usize] = false;
-            }
-            for &v in vertices {
-                self.constrained[v as usize] = true;
-            }
-            self.vertices.clear();
-            self.vertices.extend_from_slice(vertices);
+        if self.cycle.constraints().vertices() != vertices {
             self.cycle.constrain(&self.op.hierarchy, vertices)?;
         }
         // b = −(Q z̃)_F with z̃ = z on C, 0 on F (kept in `residual` for now).
@@ -269,14 +258,14 @@ impl Envelope for BiharmonicCg {
         self.op
             .apply_q(&self.scratch2, &mut self.scratch, &mut self.residual);
         self.residual.par_iter_mut().for_each(|r| *r = -*r);
-        Self::mask(&self.constrained, &mut self.residual);
+        Self::mask(self.cycle.constraints().flags(), &mut self.residual);
         let b_norm = dot(&self.residual, &self.residual).sqrt();
         // Start: the previous envelope on F when it is closer than zero.
         let mut warm_started = false;
         self.solution.fill(0.0);
         if self.warm && b_norm > 0.0 {
             self.solution.copy_from_slice(&self.previous);
-            Self::mask(&self.constrained, &mut self.solution);
+            Self::mask(self.cycle.constraints().flags(), &mut self.solution);
             self.apply_free(Vector::Solution);
             let mut trial = std::mem::take(&mut self.scratch2);
             trial

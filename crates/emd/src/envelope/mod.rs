@@ -50,3 +50,53 @@ pub trait Envelope: Send {
         out: &mut [f64],
     ) -> Result<EnvelopeFit, EmdError>;
 }
+
+/// The constrained vertices of a fit, as an ascending list and as per-vertex flags
+/// kept in step. Engines compare it with the next fit's extrema to reuse work.
+#[derive(Debug, Clone)]
+pub(crate) struct ConstraintSet {
+    flags: Vec<bool>,
+    vertices: Vec<u32>,
+}
+
+impl ConstraintSet {
+    /// No vertex of `n` constrained.
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            flags: vec![false; n],
+            vertices: Vec::new(),
+        }
+    }
+
+    /// Makes `vertices` (ascending ids) the set; returns whether it changed.
+    pub(crate) fn replace(&mut self, vertices: &[u32]) -> bool {
+        if self.vertices == vertices {
+            return false;
+        }
+        for &v in &self.vertices {
+            self.flags[v as usize] = false;
+        }
+        for &v in vertices {
+            self.flags[v as usize] = true;
+        }
+        self.vertices.clear();
+        self.vertices.extend_from_slice(vertices);
+        true
+    }
+
+    /// Whether vertex `v` is constrained.
+    #[inline]
+    pub(crate) fn contains(&self, v: usize) -> bool {
+        self.flags[v]
+    }
+
+    /// One flag per vertex.
+    pub(crate) fn flags(&self) -> &[bool] {
+        &self.flags
+    }
+
+    /// The constrained vertices, ascending.
+    pub(crate) fn vertices(&self) -> &[u32] {
+        &self.vertices
+    }
+}

@@ -36,6 +36,7 @@
 
 use rayon::prelude::*;
 
+use super::ConstraintSet;
 use crate::error::EmdError;
 use crate::sparse::Csr;
 
@@ -252,10 +253,8 @@ fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize) -> Csr {
 /// The per-fit part: penalised operators, smoother diagonals, the coarsest factor and
 /// the cycle's work vectors. One per envelope engine.
 pub struct ConstrainedCycle {
-    /// Whether each fine vertex is constrained.
-    is_constrained: Vec<bool>,
-    /// The constrained vertices, ascending.
-    constrained: Vec<u32>,
+    /// The constrained fine vertices.
+    constraints: ConstraintSet,
     /// Constrained Galerkin operators of levels 1.. (pattern of the base operators).
     ops: Vec<Csr>,
     /// Per level: the operator's diagonal (the smoother's preconditioner) and the
@@ -279,8 +278,7 @@ impl ConstrainedCycle {
         let sizes = hierarchy.level_sizes();
         let zeros = |_: &usize| Vec::new();
         Self {
-            is_constrained: vec![false; sizes[0]],
-            constrained: Vec::new(),
+            constraints: ConstraintSet::new(sizes[0]),
             ops: Vec::new(),
             diagonal: sizes.iter().map(zeros).collect(),
             bound: vec![0.0; sizes.len()],
@@ -293,18 +291,16 @@ impl ConstrainedCycle {
         }
     }
 
+    /// The constrained fine vertices of the current levels.
+    pub(crate) fn constraints(&self) -> &ConstraintSet {
+        &self.constraints
+    }
+
     /// Sets the constrained vertices (ascending ids) and rebuilds the coarse levels.
     pub fn constrain(&mut self, hierarchy: &Hierarchy, vertices: &[u32]) -> Result<(), EmdError> {
-        for &v in &self.constrained {
-            self.is_constrained[v as usize] = false;
-        }
-        for &v in vertices {
-            self.is_constrained[v as usize] = true;
-        }
-        self.constrained.clear();
-        self.constrained.extend_from_slice(vertices);
+        self.constraints.replace(vertices);
         let fine = &hierarchy.fine;
-        let constrained = &self.is_constrained;
+        let constrained = self.constraints.flags();
         let row_sums: Vec<f64> = (0..fine.n_rows())
             .into_par_iter()
             .with_min_len(4096)
@@ -356,7 +352,7 @@ impl ConstrainedCycle {
                 .expect("constrained updates lie inside the pattern of Pᵀ A P");
             op.vals[k] += v;
         };
-        for &c in &self.constrained {
+        for &c in self.constraints.vertices() {
             let (p_cols, p_vals) = coarse.prolong.row(c as usize);
             let (ap_cols, ap_vals) = product.row(c as usize);
             for (&i, &p) in p_cols.iter().zip(p_vals) {
@@ -372,7 +368,7 @@ impl ConstrainedCycle {
                 } else {
                     a
                 };
-                if !self.is_constrained[d as usize] {
+                if !self.constraints.contains(d as usize) {
                     continue;
                 }
                 let (d_cols, d_vals) = coarse.prolong.row(d as usize);
@@ -400,12 +396,12 @@ impl ConstrainedCycle {
                 for (&j, &v) in cs.iter().zip(vs) {
                     let j = j as usize;
                     let eliminated =
-                        fine_only && (self.is_constrained[i] || self.is_constrained[j]);
+                        fine_only && (self.constraints.contains(i) || self.constraints.contains(j));
                     if j <= i && !eliminated {
                         a[i * n + j] += v;
                     }
                 }
-                if fine_only && self.is_constrained[i] {
+                if fine_only && self.constraints.contains(i) {
                     a[i * n + i] = hierarchy.fine_diagonal[i];
                 }
                 a[i * n + i] += shift;
@@ -436,7 +432,7 @@ impl ConstrainedCycle {
     fn apply(&self, hierarchy: &Hierarchy, level: usize, x: &[f64], y: &mut [f64]) {
         if level == 0 {
             let fine = &hierarchy.fine;
-            let constrained = &self.is_constrained;
+            let constrained = self.constraints.flags();
             y.par_iter_mut()
                 .enumerate()
                 .with_min_len(4096)
@@ -516,28 +512,15 @@ impl ConstrainedCycle {
         } else {
             self.residual(hierarchy, level);
         }
-        self.d[level]
-            .par_iter_mut()
-            .zip(
-                self.r[level]
-                    .par_iter()
-                    .zip(self.diagonal[level].par_iter()),
-            )
-            .with_min_len(4096)
-            .for_each(|(d, (r, a))| *d = r / (a * theta));
+        // d = keep·d + add·D⁻¹r; the first step is d = D⁻¹r/θ.
+        let (mut keep, mut add) = (0.0, 1.0 / theta);
         for step in 0..SWEEPS {
-            self.x[level]
-                .par_iter_mut()
-                .zip(self.d[level].par_iter())
-                .with_min_len(4096)
-                .for_each(|(x, d)| *x += d);
-            if step + 1 == SWEEPS {
-                break;
+            if step > 0 {
+                self.residual(hierarchy, level);
+                let next = 1.0 / (2.0 * sigma - rho);
+                (keep, add) = (next * rho, 2.0 * next / delta);
+                rho = next;
             }
-            self.residual(hierarchy, level);
-            let next = 1.0 / (2.0 * sigma - rho);
-            let (keep, add) = (next * rho, 2.0 * next / delta);
-            rho = next;
             self.d[level]
                 .par_iter_mut()
                 .zip(
@@ -546,7 +529,19 @@ impl ConstrainedCycle {
                         .zip(self.diagonal[level].par_iter()),
                 )
                 .with_min_len(4096)
-                .for_each(|(d, (r, a))| *d = keep * *d + add * r / a);
+                .for_each(|(d, (r, a))| {
+                    // The first step overwrites whatever d held.
+                    *d = if step == 0 {
+                        add * r / a
+                    } else {
+                        keep * *d + add * r / a
+                    };
+                });
+            self.x[level]
+                .par_iter_mut()
+                .zip(self.d[level].par_iter())
+                .with_min_len(4096)
+                .for_each(|(x, d)| *x += d);
         }
     }
 
