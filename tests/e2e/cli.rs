@@ -209,6 +209,40 @@ fn decompose_then_info_then_reconstruct_returns_the_input() {
 }
 
 #[test]
+fn the_iterative_solver_matches_the_direct_one_and_is_recorded() {
+    let dir = temp_dir("solver");
+    let input = data("planet-small.obj");
+    let mut summaries = Vec::new();
+    for solver in ["direct", "iterative"] {
+        let emq = dir.join(format!("{solver}.emq"));
+        let out = empiq(&[
+            "decompose",
+            &input,
+            "-o",
+            emq.to_str().unwrap(),
+            "--solver",
+            solver,
+            "--max-imfs",
+            "2",
+            "--json",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(summary["options"]["solver"], solver, "{summary}");
+        summaries.push(summary);
+    }
+    let (direct, iterative) = (&summaries[0]["channels"][0], &summaries[1]["channels"][0]);
+    assert_eq!(direct["imf_count"], iterative["imf_count"]);
+    let out = empiq(&["decompose", &input, "-o", "x.emq", "--solver", "cg"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("auto, direct or iterative"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
 fn filter_smooths_more_gently_than_smoothing_the_geometry() {
     let dir = temp_dir("filter");
     let emq = dir.join("planet.emq");

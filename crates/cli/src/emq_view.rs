@@ -114,6 +114,7 @@ pub fn summary_json(file: &EmqFile) -> Value {
         "options": {
             "envelope": o.envelope.to_string(),
             "domain": o.domain.to_string(),
+            "solver": o.solver.to_string(),
             "stop": o.stop.to_string(),
             "max_sifts": o.max_sifts,
             "max_imfs": o.max_imfs,
