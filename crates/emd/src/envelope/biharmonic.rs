@@ -14,7 +14,10 @@
 //! constrained vertices are replaced by the identity and their right-hand side by z.
 //! Q_FF is positive definite as soon as one vertex is constrained (Q's kernel is the
 //! constants on a connected mesh), so a plain sparse Cholesky (faer, AMD ordering)
-//! applies (AMD ordering by default, see [`FillOrdering`]). The symbolic factorisation is computed once per operator and shared by the
+//! applies. A geometric nested dissection was measured as the alternative ordering
+//! and dropped: 6–11% less fill on uniform icospheres, but 36–43% more and 1.6–2.4×
+//! slower factorisations on the conformal spheres of lion and brain (docs/EMD.md).
+//! The symbolic factorisation is computed once per operator and shared by the
 //! upper and lower engines and by every channel; each fit then costs one numeric
 //! factorisation (skipped when the constraint set is unchanged) and one solve, into
 //! buffers allocated once.
@@ -35,7 +38,6 @@ use empiq_mesh::Vec3;
 use faer::Par;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
 };
@@ -44,23 +46,9 @@ use faer::{Conj, MatMut, Side};
 use rayon::prelude::*;
 
 use super::dense::{lu_solve, par_of};
-use super::ordering::nested_dissection;
 use super::{ConstraintSet, Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::sparse::Csr;
-
-/// Fill-reducing ordering of the biharmonic factorisation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum FillOrdering {
-    /// faer's approximate minimum degree (the default: on the conformal spheres of
-    /// lion and brain it fills 36–43% less than nested dissection and factors
-    /// 1.6–2.4× faster).
-    #[default]
-    Amd,
-    /// Geometric nested dissection on the operator's positions (6–11% less fill than
-    /// AMD on uniform icospheres, worse on crowded parametrisations).
-    NestedDissection,
-}
 
 /// Q = Lᵀ M⁻¹ L of one mesh geometry with its symbolic Cholesky analysis.
 pub struct BiharmonicOperator {
@@ -109,40 +97,18 @@ impl BiharmonicOperator {
         triangles: &[[u32; 3]],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        Self::with_ordering(positions, triangles, domain, FillOrdering::default())
-    }
-
-    /// Same as [`BiharmonicOperator::new`] with a chosen fill-reducing ordering.
-    pub fn with_ordering(
-        positions: &[Vec3],
-        triangles: &[[u32; 3]],
-        domain: &'static str,
-        ordering: FillOrdering,
-    ) -> Result<Self, EmdError> {
-        let n = positions.len();
         let laplacian = empiq_mesh::laplacian::cotangent_laplacian(positions, triangles);
         let mass = empiq_mesh::laplacian::lumped_mass(positions, triangles);
-        let points: Vec<[f64; 3]> = positions.iter().map(|p| [p.x, p.y, p.z]).collect();
-        Self::from_operators(n, &laplacian, &mass, domain, ordering, &points)
+        Self::from_operators(positions.len(), &laplacian, &mass, domain)
     }
 
-    /// Q = Lᵀ M⁻¹ L from an assembled Laplacian and lumped mass; `points` (one per
-    /// vertex) guide nested dissection.
+    /// Q = Lᵀ M⁻¹ L from an assembled Laplacian and lumped mass.
     pub fn from_operators(
         n: usize,
         laplacian: &sprs::CsMat<f64>,
         mass: &[f64],
         domain: &'static str,
-        ordering: FillOrdering,
-        points: &[[f64; 3]],
     ) -> Result<Self, EmdError> {
-        if points.len() != n {
-            return Err(EmdError::DegenerateOperator {
-                domain,
-                index: 0,
-                detail: format!("{} points for {n} vertices", points.len()),
-            });
-        }
         let l = checked_operators(n, laplacian, mass, domain)?;
         let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
             domain,
@@ -183,30 +149,10 @@ impl BiharmonicOperator {
             })?);
         }
         let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
-        let forward = match ordering {
-            FillOrdering::Amd => None,
-            FillOrdering::NestedDissection => Some(
-                nested_dissection(points, &q.offsets, &q.cols)
-                    .into_iter()
-                    .map(|v| v as u32)
-                    .collect::<Vec<u32>>(),
-            ),
-        };
-        let inverse = forward.as_ref().map(|f| {
-            let mut inv = vec![0u32; n];
-            for (k, &v) in f.iter().enumerate() {
-                inv[v as usize] = k as u32;
-            }
-            inv
-        });
-        let order = match (&forward, &inverse) {
-            (Some(f), Some(i)) => SymmetricOrdering::Custom(PermRef::new_checked(f, i, n)),
-            _ => SymmetricOrdering::Amd,
-        };
         let symbolic = factorize_symbolic_cholesky(
             pattern,
             Side::Lower,
-            order,
+            SymmetricOrdering::Amd,
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| EmdError::SolverFailed {

@@ -10,9 +10,8 @@ mod biharmonic;
 mod dense;
 mod iterative;
 pub mod multilevel;
-mod ordering;
 
-pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS, FillOrdering};
+pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
 };
