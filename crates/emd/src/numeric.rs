@@ -3,13 +3,10 @@
 //! Two concerns live here because every hot loop needs them: a branch-free `acos`
 //! that vectorises (Kriging evaluates it V × n times per envelope), and reductions
 //! over vertices whose summation order is fixed by the data size, never by the
-//! number of rayon threads, so results are bit-identical serial or parallel.
+//! number of rayon threads, so results are bit-identical serial or parallel (on
+//! the chunking of `empiq_mesh::sums`, shared with the parametrisation).
 
-use rayon::prelude::*;
-
-/// Vertices per parallel work item. Fixed so that partial sums do not depend on the
-/// thread count.
-pub(crate) const CHUNK: usize = 4096;
+pub(crate) use empiq_mesh::sums::{CHUNK, chunk_partials};
 
 /// Coefficients of the rational minimax approximation in fdlibm's e_asin.c / e_acos.c
 /// (Sun Microsystems, 1993): asin(x) = x + x·R(x²), R(z) = z·P(z)/Q(z) on |x| ≤ 0.5.
@@ -60,20 +57,6 @@ pub fn acos_fast(x: f64) -> f64 {
 fn select(c: bool, a: f64, b: f64) -> f64 {
     let mask = (c as u64).wrapping_neg();
     f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask))
-}
-
-/// Maps each fixed-size chunk `[start, end)` of `0..n` to a partial result, in parallel,
-/// and returns the partials in chunk order (so folding them is deterministic).
-pub(crate) fn chunk_partials<T, F>(n: usize, out: &mut Vec<T>, f: F)
-where
-    T: Send,
-    F: Fn(usize, usize) -> T + Sync + Send,
-{
-    let chunks = n.div_ceil(CHUNK);
-    (0..chunks)
-        .into_par_iter()
-        .map(|c| f(c * CHUNK, ((c + 1) * CHUNK).min(n)))
-        .collect_into_vec(out);
 }
 
 /// Sum of squares, deterministic whatever the thread count.

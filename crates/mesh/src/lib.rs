@@ -22,6 +22,7 @@ pub mod laplacian;
 pub mod shapes;
 pub mod smoothing;
 mod soup;
+pub mod sums;
 mod validate;
 mod weld;
 

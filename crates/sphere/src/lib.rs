@@ -38,7 +38,6 @@ mod quality;
 mod relax;
 mod repair;
 mod stereo;
-mod sums;
 mod supernodal;
 #[cfg(test)]
 mod test_shapes;

@@ -33,7 +33,7 @@ use rayon::prelude::*;
 
 use crate::Sweep;
 use crate::pattern::MeshPattern;
-use crate::sums::chunked_sum_vec3;
+use empiq_mesh::sums::chunked_sum_vec3;
 
 /// Sweeps between spread samples.
 const SPREAD_SAMPLE_EVERY: usize = 25;

@@ -14,7 +14,7 @@
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use crate::sums::chunked_sum;
+use empiq_mesh::sums::chunked_sum;
 
 /// Inverse of the projection from the north pole: plane point -> unit sphere.
 pub(crate) fn inverse_north(z: [f64; 2]) -> Vec3 {
