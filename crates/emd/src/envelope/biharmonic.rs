@@ -115,9 +115,8 @@ impl BiharmonicOperator {
             index,
             detail,
         };
-        let lt = Csr::from_sprs(&laplacian.transpose_view().to_owned());
         let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-        let q = lt.multiply_scaled(Some(&inverse_mass), &l);
+        let q = biharmonic_matrix(&l, &inverse_mass);
         // Lower triangle in compressed columns: column j = row j of symmetric Q, rows ≥ j.
         let mut col_ptr = Vec::with_capacity(n + 1);
         let mut row_idx = Vec::new();
@@ -278,6 +277,14 @@ pub(super) fn checked_operators(
         ));
     }
     Ok(l)
+}
+
+/// Q = Lᵀ M⁻¹ L, assembled (both engines need it: the direct one factors it, the
+/// iterative one builds its multigrid on it).
+pub(super) fn biharmonic_matrix(laplacian: &Csr, inverse_mass: &[f64]) -> Csr {
+    laplacian
+        .transpose()
+        .multiply_scaled(Some(inverse_mass), laplacian)
 }
 
 /// Biharmonic envelope engine: shares an operator, owns its factor and scratch.

@@ -31,11 +31,11 @@ use std::sync::Arc;
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use super::biharmonic::checked_operators;
+use super::biharmonic::{biharmonic_matrix, checked_operators};
 use super::multilevel::{ConstrainedCycle, Hierarchy};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
-use crate::numeric::dot;
+use crate::numeric::{CHUNK, dot};
 use crate::sparse::Csr;
 
 /// Relative residual at which conjugate gradients stop. At 1e-10 the envelope of
@@ -44,9 +44,6 @@ use crate::sparse::Csr;
 pub const TOLERANCE: f64 = 1e-12;
 /// Iteration cap of one fit.
 pub const MAX_ITERATIONS: usize = 2000;
-
-/// Vertices per parallel work item of the element-wise loops.
-const CHUNK: usize = 4096;
 
 /// The mesh-dependent part of the iterative engine: L, M and the multigrid hierarchy.
 pub struct IterativeOperator {
@@ -90,7 +87,7 @@ impl IterativeOperator {
         let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
         let mut negated = laplacian.clone();
         negated.vals.iter_mut().for_each(|v| *v = -*v);
-        let q = laplacian.multiply_scaled(Some(&inverse_mass), &laplacian);
+        let q = biharmonic_matrix(&laplacian, &inverse_mass);
         let hierarchy = Hierarchy::new(q, &negated)?;
         Ok(Self {
             inverse_mass,
@@ -108,11 +105,6 @@ impl IterativeOperator {
     /// Unknowns per multigrid level, finest first.
     pub fn level_sizes(&self) -> Vec<usize> {
         self.hierarchy.level_sizes()
-    }
-
-    /// Approximate bytes held (operators and hierarchy, not per-engine work space).
-    pub fn memory_bytes(&self) -> usize {
-        12 * (self.laplacian.nnz() + self.hierarchy.stored_entries()) + 24 * self.mass.len()
     }
 
     /// y = Q x = L M⁻¹ L x, with `scratch` of length V.
@@ -146,7 +138,6 @@ pub struct BiharmonicCg {
     /// The previous envelope (valid when `warm` is true).
     previous: Vec<f64>,
     warm: bool,
-    tolerance: f64,
     // Conjugate-gradient vectors (length V, zero on constrained vertices).
     solution: Vec<f64>,
     residual: Vec<f64>,
@@ -167,7 +158,6 @@ impl BiharmonicCg {
             cycle: ConstrainedCycle::new(&op.hierarchy),
             previous: zeros(),
             warm: false,
-            tolerance: TOLERANCE,
             solution: zeros(),
             residual: zeros(),
             direction: zeros(),
@@ -178,12 +168,6 @@ impl BiharmonicCg {
             last: CgReport::default(),
             op,
         }
-    }
-
-    /// Sets the relative residual at which iteration stops (default [`TOLERANCE`]).
-    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
-        self.tolerance = tolerance;
-        self
     }
 
     /// What the last fit's iteration did.
@@ -283,7 +267,7 @@ impl Envelope for BiharmonicCg {
         }
         let mut iterations = 0;
         let mut r_norm = dot(&self.residual, &self.residual).sqrt();
-        let target = self.tolerance * b_norm;
+        let target = TOLERANCE * b_norm;
         if r_norm > target {
             self.precondition();
             self.direction.copy_from_slice(&self.preconditioned);

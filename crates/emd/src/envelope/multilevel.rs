@@ -38,6 +38,7 @@ use rayon::prelude::*;
 
 use super::ConstraintSet;
 use crate::error::EmdError;
+use crate::numeric::CHUNK;
 use crate::sparse::Csr;
 
 /// Connection strength threshold θ of the aggregation.
@@ -151,16 +152,6 @@ impl Hierarchy {
         std::iter::once(self.fine.n_rows())
             .chain(self.coarse.iter().map(|c| c.base.n_rows()))
             .collect()
-    }
-
-    /// Stored entries of every level's operator and transfers (a memory measure).
-    pub fn stored_entries(&self) -> usize {
-        self.fine.nnz()
-            + self
-                .coarse
-                .iter()
-                .map(|c| c.prolong.nnz() + c.restrict.nnz() + c.base.nnz())
-                .sum::<usize>()
     }
 }
 
@@ -303,7 +294,7 @@ impl ConstrainedCycle {
         let constrained = self.constraints.flags();
         let row_sums: Vec<f64> = (0..fine.n_rows())
             .into_par_iter()
-            .with_min_len(4096)
+            .with_min_len(CHUNK)
             .map(|i| {
                 if constrained[i] {
                     return hierarchy.fine_diagonal[i];
@@ -435,7 +426,7 @@ impl ConstrainedCycle {
             let constrained = self.constraints.flags();
             y.par_iter_mut()
                 .enumerate()
-                .with_min_len(4096)
+                .with_min_len(CHUNK)
                 .for_each(|(i, y)| {
                     if constrained[i] {
                         *y = hierarchy.fine_diagonal[i] * x[i];
@@ -479,7 +470,7 @@ impl ConstrainedCycle {
         finer[level]
             .par_iter_mut()
             .zip(self.r[level].par_iter())
-            .with_min_len(4096)
+            .with_min_len(CHUNK)
             .for_each(|(x, c)| *x += c);
         self.smooth(hierarchy, level, false);
     }
@@ -490,7 +481,7 @@ impl ConstrainedCycle {
         self.apply(hierarchy, level, &self.x[level], &mut r);
         r.par_iter_mut()
             .zip(self.b[level].par_iter())
-            .with_min_len(4096)
+            .with_min_len(CHUNK)
             .for_each(|(r, b)| *r = b - *r);
         self.r[level] = r;
     }
@@ -528,7 +519,7 @@ impl ConstrainedCycle {
                         .par_iter()
                         .zip(self.diagonal[level].par_iter()),
                 )
-                .with_min_len(4096)
+                .with_min_len(CHUNK)
                 .for_each(|(d, (r, a))| {
                     // The first step overwrites whatever d held.
                     *d = if step == 0 {
@@ -540,7 +531,7 @@ impl ConstrainedCycle {
             self.x[level]
                 .par_iter_mut()
                 .zip(self.d[level].par_iter())
-                .with_min_len(4096)
+                .with_min_len(CHUNK)
                 .for_each(|(x, d)| *x += d);
         }
     }
