@@ -7,8 +7,8 @@
 //! vertices. Memory is O(V) and each iteration costs a few sparse products.
 //!
 //! The system: with the free vertices F and constrained C, f_F solves
-//! Q_FF f_F = −Q_FC z, Q = L M⁻¹ L (L symmetric, so Lᵀ = L). Q is applied as two
-//! products with L and a diagonal scaling, never assembled.
+//! Q_FF f_F = −Q_FC z, Q = Lᵀ M⁻¹ L. Q is assembled once (a 2-ring stencil, the
+//! multigrid's finest operator) and every product is one pass over it.
 //!
 //! The preconditioner: one V-cycle of the smoothed-aggregation multigrid of
 //! [`super::multilevel`] for Q_FF itself, with aggregates and prolongators taken from
@@ -36,7 +36,6 @@ use super::multilevel::{ConstrainedCycle, Hierarchy};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, dot};
-use crate::sparse::Csr;
 
 /// Relative residual at which conjugate gradients stop. At 1e-10 the envelope of
 /// igea's 249 maxima was 1.1e-6 (relative L2) from the direct solve; at 1e-12 the
@@ -47,16 +46,13 @@ pub const MAX_ITERATIONS: usize = 2000;
 
 /// The mesh-dependent part of the iterative engine: L, M and the multigrid hierarchy.
 pub struct IterativeOperator {
-    laplacian: Csr,
-    mass: Vec<f64>,
-    inverse_mass: Vec<f64>,
     hierarchy: Hierarchy,
 }
 
 impl std::fmt::Debug for IterativeOperator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("IterativeOperator")
-            .field("n", &self.mass.len())
+            .field("n", &self.vertex_count())
             .field("levels", &self.hierarchy.level_sizes())
             .finish()
     }
@@ -85,21 +81,16 @@ impl IterativeOperator {
     ) -> Result<Self, EmdError> {
         let laplacian = checked_operators(n, laplacian, mass, domain)?;
         let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-        let mut negated = laplacian.clone();
-        negated.vals.iter_mut().for_each(|v| *v = -*v);
         let q = biharmonic_matrix(&laplacian, &inverse_mass);
+        let mut negated = laplacian;
+        negated.vals.iter_mut().for_each(|v| *v = -*v);
         let hierarchy = Hierarchy::new(q, &negated)?;
-        Ok(Self {
-            inverse_mass,
-            mass: mass.to_vec(),
-            laplacian,
-            hierarchy,
-        })
+        Ok(Self { hierarchy })
     }
 
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
-        self.mass.len()
+        self.hierarchy.operator().n_rows()
     }
 
     /// Unknowns per multigrid level, finest first.
@@ -107,15 +98,9 @@ impl IterativeOperator {
         self.hierarchy.level_sizes()
     }
 
-    /// y = Q x = L M⁻¹ L x, with `scratch` of length V.
-    fn apply_q(&self, x: &[f64], scratch: &mut [f64], y: &mut [f64]) {
-        self.laplacian.apply(x, scratch);
-        scratch
-            .par_iter_mut()
-            .zip(self.inverse_mass.par_iter())
-            .with_min_len(CHUNK)
-            .for_each(|(s, w)| *s *= w);
-        self.laplacian.apply(scratch, y);
+    /// y = Q x.
+    fn apply_q(&self, x: &[f64], y: &mut [f64]) {
+        self.hierarchy.operator().apply(x, y);
     }
 }
 
@@ -144,8 +129,8 @@ pub struct BiharmonicCg {
     direction: Vec<f64>,
     preconditioned: Vec<f64>,
     product: Vec<f64>,
+    /// z̃ (z on constrained vertices, 0 elsewhere), then the warm start's residual.
     scratch: Vec<f64>,
-    scratch2: Vec<f64>,
     last: CgReport,
 }
 
@@ -164,7 +149,6 @@ impl BiharmonicCg {
             preconditioned: zeros(),
             product: zeros(),
             scratch: zeros(),
-            scratch2: zeros(),
             last: CgReport::default(),
             op,
         }
@@ -193,7 +177,7 @@ impl BiharmonicCg {
             Vector::Solution => &self.solution,
             Vector::Direction => &self.direction,
         };
-        self.op.apply_q(x, &mut self.scratch, &mut self.product);
+        self.op.apply_q(x, &mut self.product);
         Self::mask(self.cycle.constraints().flags(), &mut self.product);
     }
 
@@ -235,12 +219,11 @@ impl Envelope for BiharmonicCg {
             self.cycle.constrain(&self.op.hierarchy, vertices)?;
         }
         // b = −(Q z̃)_F with z̃ = z on C, 0 on F (kept in `residual` for now).
-        self.scratch2.fill(0.0);
+        self.scratch.fill(0.0);
         for (&v, &z) in vertices.iter().zip(values) {
-            self.scratch2[v as usize] = z;
+            self.scratch[v as usize] = z;
         }
-        self.op
-            .apply_q(&self.scratch2, &mut self.scratch, &mut self.residual);
+        self.op.apply_q(&self.scratch, &mut self.residual);
         self.residual.par_iter_mut().for_each(|r| *r = -*r);
         Self::mask(self.cycle.constraints().flags(), &mut self.residual);
         let b_norm = dot(&self.residual, &self.residual).sqrt();
@@ -251,7 +234,7 @@ impl Envelope for BiharmonicCg {
             self.solution.copy_from_slice(&self.previous);
             Self::mask(self.cycle.constraints().flags(), &mut self.solution);
             self.apply_free(Vector::Solution);
-            let mut trial = std::mem::take(&mut self.scratch2);
+            let mut trial = std::mem::take(&mut self.scratch);
             trial
                 .par_iter_mut()
                 .zip(self.residual.par_iter().zip(self.product.par_iter()))
@@ -263,7 +246,7 @@ impl Envelope for BiharmonicCg {
             } else {
                 self.solution.fill(0.0);
             }
-            self.scratch2 = trial;
+            self.scratch = trial;
         }
         let mut iterations = 0;
         let mut r_norm = dot(&self.residual, &self.residual).sqrt();

@@ -147,6 +147,11 @@ impl Hierarchy {
         })
     }
 
+    /// The finest level's operator (unconstrained).
+    pub(crate) fn operator(&self) -> &Csr {
+        &self.fine
+    }
+
     /// Unknowns per level, finest first.
     pub fn level_sizes(&self) -> Vec<usize> {
         std::iter::once(self.fine.n_rows())
