@@ -225,10 +225,7 @@ fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize) -> Csr {
         vals: vec![1.0; n],
     };
     let diagonal = a.diagonal();
-    let rho = (0..n)
-        .filter(|&i| diagonal[i] > 0.0)
-        .map(|i| a.row(i).1.iter().map(|v| v.abs()).sum::<f64>() / diagonal[i])
-        .fold(0.0_f64, f64::max);
+    let rho = gershgorin(&row_abs_sums(a), &diagonal);
     let omega = if rho > 0.0 { 4.0 / (3.0 * rho) } else { 0.0 };
     for _ in 0..PROLONGATOR_SMOOTHING {
         // The pattern of A·P contains P's (A has a stored diagonal).
