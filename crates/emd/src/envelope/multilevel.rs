@@ -13,8 +13,9 @@
 //!   vertices C are eliminated: A′ = S A S + D_C diag(A), with S zeroing constrained
 //!   entries and D_C keeping them, so A′ acts as Q_FF on free vertices and as a
 //!   diagonal on constrained ones.
-//! - **Strength and aggregates** come from the guide −L (Q's 2-ring entries would
-//!   blur them). j is a strong neighbour of i when −a_ij ≥ θ·√(a_ii a_jj)
+//! - **Strength and aggregates** come from a guide graph Laplacian (Q's 2-ring
+//!   entries would blur them; the iterative engine passes −L without its negative
+//!   cotangent weights). j is a strong neighbour of i when −a_ij ≥ θ·√(a_ii a_jj)
 //!   (θ = [`STRENGTH`]). Aggregates are formed greedily in vertex order: a vertex
 //!   whose strong neighbours are all free seeds an aggregate with them; left-over
 //!   vertices join the aggregate of their first aggregated strong neighbour, or seed
@@ -28,9 +29,10 @@
 //!   with a constrained row, O(|C|) work (see `constrained_level_one`). Deeper
 //!   levels are recomputed from level 1.
 //! - **Cycle.** A symmetric V-cycle with [`SWEEPS`] Chebyshev steps before and after
-//!   the coarse correction (diagonal preconditioner, interval [ρ/30, ρ] with ρ the
-//!   Gershgorin bound on D⁻¹A; on lion's sphere 4–20% fewer iterations than as
-//!   many ℓ1-Jacobi sweeps) and a dense Cholesky on the coarsest level (at most
+//!   the coarse correction (diagonal preconditioner, interval [ρ/30, ρ] with ρ an
+//!   estimate of λ_max(D⁻¹A) capped by its Gershgorin bound, see
+//!   [`ConstrainedCycle::constrain`]; on lion's sphere 4–20% fewer iterations than
+//!   as many ℓ1-Jacobi sweeps) and a dense Cholesky on the coarsest level (at most
 //!   [`COARSEST`] unknowns). Started from zero it is a fixed symmetric positive
 //!   definite linear operator, so it can precondition conjugate gradients.
 
@@ -38,7 +40,7 @@ use rayon::prelude::*;
 
 use super::ConstraintSet;
 use crate::error::EmdError;
-use crate::numeric::CHUNK;
+use crate::numeric::{CHUNK, dot};
 use crate::sparse::Csr;
 
 /// Connection strength threshold θ of the aggregation.
@@ -52,6 +54,14 @@ pub const PROLONGATOR_SMOOTHING: usize = 2;
 pub const SWEEPS: usize = 3;
 /// The Chebyshev smoother damps the part [ρ/ratio, ρ] of D⁻¹A's spectrum.
 pub const CHEBYSHEV_RATIO: f64 = 30.0;
+/// Power-iteration steps that estimate the top of D⁻¹A's spectrum on each level of
+/// each fit (5 steps underestimated it by 20% on igea's sphere and broke the
+/// smoother; 15 were within 6% of 60 steps).
+pub const SPECTRUM_STEPS: usize = 15;
+/// The smoother's ρ is this multiple of the estimate, capped by the Gershgorin bound
+/// (1.1, 1.25, 1.5 and 2 took 103, 107, 114 and 125 iterations on noisy igea's
+/// maxima, the Gershgorin bound alone 160).
+pub const SPECTRUM_SAFETY: f64 = 1.5;
 /// Largest coarsest level, solved by a dense Cholesky every fit.
 pub const COARSEST: usize = 400;
 /// A coarsest level above this size (coarsening stalled) is refused: its dense
@@ -87,8 +97,8 @@ pub struct Hierarchy {
 impl Hierarchy {
     /// Builds the hierarchy of `operator` (symmetric, positive semi-definite with the
     /// constants as kernel, positive stored diagonal: −L or Q = L M⁻¹ L), whose
-    /// aggregates and prolongators follow `guide` (−L: the graph and kernel Q shares;
-    /// pass the operator itself for −L).
+    /// aggregates and prolongators follow `guide` (a graph Laplacian of the same
+    /// mesh, kernel the constants, which Q shares).
     pub(crate) fn new(operator: Csr, guide: &Csr) -> Result<Self, EmdError> {
         let fine_diagonal = operator.diagonal();
         if let Some(i) = fine_diagonal
@@ -250,9 +260,11 @@ pub struct ConstrainedCycle {
     constraints: ConstraintSet,
     /// Constrained Galerkin operators of levels 1.. (pattern of the base operators).
     ops: Vec<Csr>,
-    /// Per level: the operator's diagonal (the smoother's preconditioner) and the
-    /// Gershgorin bound max_i Σ_j |a_ij| / a_ii on the spectrum of D⁻¹A.
+    /// Per level: the operator's diagonal (the smoother's preconditioner), the
+    /// Gershgorin bound max_i Σ_j |a_ij| / a_ii on the spectrum of D⁻¹A, and the
+    /// top of the interval the smoother damps (see [`Self::constrain`]).
     diagonal: Vec<Vec<f64>>,
+    gershgorin: Vec<f64>,
     bound: Vec<f64>,
     /// Lower Cholesky factor of the coarsest operator (dense, row-major), with its size.
     coarsest: Vec<f64>,
@@ -274,6 +286,7 @@ impl ConstrainedCycle {
             constraints: ConstraintSet::new(sizes[0]),
             ops: Vec::new(),
             diagonal: sizes.iter().map(zeros).collect(),
+            gershgorin: vec![0.0; sizes.len()],
             bound: vec![0.0; sizes.len()],
             d: sizes.iter().map(|&n| vec![0.0; n]).collect(),
             coarsest: Vec::new(),
@@ -290,6 +303,13 @@ impl ConstrainedCycle {
     }
 
     /// Sets the constrained vertices (ascending ids) and rebuilds the coarse levels.
+    ///
+    /// Each level's smoother damps [ρ/[`CHEBYSHEV_RATIO`], ρ] with ρ = min(Gershgorin
+    /// bound, [`SPECTRUM_SAFETY`] × a [`SPECTRUM_STEPS`]-step power estimate of
+    /// λ_max(D⁻¹A)). Obtuse triangles make the Gershgorin bound loose (4.2× the
+    /// estimate on igea's sphere), and a smoother tuned to a spectrum four times too
+    /// wide barely touches the middle of the real one. An estimate can still fall
+    /// short; [`Self::use_gershgorin_bounds`] is the fallback that cannot.
     pub fn constrain(&mut self, hierarchy: &Hierarchy, vertices: &[u32]) -> Result<(), EmdError> {
         self.constraints.replace(vertices);
         let fine = &hierarchy.fine;
@@ -310,7 +330,7 @@ impl ConstrainedCycle {
             })
             .collect();
         self.diagonal[0].clone_from(&hierarchy.fine_diagonal);
-        self.bound[0] = gershgorin(&row_sums, &self.diagonal[0]);
+        self.gershgorin[0] = gershgorin(&row_sums, &self.diagonal[0]);
         self.ops.clear();
         for (level, coarse) in hierarchy.coarse.iter().enumerate() {
             let op = if level == 0 {
@@ -322,10 +342,64 @@ impl ConstrainedCycle {
                     .multiply_scaled(None, &finer.multiply_scaled(None, &coarse.prolong))
             };
             self.diagonal[level + 1] = op.diagonal();
-            self.bound[level + 1] = gershgorin(&row_abs_sums(&op), &self.diagonal[level + 1]);
+            self.gershgorin[level + 1] = gershgorin(&row_abs_sums(&op), &self.diagonal[level + 1]);
             self.ops.push(op);
         }
+        for level in 0..self.bound.len() {
+            let estimate = self.estimate_spectral_radius(hierarchy, level);
+            self.bound[level] = if estimate > 0.0 {
+                self.gershgorin[level].min(SPECTRUM_SAFETY * estimate)
+            } else {
+                self.gershgorin[level]
+            };
+        }
         self.factor_coarsest(hierarchy)
+    }
+
+    /// Makes every smoother use the Gershgorin bound: slower, but a fixed
+    /// convergent smoother whatever the spectrum (the fallback when conjugate
+    /// gradients break down with the estimated bounds).
+    pub(crate) fn use_gershgorin_bounds(&mut self) -> bool {
+        let changed = self.bound != self.gershgorin;
+        self.bound.clone_from(&self.gershgorin);
+        changed
+    }
+
+    /// Scales every smoother bound (tests: a bound that is too small).
+    #[cfg(test)]
+    pub(crate) fn scale_bounds(&mut self, factor: f64) {
+        self.bound.iter_mut().for_each(|b| *b *= factor);
+    }
+
+    /// λ_max(D⁻¹A_ℓ) by [`SPECTRUM_STEPS`] power-iteration steps from a fixed
+    /// quasi-random start (deterministic: the reductions use fixed chunks).
+    fn estimate_spectral_radius(&mut self, hierarchy: &Hierarchy, level: usize) -> f64 {
+        let mut x = std::mem::take(&mut self.x[level]);
+        let mut y = std::mem::take(&mut self.r[level]);
+        // The golden-ratio sequence: every eigenvector gets a share.
+        x.par_iter_mut()
+            .enumerate()
+            .with_min_len(CHUNK)
+            .for_each(|(i, v)| *v = (i as f64 * 0.618_033_988_749_895).fract() - 0.5);
+        let mut x_norm = dot(&x, &x).sqrt();
+        let mut estimate = 0.0;
+        for _ in 0..SPECTRUM_STEPS {
+            self.apply(hierarchy, level, &x, &mut y);
+            y.par_iter_mut()
+                .zip(self.diagonal[level].par_iter())
+                .with_min_len(CHUNK)
+                .for_each(|(v, d)| *v /= d);
+            let y_norm = dot(&y, &y).sqrt();
+            if !(y_norm > 0.0 && y_norm.is_finite() && x_norm > 0.0) {
+                break;
+            }
+            estimate = y_norm / x_norm;
+            std::mem::swap(&mut x, &mut y);
+            x_norm = y_norm;
+        }
+        self.x[level] = x;
+        self.r[level] = y;
+        estimate
     }
 
     /// Pᵀ A′ P for A′ = S A S + D_C diag(A) (S zeroes constrained entries, D_C keeps
