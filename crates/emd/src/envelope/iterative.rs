@@ -36,6 +36,7 @@ use super::multilevel::{ConstrainedCycle, Hierarchy};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, dot};
+use crate::sparse::Csr;
 
 /// Relative residual at which conjugate gradients stop. At 1e-10 the envelope of
 /// igea's 249 maxima was 1.1e-6 (relative L2) from the direct solve; at 1e-12 the
@@ -82,9 +83,7 @@ impl IterativeOperator {
         let laplacian = checked_operators(n, laplacian, mass, domain)?;
         let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
         let q = biharmonic_matrix(&laplacian, &inverse_mass);
-        let mut negated = laplacian;
-        negated.vals.iter_mut().for_each(|v| *v = -*v);
-        let hierarchy = Hierarchy::new(q, &negated)?;
+        let hierarchy = Hierarchy::new(q, &positive_weight_guide(&laplacian))?;
         Ok(Self { hierarchy })
     }
 
@@ -104,6 +103,44 @@ impl IterativeOperator {
     }
 }
 
+/// The multigrid's guide: −L with the negative cotangent weights (edges opposite
+/// obtuse angles) dropped and the diagonal re-summed, a graph Laplacian with the
+/// constants as kernel. Damped-Jacobi smoothing of the prolongators with the raw −L
+/// spreads those negative weights into the coarse basis: on igea's sphere (a scan,
+/// 20% of its triangles obtuse, angles up to 177°) the clamped guide took 241 instead
+/// of 370 iterations for the radius maxima. Q itself keeps every weight: only the
+/// preconditioner changes, not the solution.
+fn positive_weight_guide(laplacian: &Csr) -> Csr {
+    let n = laplacian.n_rows();
+    let mut guide = Csr {
+        n_cols: laplacian.n_cols,
+        offsets: Vec::with_capacity(n + 1),
+        cols: Vec::with_capacity(laplacian.nnz()),
+        vals: Vec::with_capacity(laplacian.nnz()),
+    };
+    guide.offsets.push(0);
+    for i in 0..n {
+        let (cs, vs) = laplacian.row(i);
+        let degree: f64 = cs
+            .iter()
+            .zip(vs)
+            .filter(|(j, w)| **j as usize != i && **w > 0.0)
+            .map(|(_, w)| w)
+            .sum();
+        for (&j, &w) in cs.iter().zip(vs) {
+            if j as usize == i {
+                guide.cols.push(j);
+                guide.vals.push(degree);
+            } else if w > 0.0 {
+                guide.cols.push(j);
+                guide.vals.push(-w);
+            }
+        }
+        guide.offsets.push(guide.cols.len());
+    }
+    guide
+}
+
 /// What the last fit's conjugate gradients did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CgReport {
@@ -113,6 +150,9 @@ pub struct CgReport {
     pub relative_residual: f64,
     /// True when the previous envelope was used as the starting guess.
     pub warm_started: bool,
+    /// True when the estimated smoother bounds failed and the fit was redone with
+    /// the Gershgorin bounds.
+    pub gershgorin_fallback: bool,
 }
 
 /// Iterative biharmonic envelope engine: shares an operator, owns its work space.
@@ -190,6 +230,108 @@ impl BiharmonicCg {
     }
 }
 
+impl BiharmonicCg {
+    /// b = −(Q z̃)_F (z̃ = z on C, 0 on F) into `residual`, and the starting guess:
+    /// the previous envelope on F when its residual beats zero's. Returns ‖b‖ and
+    /// whether the start is warm.
+    fn start(&mut self, vertices: &[u32], values: &[f64]) -> (f64, bool) {
+        self.scratch.fill(0.0);
+        for (&v, &z) in vertices.iter().zip(values) {
+            self.scratch[v as usize] = z;
+        }
+        self.op.apply_q(&self.scratch, &mut self.residual);
+        self.residual.par_iter_mut().for_each(|r| *r = -*r);
+        Self::mask(self.cycle.constraints().flags(), &mut self.residual);
+        let b_norm = dot(&self.residual, &self.residual).sqrt();
+        let mut warm_started = false;
+        self.solution.fill(0.0);
+        if self.warm && b_norm > 0.0 {
+            self.solution.copy_from_slice(&self.previous);
+            Self::mask(self.cycle.constraints().flags(), &mut self.solution);
+            self.apply_free(Vector::Solution);
+            let mut trial = std::mem::take(&mut self.scratch);
+            trial
+                .par_iter_mut()
+                .zip(self.residual.par_iter().zip(self.product.par_iter()))
+                .with_min_len(CHUNK)
+                .for_each(|(t, (b, q))| *t = b - q);
+            if dot(&trial, &trial).sqrt() < b_norm {
+                std::mem::swap(&mut self.residual, &mut trial);
+                warm_started = true;
+            } else {
+                self.solution.fill(0.0);
+            }
+            self.scratch = trial;
+        }
+        (b_norm, warm_started)
+    }
+
+    /// Preconditioned conjugate gradients from `solution` and its `residual` until
+    /// ‖r‖ ≤ [`TOLERANCE`]·‖b‖. Returns (iterations, ‖r‖), or the same at the point
+    /// where it stopped: the iteration cap, or a breakdown (rᵀz ≤ 0 or not finite).
+    fn iterate(&mut self, b_norm: f64) -> Result<(usize, f64), (usize, f64)> {
+        let mut iterations = 0;
+        let mut r_norm = dot(&self.residual, &self.residual).sqrt();
+        let target = TOLERANCE * b_norm;
+        if r_norm <= target {
+            return Ok((0, r_norm));
+        }
+        self.precondition();
+        self.direction.copy_from_slice(&self.preconditioned);
+        let mut rz = dot(&self.residual, &self.preconditioned);
+        loop {
+            if iterations == MAX_ITERATIONS || !(rz > 0.0 && rz.is_finite()) {
+                return Err((iterations, r_norm));
+            }
+            iterations += 1;
+            self.apply_free(Vector::Direction);
+            let alpha = rz / dot(&self.direction, &self.product);
+            self.solution
+                .par_iter_mut()
+                .zip(self.direction.par_iter())
+                .with_min_len(CHUNK)
+                .for_each(|(x, p)| *x += alpha * p);
+            self.residual
+                .par_iter_mut()
+                .zip(self.product.par_iter())
+                .with_min_len(CHUNK)
+                .for_each(|(r, q)| *r -= alpha * q);
+            r_norm = dot(&self.residual, &self.residual).sqrt();
+            if r_norm <= target {
+                return Ok((iterations, r_norm));
+            }
+            self.precondition();
+            let rz_next = dot(&self.residual, &self.preconditioned);
+            let beta = rz_next / rz;
+            rz = rz_next;
+            self.direction
+                .par_iter_mut()
+                .zip(self.preconditioned.par_iter())
+                .with_min_len(CHUNK)
+                .for_each(|(p, z)| *p = z + beta * *p);
+        }
+    }
+
+    /// The error of a fit that did not converge (and forgets the warm start).
+    fn failed(
+        &mut self,
+        (iterations, r_norm): (usize, f64),
+        b_norm: f64,
+        vertices: &[u32],
+    ) -> EmdError {
+        self.warm = false;
+        EmdError::SolverFailed {
+            envelope: "biharmonic",
+            detail: format!(
+                "conjugate gradients stopped at relative residual {:.3e} after \
+                 {iterations} iterations ({} constraints)",
+                r_norm / b_norm,
+                vertices.len()
+            ),
+        }
+    }
+}
+
 #[derive(Clone, Copy)]
 enum Vector {
     Solution,
@@ -218,84 +360,19 @@ impl Envelope for BiharmonicCg {
         if self.cycle.constraints().vertices() != vertices {
             self.cycle.constrain(&self.op.hierarchy, vertices)?;
         }
-        // b = −(Q z̃)_F with z̃ = z on C, 0 on F (kept in `residual` for now).
-        self.scratch.fill(0.0);
-        for (&v, &z) in vertices.iter().zip(values) {
-            self.scratch[v as usize] = z;
-        }
-        self.op.apply_q(&self.scratch, &mut self.residual);
-        self.residual.par_iter_mut().for_each(|r| *r = -*r);
-        Self::mask(self.cycle.constraints().flags(), &mut self.residual);
-        let b_norm = dot(&self.residual, &self.residual).sqrt();
-        // Start: the previous envelope on F when it is closer than zero.
-        let mut warm_started = false;
-        self.solution.fill(0.0);
-        if self.warm && b_norm > 0.0 {
-            self.solution.copy_from_slice(&self.previous);
-            Self::mask(self.cycle.constraints().flags(), &mut self.solution);
-            self.apply_free(Vector::Solution);
-            let mut trial = std::mem::take(&mut self.scratch);
-            trial
-                .par_iter_mut()
-                .zip(self.residual.par_iter().zip(self.product.par_iter()))
-                .with_min_len(CHUNK)
-                .for_each(|(t, (b, q))| *t = b - q);
-            if dot(&trial, &trial).sqrt() < b_norm {
-                std::mem::swap(&mut self.residual, &mut trial);
-                warm_started = true;
-            } else {
-                self.solution.fill(0.0);
+        let (b_norm, warm_started) = self.start(vertices, values);
+        let mut gershgorin_fallback = false;
+        let (iterations, r_norm) = match self.iterate(b_norm) {
+            Ok(done) => done,
+            // The estimated smoother bounds fell short: retry with the guaranteed ones.
+            Err(_) if self.cycle.use_gershgorin_bounds() => {
+                gershgorin_fallback = true;
+                self.start(vertices, values);
+                self.iterate(b_norm)
+                    .map_err(|e| self.failed(e, b_norm, vertices))?
             }
-            self.scratch = trial;
-        }
-        let mut iterations = 0;
-        let mut r_norm = dot(&self.residual, &self.residual).sqrt();
-        let target = TOLERANCE * b_norm;
-        if r_norm > target {
-            self.precondition();
-            self.direction.copy_from_slice(&self.preconditioned);
-            let mut rz = dot(&self.residual, &self.preconditioned);
-            while r_norm > target {
-                if iterations == MAX_ITERATIONS || !(rz > 0.0 && rz.is_finite()) {
-                    self.warm = false;
-                    return Err(EmdError::SolverFailed {
-                        envelope: "biharmonic",
-                        detail: format!(
-                            "conjugate gradients stopped at relative residual {:.3e} after \
-                             {iterations} iterations ({} constraints)",
-                            r_norm / b_norm,
-                            vertices.len()
-                        ),
-                    });
-                }
-                iterations += 1;
-                self.apply_free(Vector::Direction);
-                let alpha = rz / dot(&self.direction, &self.product);
-                self.solution
-                    .par_iter_mut()
-                    .zip(self.direction.par_iter())
-                    .with_min_len(CHUNK)
-                    .for_each(|(x, p)| *x += alpha * p);
-                self.residual
-                    .par_iter_mut()
-                    .zip(self.product.par_iter())
-                    .with_min_len(CHUNK)
-                    .for_each(|(r, q)| *r -= alpha * q);
-                r_norm = dot(&self.residual, &self.residual).sqrt();
-                if r_norm <= target {
-                    break;
-                }
-                self.precondition();
-                let rz_next = dot(&self.residual, &self.preconditioned);
-                let beta = rz_next / rz;
-                rz = rz_next;
-                self.direction
-                    .par_iter_mut()
-                    .zip(self.preconditioned.par_iter())
-                    .with_min_len(CHUNK)
-                    .for_each(|(p, z)| *p = z + beta * *p);
-            }
-        }
+            Err(e) => return Err(self.failed(e, b_norm, vertices)),
+        };
         out.copy_from_slice(&self.solution);
         for (&v, &z) in vertices.iter().zip(values) {
             out[v as usize] = z;
@@ -313,6 +390,7 @@ impl Envelope for BiharmonicCg {
             iterations,
             relative_residual: if b_norm > 0.0 { r_norm / b_norm } else { 0.0 },
             warm_started,
+            gershgorin_fallback,
         };
         Ok(EnvelopeFit::default())
     }
@@ -378,6 +456,70 @@ mod tests {
                 assert_eq!(fast[v as usize], z);
             }
         }
+    }
+
+    #[test]
+    fn the_guide_keeps_only_positive_weights_and_sums_to_zero() {
+        // A flattened icosphere has obtuse angles, hence negative cotangent weights.
+        let soup = shapes::icosphere(2);
+        let positions: Vec<Vec3> = soup
+            .positions
+            .iter()
+            .map(|p| Vec3::new(p.x, p.y, 0.2 * p.z))
+            .collect();
+        let laplacian = Csr::from_sprs(&empiq_mesh::laplacian::cotangent_laplacian(
+            &positions,
+            &soup.triangles,
+        ));
+        assert!(
+            (0..laplacian.n_rows()).any(|i| {
+                let (cs, vs) = laplacian.row(i);
+                cs.iter().zip(vs).any(|(&j, &w)| j as usize != i && w < 0.0)
+            }),
+            "the test mesh needs a negative weight"
+        );
+        let guide = positive_weight_guide(&laplacian);
+        for i in 0..guide.n_rows() {
+            let (cs, vs) = guide.row(i);
+            let mut sum = 0.0;
+            for (&j, &v) in cs.iter().zip(vs) {
+                if j as usize == i {
+                    assert!(v > 0.0, "row {i}: diagonal {v}");
+                } else {
+                    assert!(v < 0.0, "row {i}: off-diagonal {v}");
+                }
+                sum += v;
+            }
+            assert!(sum.abs() < 1e-12, "row {i} sums to {sum}");
+        }
+    }
+
+    #[test]
+    fn falls_back_to_the_gershgorin_bounds_when_the_estimate_fails() {
+        let (positions, triangles, signal) = bumpy(4);
+        let n = positions.len();
+        let vertices: Vec<u32> = (0..n as u32).step_by(5).collect();
+        let values: Vec<f64> = vertices.iter().map(|&v| signal[v as usize]).collect();
+        let direct_op = Arc::new(BiharmonicOperator::new(&positions, &triangles, "test").unwrap());
+        let mut exact = vec![0.0; n];
+        Biharmonic::new(direct_op, 1)
+            .with_few_constraints(0)
+            .fit(&vertices, &values, &mut exact)
+            .unwrap();
+        let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
+        let mut engine = BiharmonicCg::new(op.clone());
+        engine.cycle.constrain(&op.hierarchy, &vertices).unwrap();
+        // Smoothers tuned to a spectrum 50 times too narrow amplify its top.
+        engine.cycle.scale_bounds(0.02);
+        let mut fast = vec![0.0; n];
+        engine.fit(&vertices, &values, &mut fast).unwrap();
+        assert!(engine.last_report().gershgorin_fallback);
+        assert!(relative_difference(&fast, &exact) < 1e-7);
+        // The next fit with new constraints estimates again.
+        let fewer: Vec<u32> = vertices.iter().copied().step_by(2).collect();
+        let fewer_values: Vec<f64> = fewer.iter().map(|&v| signal[v as usize]).collect();
+        engine.fit(&fewer, &fewer_values, &mut fast).unwrap();
+        assert!(!engine.last_report().gershgorin_fallback);
     }
 
     #[test]
