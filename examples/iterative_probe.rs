@@ -7,7 +7,9 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use empiquency::emd::envelope::{Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator};
+use empiquency::emd::envelope::{
+    Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator, relative_l2_difference,
+};
 use empiquency::emd::{Envelope, Signal, find_extrema};
 use empiquency::mesh::SphereMesh;
 use empiquency::sphere::{ParamOptions, parametrize};
@@ -60,13 +62,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let mut engine = BiharmonicCg::new(fast_op.clone());
         engine.fit(&vertices, &values, &mut f)?;
         let seconds = t.elapsed().as_secs_f64();
-        let diff: f64 = e.iter().zip(&f).map(|(a, b)| (a - b) * (a - b)).sum();
-        let norm: f64 = e.iter().map(|a| a * a).sum();
         println!(
             "{name}: {} constraints, {} iterations, {seconds:.2} s, relative L2 {:.1e}",
             vertices.len(),
             engine.last_report().iterations,
-            (diff / norm).sqrt()
+            relative_l2_difference(&f, &e)
         );
     }
     Ok(())

@@ -10,7 +10,9 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail, ensure};
-use empiquency::emd::envelope::{Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator};
+use empiquency::emd::envelope::{
+    Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator, relative_l2_difference,
+};
 use empiquency::emd::{
     BiharmonicSolver, Decomposition, EmdOptions, Envelope, EnvelopeKind, ExtremaCount,
     ImfDiagnostics, Signal, StopReason, StopRule, decompose, find_extrema,
@@ -802,9 +804,7 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
             fast[side].fit(vertices, &values, &mut f)?;
             fast_seconds += t.elapsed().as_secs_f64();
             iterations.push(fast[side].last_report().iterations);
-            let diff: f64 = e.iter().zip(&f).map(|(a, b)| (a - b) * (a - b)).sum();
-            let norm: f64 = e.iter().map(|a| a * a).sum();
-            worst = worst.max((diff / norm.max(f64::MIN_POSITIVE)).sqrt());
+            worst = worst.max(relative_l2_difference(&f, &e));
             exact_envelopes.push(e);
         }
         for (i, v) in h.iter_mut().enumerate() {

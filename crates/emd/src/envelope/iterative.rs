@@ -399,7 +399,7 @@ impl Envelope for BiharmonicCg {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::envelope::{Biharmonic, BiharmonicOperator};
+    use crate::envelope::{Biharmonic, BiharmonicOperator, relative_l2_difference};
     use empiq_mesh::shapes;
 
     /// A bumpy sphere (graded cotangent weights) with a deterministic signal.
@@ -416,12 +416,6 @@ mod tests {
             .map(|p| (7.0 * p.x).sin() + (5.0 * p.z + 1.0).cos() + 0.3 * (11.0 * p.y).sin())
             .collect();
         (positions, soup.triangles, signal)
-    }
-
-    fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
-        let diff: f64 = a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum();
-        let norm: f64 = b.iter().map(|y| y * y).sum();
-        (diff / norm).sqrt()
     }
 
     #[test]
@@ -447,7 +441,7 @@ mod tests {
             direct.fit(&vertices, &values, &mut exact).unwrap();
             iterative.fit(&vertices, &values, &mut fast).unwrap();
             let report = iterative.last_report();
-            let difference = relative_difference(&fast, &exact);
+            let difference = relative_l2_difference(&fast, &exact);
             assert!(
                 difference < 1e-7,
                 "stride {stride}: {difference:e} after {report:?}"
@@ -514,7 +508,7 @@ mod tests {
         let mut fast = vec![0.0; n];
         engine.fit(&vertices, &values, &mut fast).unwrap();
         assert!(engine.last_report().gershgorin_fallback);
-        assert!(relative_difference(&fast, &exact) < 1e-7);
+        assert!(relative_l2_difference(&fast, &exact) < 1e-7);
         // The next fit with new constraints estimates again.
         let fewer: Vec<u32> = vertices.iter().copied().step_by(2).collect();
         let fewer_values: Vec<f64> = fewer.iter().map(|&v| signal[v as usize]).collect();

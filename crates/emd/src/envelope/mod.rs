@@ -19,6 +19,24 @@ pub use iterative::{BiharmonicCg, CgReport, IterativeOperator};
 
 use crate::error::EmdError;
 
+/// ‖approximate − reference‖₂ / ‖reference‖₂ (0 when both are zero): how the
+/// envelopes of two engines for the same problem are compared (the iterative
+/// against the direct biharmonic solve in tests, benches and `iterative_probe`).
+pub fn relative_l2_difference(approximate: &[f64], reference: &[f64]) -> f64 {
+    debug_assert_eq!(approximate.len(), reference.len());
+    let difference: f64 = approximate
+        .iter()
+        .zip(reference)
+        .map(|(a, b)| (a - b) * (a - b))
+        .sum();
+    let norm: f64 = reference.iter().map(|b| b * b).sum();
+    if difference == 0.0 {
+        0.0
+    } else {
+        (difference / norm.max(f64::MIN_POSITIVE)).sqrt()
+    }
+}
+
 /// What an envelope fit did, beyond its values.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct EnvelopeFit {
