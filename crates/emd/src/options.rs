@@ -95,9 +95,10 @@ impl FromStr for Domain {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BiharmonicSolver {
     /// Direct below [`BiharmonicSolver::AUTO_ITERATIVE_VERTICES`] vertices, iterative
-    /// from there: the direct solve is faster wherever its factor fits (3.6 s against
-    /// 17 s per sift on igea's conformal sphere, 134k vertices), and its factor needs
-    /// 3.5 GB at 537k vertices and more than 12 GB at 1.6M.
+    /// from there: the direct solve is faster wherever its factor fits (per sift on
+    /// igea with noise, 3.6 s against 6.1 s at 134k vertices and 30 s against 37 s at
+    /// 537k), and its factor needs 3.5 GB at 537k vertices and more than 12 GB at
+    /// 1.6M (the iterative solver: 1.07 GB at 537k, 3.69 GB at 2.15M).
     #[default]
     Auto,
     /// Sparse Cholesky of the constrained system, refactored when the extrema change:
