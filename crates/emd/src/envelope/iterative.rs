@@ -12,9 +12,10 @@
 //!
 //! The preconditioner: one V-cycle of the smoothed-aggregation multigrid of
 //! [`super::multilevel`] for Q_FF itself, with aggregates and prolongators taken from
-//! the Laplacian (whose kernel, the constants, Q shares) and the constraints
-//! eliminated in the Galerkin coarse operators. Its hierarchy depends only on the
-//! mesh; per fit only the constrained rows update it. Measured against the
+//! the Laplacian without its negative weights ([`positive_weight_guide`]; its kernel,
+//! the constants, Q shares) and the constraints eliminated in the Galerkin coarse
+//! operators. Its hierarchy depends only on the mesh; per fit the constrained rows
+//! update it and each smoothed level's spectrum is re-estimated. Measured against the
 //! alternative B = (−L_FF)⁻¹ M_F (−L_FF)⁻¹ (two Laplacian V-cycles, exact on
 //! Q_FF's first term): 10–40% fewer iterations on icospheres and on lion's
 //! conformal sphere (docs/EMD.md).
@@ -228,9 +229,7 @@ impl BiharmonicCg {
             .solve(&op.hierarchy, &self.residual, &mut self.preconditioned);
         Self::mask(self.cycle.constraints().flags(), &mut self.preconditioned);
     }
-}
 
-impl BiharmonicCg {
     /// b = −(Q z̃)_F (z̃ = z on C, 0 on F) into `residual`, and the starting guess:
     /// the previous envelope on F when its residual beats zero's. Returns ‖b‖ and
     /// whether the start is warm.

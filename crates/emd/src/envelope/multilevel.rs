@@ -345,13 +345,13 @@ impl ConstrainedCycle {
             self.gershgorin[level + 1] = gershgorin(&row_abs_sums(&op), &self.diagonal[level + 1]);
             self.ops.push(op);
         }
-        for level in 0..self.bound.len() {
+        self.bound.clone_from(&self.gershgorin);
+        // The coarsest level is solved by its Cholesky factor, never smoothed.
+        for level in 0..hierarchy.coarse.len() {
             let estimate = self.estimate_spectral_radius(hierarchy, level);
-            self.bound[level] = if estimate > 0.0 {
-                self.gershgorin[level].min(SPECTRUM_SAFETY * estimate)
-            } else {
-                self.gershgorin[level]
-            };
+            if estimate > 0.0 {
+                self.bound[level] = self.bound[level].min(SPECTRUM_SAFETY * estimate);
+            }
         }
         self.factor_coarsest(hierarchy)
     }
@@ -564,7 +564,7 @@ impl ConstrainedCycle {
 
     /// [`SWEEPS`] steps of Chebyshev iteration with the diagonal preconditioner on
     /// level ℓ, on the interval [ρ/[`CHEBYSHEV_RATIO`], ρ] of D⁻¹A's spectrum (ρ the
-    /// Gershgorin bound), starting from x = 0 when `from_zero` (Saad, "Iterative
+    /// level's bound, see [`Self::constrain`]), starting from x = 0 when `from_zero` (Saad, "Iterative
     /// methods for sparse linear systems", 2nd ed., Algorithm 12.1). A fixed
     /// polynomial in D⁻¹A, so the cycle stays symmetric.
     fn smooth(&mut self, hierarchy: &Hierarchy, level: usize, from_zero: bool) {
