@@ -140,7 +140,7 @@ impl PatternCholesky {
                     values: storage,
                 })
             }
-            _ => self.factor_with_faer(pattern, values, storage, parallelism()),
+            None => self.factor_with_faer(pattern, values, storage, parallelism()),
         }
     }
 

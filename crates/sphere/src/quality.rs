@@ -16,7 +16,7 @@
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use empiq_mesh::sums::chunked_sum;
+use empiq_mesh::sums::{chunked_sum, chunked_sum_vec3};
 
 /// How good a map onto the unit sphere is (see the module docs for conventions).
 #[derive(Clone, Debug, PartialEq)]
@@ -123,7 +123,7 @@ pub(crate) fn measure(surface: &[Vec3], triangles: &[[u32; 3]], sphere: &[Vec3])
         }
     });
     let usable_count = per_face.iter().filter(|m| usable(m)).count();
-    let centroid = empiq_mesh::sums::chunked_sum_vec3(sphere) / sphere.len().max(1) as f64;
+    let centroid = chunked_sum_vec3(sphere) / sphere.len().max(1) as f64;
     Quality {
         flipped_triangles: per_face.iter().filter(|m| m.4).count(),
         mean_angle_distortion_deg: (angle_sum / corners).to_degrees(),

@@ -237,25 +237,26 @@ impl SupernodalPlan {
     /// Factors the matrix with `values` (upper triangle on the plan's
     /// pattern) into `factor` (faer's supernodal layout, `len_val` long).
     pub(crate) fn factor(&self, values: &[f64], factor: &mut [f64]) -> Result<(), SolveFailure> {
+        self.factor_subtrees(&self.roots, values, factor)
+            .map_err(|()| SolveFailure::NotPositiveDefinite)
+    }
+
+    /// Factors the subtrees of `roots` (consecutive in post-order) in parallel;
+    /// `blocks` starts with the first one's blocks.
+    fn factor_subtrees(&self, roots: &[u32], values: &[f64], blocks: &mut [f64]) -> Result<(), ()> {
         use rayon::prelude::*;
-        let mut parts = Vec::with_capacity(self.roots.len());
-        let mut rest = factor;
-        for &root in &self.roots {
+        let mut parts = Vec::with_capacity(roots.len());
+        let mut rest = blocks;
+        for &root in roots {
             let root = root as usize;
             let len = self.value_ptr[root + 1] - self.value_ptr[self.first[root]];
             let (part, tail) = rest.split_at_mut(len);
             parts.push((root, part));
             rest = tail;
         }
-        let failed = parts
+        parts
             .into_par_iter()
-            .map(|(root, part)| self.factor_subtree(root, values, part).is_err())
-            .collect::<Vec<bool>>();
-        if failed.into_iter().any(|f| f) {
-            Err(SolveFailure::NotPositiveDefinite)
-        } else {
-            Ok(())
-        }
+            .try_for_each(|(root, part)| self.factor_subtree(root, values, part))
     }
 
     /// Factors the subtree of `root`; `part` holds its blocks (post-order
@@ -270,25 +271,8 @@ impl SupernodalPlan {
             return Ok(());
         }
         let children = &self.children[self.child_ptr[root]..self.child_ptr[root + 1]];
-        let (mut rest, _) = part.split_at_mut(self.value_ptr[root] - base);
-        let mut pieces = Vec::with_capacity(children.len());
-        for &c in children {
-            let c = c as usize;
-            let len = self.value_ptr[c + 1] - self.value_ptr[self.first[c]];
-            let (piece, tail) = rest.split_at_mut(len);
-            pieces.push((c, piece));
-            rest = tail;
-        }
-        let failed = {
-            use rayon::prelude::*;
-            pieces
-                .into_par_iter()
-                .map(|(c, piece)| self.factor_subtree(c, values, piece).is_err())
-                .collect::<Vec<bool>>()
-        };
-        if failed.into_iter().any(|f| f) {
-            return Err(());
-        }
+        let (descendants, _) = part.split_at_mut(self.value_ptr[root] - base);
+        self.factor_subtrees(children, values, descendants)?;
         self.factor_supernode(root, values, part, base, &mut Workspace::default(), true)
     }
 
@@ -370,9 +354,7 @@ impl SupernodalPlan {
         solve_lower_triangular_in_place(top.rb().conjugate(), bottom.rb_mut().transpose_mut(), par);
         Ok(())
     }
-}
 
-impl SupernodalPlan {
     /// Subtracts the updates of every descendant of `s` from the rows
     /// `first_row..first_row + target.nrows()` of its block (`target`).
     fn apply_updates(
