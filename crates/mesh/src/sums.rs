@@ -5,6 +5,8 @@
 //! fixed-size chunks, reduce each chunk serially, then combine the chunk results in
 //! order: the result depends only on the input, never on the pool size.
 
+use std::ops::Add;
+
 use rayon::prelude::*;
 
 use crate::Vec3;
@@ -25,22 +27,28 @@ where
         .collect_into_vec(out);
 }
 
+/// `Σ f(x)` over `items` for any summable value (f64, Vec3, 3×3 matrices) in a
+/// thread-count-independent order: each chunk is folded from `zero` in item
+/// order, then the chunk sums are folded in chunk order.
+pub fn chunked_sum_of<T: Sync, S>(items: &[T], zero: S, f: impl Fn(&T) -> S + Sync) -> S
+where
+    S: Copy + Send + Sync + Add<Output = S>,
+{
+    let partial: Vec<S> = items
+        .par_chunks(CHUNK)
+        .map(|chunk| chunk.iter().fold(zero, |a, x| a + f(x)))
+        .collect();
+    partial.into_iter().fold(zero, |a, b| a + b)
+}
+
 /// `Σ f(x)` over `items` in a thread-count-independent order.
 pub fn chunked_sum<T: Sync>(items: &[T], f: impl Fn(&T) -> f64 + Sync) -> f64 {
-    let partial: Vec<f64> = items
-        .par_chunks(CHUNK)
-        .map(|chunk| chunk.iter().map(&f).fold(0.0, |a, b| a + b))
-        .collect();
-    partial.into_iter().fold(0.0, |a, b| a + b)
+    chunked_sum_of(items, 0.0, f)
 }
 
 /// `Σ x` over 3-vectors in a thread-count-independent order.
 pub fn chunked_sum_vec3(items: &[Vec3]) -> Vec3 {
-    let partial: Vec<Vec3> = items
-        .par_chunks(CHUNK)
-        .map(|chunk| chunk.iter().fold(Vec3::zeros(), |a, b| a + b))
-        .collect();
-    partial.into_iter().fold(Vec3::zeros(), |a, b| a + b)
+    chunked_sum_of(items, Vec3::zeros(), |p| *p)
 }
 
 #[cfg(test)]

@@ -33,7 +33,7 @@ use rayon::prelude::*;
 
 use crate::Sweep;
 use crate::pattern::MeshPattern;
-use empiq_mesh::sums::chunked_sum_vec3;
+use empiq_mesh::sums::{chunked_sum_of, chunked_sum_vec3};
 
 /// Sweeps between spread samples.
 const SPREAD_SAMPLE_EVERY: usize = 25;
@@ -57,16 +57,7 @@ pub(crate) fn spread(points: &[Vec3]) -> f64 {
     if points.is_empty() {
         return 0.0;
     }
-    let partial: Vec<nalgebra::Matrix3<f64>> = points
-        .par_chunks(4096)
-        .map(|c| {
-            c.iter()
-                .fold(nalgebra::Matrix3::zeros(), |m, p| m + p * p.transpose())
-        })
-        .collect();
-    let moment = partial
-        .into_iter()
-        .fold(nalgebra::Matrix3::zeros(), |a, b| a + b)
+    let moment = chunked_sum_of(points, nalgebra::Matrix3::zeros(), |p| p * p.transpose())
         / points.len() as f64;
     moment.symmetric_eigenvalues().min()
 }

@@ -14,7 +14,7 @@
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use empiq_mesh::sums::chunked_sum;
+use empiq_mesh::sums::{chunked_sum, chunked_sum_of};
 
 /// Inverse of the projection from the north pole: plane point -> unit sphere.
 pub(crate) fn inverse_north(z: [f64; 2]) -> Vec3 {
@@ -67,15 +67,7 @@ fn translate_to_origin(x: &Vec3, c: &Vec3) -> Vec3 {
 
 /// Mean of `f_c(x)` over the points.
 fn transformed_centroid(points: &[Vec3], c: &Vec3) -> Vec3 {
-    let partial: Vec<Vec3> = points
-        .par_chunks(4096)
-        .map(|chunk| {
-            chunk
-                .iter()
-                .fold(Vec3::zeros(), |a, x| a + translate_to_origin(x, c))
-        })
-        .collect();
-    partial.into_iter().fold(Vec3::zeros(), |a, b| a + b) / points.len() as f64
+    chunked_sum_of(points, Vec3::zeros(), |x| translate_to_origin(x, c)) / points.len() as f64
 }
 
 /// Möbius balancing: finds the hyperbolic translation `f_c` (`|c| < 1`)
