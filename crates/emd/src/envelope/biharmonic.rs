@@ -48,6 +48,7 @@ use rayon::prelude::*;
 use super::dense::{lu_solve, par_of};
 use super::{ConstraintSet, Envelope, EnvelopeFit};
 use crate::error::EmdError;
+use crate::numeric::CHUNK;
 use crate::sparse::Csr;
 
 /// Q = Lᵀ M⁻¹ L of one mesh geometry with its symbolic Cholesky analysis.
@@ -350,7 +351,7 @@ impl Biharmonic {
         let constraints = &self.constraints;
         self.values
             .par_iter_mut()
-            .with_min_len(4096)
+            .with_min_len(CHUNK)
             .zip(op.row_idx.par_iter())
             .zip(op.entry_col.par_iter())
             .zip(op.entry_q.par_iter())
@@ -457,7 +458,7 @@ impl Biharmonic {
         let cols = &columns;
         out.par_iter_mut()
             .enumerate()
-            .with_min_len(4096)
+            .with_min_len(CHUNK)
             .for_each(|(i, o)| {
                 let mut s = c;
                 for (j, &w) in mu.iter().enumerate() {
