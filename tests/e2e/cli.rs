@@ -320,6 +320,46 @@ fn a_corrupted_emq_exits_2_and_a_missing_one_exits_1() {
 }
 
 #[test]
+fn the_memory_limit_picks_the_iterative_solver_and_refuses_a_direct_one() {
+    let dir = temp_dir("memory-limit");
+    let input = data("planet-small.obj");
+    let emq = dir.join("auto.emq");
+    let out = empiq(&[
+        "decompose",
+        &input,
+        "-o",
+        emq.to_str().unwrap(),
+        "--max-imfs",
+        "1",
+        "--max-memory",
+        "1K",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["options"]["solver"], "iterative", "{summary}");
+    let refused = dir.join("direct.emq");
+    let out = empiq(&[
+        "decompose",
+        &input,
+        "-o",
+        refused.to_str().unwrap(),
+        "--solver",
+        "direct",
+        "--max-memory",
+        "1K",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let message = stderr(&out);
+    assert!(
+        message.contains("over the limit") && message.contains("iterative solver"),
+        "{message}"
+    );
+    assert!(!refused.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn decompose_refuses_a_genus_one_mesh_and_an_impossible_dense_envelope() {
     if let Some(torus) = shared("negative/odedstein-meshes/torus.obj") {
         let out = empiq(&["decompose", &torus, "-o", "/tmp/never.emq"]);

@@ -5,7 +5,9 @@
 
 use std::path::Path;
 
-use empiq_emd::{Decomposer, Decomposition, EmdOptions, EnvelopeKind, Signal};
+use empiq_emd::{
+    BiharmonicSolver, Decomposer, Decomposition, EmdOptions, EnvelopeKind, Signal, SolverChoice,
+};
 use empiq_io::LoadedMesh;
 use empiq_io::emq::{EmqFile, Provenance, SignalDescriptor};
 use empiq_mesh::{SphereMesh, Vec3};
@@ -74,6 +76,12 @@ impl Pipeline<'_> {
         progress.phase("preparing the envelopes");
         let mut decomposer = Decomposer::new(&mesh, &param.positions, &self.emd)
             .map_err(|e| Failure::invalid(format!("{}: {e}", self.mesh_path.display())))?;
+        if let Some(choice) = decomposer.solver_choice()
+            && mesh.vertex_count() >= LONG_RUN_VERTICES
+            && !context.quiet
+        {
+            progress.println(&solver_line(&choice, mesh.vertex_count()));
+        }
         let decompositions = decomposer
             .decompose_signal(&signal, &mut |p| progress.update(p))
             .map_err(|e| Failure::invalid(format!("{}: {e}", self.mesh_path.display())))?;
@@ -115,29 +123,38 @@ impl Pipeline<'_> {
     /// A line about what the run will cost.
     fn estimate(&self, mesh: &SphereMesh, signal: &Signal) -> String {
         let v = mesh.vertex_count();
-        let memory = match self.emd.envelope {
-            // Measured: the biharmonic factor and work arrays take about 1.5 KB per vertex.
-            EnvelopeKind::Biharmonic => 1_500 * v as u64,
-            _ => {
+        let (envelope, memory) = match self.emd.envelope {
+            // The direct solver's need is known once its analysis ran (`solver_line`).
+            EnvelopeKind::Biharmonic => (
+                format!(
+                    "biharmonic envelope ({} solver, direct only within {})",
+                    self.emd.solver,
+                    human_bytes(self.emd.max_solver_memory)
+                ),
+                format!(
+                    "the iterative solver needs about {}",
+                    human_bytes(ITERATIVE_BYTES_PER_VERTEX * v as u64)
+                ),
+            ),
+            other => {
                 let n = signal
                     .channels
                     .first()
                     .and_then(|c| empiq_emd::find_extrema(mesh, &c.values).ok())
                     .map_or(0, |e| e.maxima.len().max(e.minima.len()));
-                dense_matrix_bytes(n) + 64 * v as u64
+                (
+                    format!("{other} envelope"),
+                    format!(
+                        "about {} of memory",
+                        human_bytes(dense_matrix_bytes(n) + 64 * v as u64)
+                    ),
+                )
             }
-        };
-        let envelope = match self.emd.envelope {
-            EnvelopeKind::Biharmonic => {
-                format!("biharmonic ({} solver)", self.emd.solver.resolve(v))
-            }
-            other => other.to_string(),
         };
         format!(
-            "estimate: {v} vertices, {} channel(s), {envelope} envelope; about {} of memory; \
-             the progress bar shows the sift rate and an ETA",
+            "estimate: {v} vertices, {} channel(s), {envelope}; {memory}; the progress bar \
+             shows the sift rate and an ETA",
             signal.channels.len(),
-            human_bytes(memory)
         )
     }
 }
@@ -163,6 +180,31 @@ impl PipelineResult {
             file.signal = SignalDescriptor::Property { name: name.clone() };
         }
         Ok(file)
+    }
+}
+
+/// Memory of the iterative biharmonic solver per vertex, measured (peak resident, whole
+/// process) on noisy igea: 2.0 KB at 537k vertices, 1.7 KB at 2.15M.
+const ITERATIVE_BYTES_PER_VERTEX: u64 = 2_000;
+
+/// What the biharmonic envelopes will use, once the solver is chosen.
+fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
+    let direct = choice.direct_bytes.map(human_bytes);
+    match (choice.solver, direct) {
+        (BiharmonicSolver::Direct, Some(bytes)) => format!(
+            "envelopes: direct solver, about {bytes} (limit {})",
+            human_bytes(choice.limit)
+        ),
+        (_, Some(bytes)) => format!(
+            "envelopes: iterative solver, about {} (the direct solver would need {bytes}, over \
+             the limit of {}; raise --max-memory to use it)",
+            human_bytes(ITERATIVE_BYTES_PER_VERTEX * vertices as u64),
+            human_bytes(choice.limit)
+        ),
+        (solver, None) => format!(
+            "envelopes: {solver} solver, about {}",
+            human_bytes(ITERATIVE_BYTES_PER_VERTEX * vertices as u64)
+        ),
     }
 }
 

@@ -65,6 +65,14 @@ impl SiftProgress {
         }
     }
 
+    /// Prints a line on stderr above the bar (or plainly, without one).
+    pub fn println(&self, line: &str) {
+        match &self.bar {
+            Some(bar) => bar.suspend(|| eprintln!("{line}")),
+            None => eprintln!("{line}"),
+        }
+    }
+
     /// Removes the bar.
     pub fn finish(&self) {
         if let Some(bar) = &self.bar {

@@ -185,6 +185,8 @@ pub struct Decomposer {
     domain_used: Domain,
     /// The biharmonic solver the engines use (`Auto` resolved), recorded in results.
     solver_used: BiharmonicSolver,
+    /// How it was chosen (biharmonic envelopes built by [`Decomposer::new`]).
+    solver_choice: Option<SolverChoice>,
 }
 
 /// Normalised copies of the sphere positions, checked finite and nonzero.
@@ -219,52 +221,117 @@ pub fn envelope_pair(
     sphere: &[Vec3],
     options: &EmdOptions,
 ) -> Result<EnvelopePair, EmdError> {
+    Ok(planned_envelope_pair(mesh, sphere, options)?.0)
+}
+
+/// The biharmonic solver a decomposer uses and why (see [`BiharmonicSolver::Auto`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SolverChoice {
+    /// The solver the engines use: never `Auto`.
+    pub solver: BiharmonicSolver,
+    /// The direct solver's predicted peak bytes, when its symbolic analysis ran.
+    pub direct_bytes: Option<u64>,
+    /// The limit the prediction was held to ([`EmdOptions::max_solver_memory`]).
+    pub limit: u64,
+}
+
+/// From this many vertices `Auto` skips the direct solver's symbolic analysis (3.5 s
+/// at 537k vertices, 19 s at 2.15M) when even [`MIN_DIRECT_BYTES_PER_VERTEX`] would
+/// exceed the limit.
+const PRESCREEN_VERTICES: usize = 500_000;
+
+/// Three factors of 150 entries per vertex: fewer than any large mesh measured has
+/// (igea: 237 at 134k vertices, 313 at 537k, 413 at 2.15M; fill grows with V).
+const MIN_DIRECT_BYTES_PER_VERTEX: u64 = 3 * 8 * 150;
+
+/// [`envelope_pair`] and, for the biharmonic envelope, the solver it chose.
+fn planned_envelope_pair(
+    mesh: &SphereMesh,
+    sphere: &[Vec3],
+    options: &EmdOptions,
+) -> Result<(EnvelopePair, Option<SolverChoice>), EmdError> {
     let unit = unit_sphere(sphere, mesh.vertex_count())?;
     let tasks = options.solver_tasks;
     let limit = options.max_dense_extrema;
+    let dense = |pair: EnvelopePair| (pair, None);
     Ok(match options.envelope {
-        EnvelopeKind::KrigingLinear => (
+        EnvelopeKind::KrigingLinear => dense((
             Box::new(DenseEnvelope::<GreatCircleKernel>::new(&unit, limit, tasks)),
             Box::new(DenseEnvelope::<GreatCircleKernel>::new(&unit, limit, tasks)),
-        ),
-        EnvelopeKind::RbfCubic => (
+        )),
+        EnvelopeKind::RbfCubic => dense((
             Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
             Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
-        ),
-        EnvelopeKind::Biharmonic => match options.domain {
-            Domain::Sphere => biharmonic_pair(&unit, mesh.triangles(), "sphere", options)?,
-            Domain::Surface => {
-                biharmonic_pair(mesh.positions(), mesh.triangles(), "surface", options)?
-            }
-        },
+        )),
+        EnvelopeKind::Biharmonic => {
+            let (pair, choice) = match options.domain {
+                Domain::Sphere => biharmonic_pair(&unit, mesh.triangles(), "sphere", options)?,
+                Domain::Surface => {
+                    biharmonic_pair(mesh.positions(), mesh.triangles(), "surface", options)?
+                }
+            };
+            (pair, Some(choice))
+        }
     })
 }
 
-/// The biharmonic engines over one geometry, with the solver `options.solver`
-/// resolves to on this mesh; `domain` names the geometry in errors.
+/// The biharmonic engines over one geometry with the solver `options.solver`
+/// selects on it (`Auto`: direct when its predicted peak fits
+/// `options.max_solver_memory`); `domain` names the geometry in errors.
 fn biharmonic_pair(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     domain: &'static str,
     options: &EmdOptions,
-) -> Result<EnvelopePair, EmdError> {
-    Ok(match options.solver.resolve(positions.len()) {
-        BiharmonicSolver::Iterative => {
-            let op = Arc::new(IterativeOperator::new(positions, triangles, domain)?);
-            (
-                Box::new(BiharmonicCg::new(op.clone())),
-                Box::new(BiharmonicCg::new(op)),
-            )
+) -> Result<(EnvelopePair, SolverChoice), EmdError> {
+    let limit = options.max_solver_memory;
+    let analyse = match options.solver {
+        BiharmonicSolver::Iterative => false,
+        BiharmonicSolver::Direct => true,
+        BiharmonicSolver::Auto => {
+            positions.len() < PRESCREEN_VERTICES
+                || positions.len() as u64 * MIN_DIRECT_BYTES_PER_VERTEX <= limit
         }
-        _ => {
-            let op = Arc::new(BiharmonicOperator::new(positions, triangles, domain)?);
+    };
+    let mut direct_bytes = None;
+    if analyse {
+        let op = BiharmonicOperator::new(positions, triangles, domain)?;
+        let bytes = op.predicted_pair_bytes(options.solver_tasks);
+        direct_bytes = Some(bytes);
+        if bytes <= limit {
+            let op = Arc::new(op);
             let tasks = options.solver_tasks;
-            (
+            let pair: EnvelopePair = (
                 Box::new(Biharmonic::new(op.clone(), tasks)),
                 Box::new(Biharmonic::new(op, tasks)),
-            )
+            );
+            let choice = SolverChoice {
+                solver: BiharmonicSolver::Direct,
+                direct_bytes,
+                limit,
+            };
+            return Ok((pair, choice));
         }
-    })
+        if options.solver == BiharmonicSolver::Direct {
+            return Err(EmdError::OverMemoryLimit {
+                what: "the direct biharmonic solver",
+                predicted: bytes,
+                limit,
+                suggestion: "use the iterative solver or raise max_solver_memory",
+            });
+        }
+    }
+    let op = Arc::new(IterativeOperator::new(positions, triangles, domain)?);
+    let pair: EnvelopePair = (
+        Box::new(BiharmonicCg::new(op.clone())),
+        Box::new(BiharmonicCg::new(op)),
+    );
+    let choice = SolverChoice {
+        solver: BiharmonicSolver::Iterative,
+        direct_bytes,
+        limit,
+    };
+    Ok((pair, choice))
 }
 
 /// IMFs with max|c| ≤ ROUNDING_LEVEL · max|x| are rounding noise and end the extraction.
@@ -285,10 +352,11 @@ impl Decomposer {
     pub fn new(mesh: &SphereMesh, sphere: &[Vec3], options: &EmdOptions) -> Result<Self, EmdError> {
         let start = Instant::now();
         options.validate()?;
-        let (upper, lower) = envelope_pair(mesh, sphere, options)?;
+        let ((upper, lower), choice) = planned_envelope_pair(mesh, sphere, options)?;
         let mut this = Self::with_envelopes(mesh, options, upper, lower)?;
-        if options.envelope == EnvelopeKind::Biharmonic {
-            this.solver_used = options.solver.resolve(mesh.vertex_count());
+        if let Some(choice) = choice {
+            this.solver_used = choice.solver;
+            this.solver_choice = Some(choice);
             if options.domain == Domain::Sphere {
                 this.surface_fallback =
                     Some((mesh.positions().to_vec(), mesh.triangles().to_vec()));
@@ -318,12 +386,19 @@ impl Decomposer {
             surface_fallback: None,
             domain_used: options.domain,
             solver_used: options.solver,
+            solver_choice: None,
         })
     }
 
     /// The options this decomposer runs with.
     pub fn options(&self) -> &EmdOptions {
         &self.options
+    }
+
+    /// The biharmonic solver [`Decomposer::new`] chose and its memory prediction
+    /// (`None` for dense envelopes and caller-provided engines).
+    pub fn solver_choice(&self) -> Option<SolverChoice> {
+        self.solver_choice
     }
 
     /// Decomposes every channel of a signal, in order.
@@ -369,8 +444,14 @@ impl Decomposer {
             }) if self.surface_fallback.is_some() => {
                 let start = Instant::now();
                 let (positions, triangles) = self.surface_fallback.take().expect("checked above");
-                (self.upper, self.lower) =
-                    biharmonic_pair(&positions, &triangles, "surface", &self.options)?;
+                let options = EmdOptions {
+                    solver: self.solver_used,
+                    ..self.options.clone()
+                };
+                let choice;
+                ((self.upper, self.lower), choice) =
+                    biharmonic_pair(&positions, &triangles, "surface", &options)?;
+                self.solver_choice = Some(choice);
                 self.domain_used = Domain::Surface;
                 self.setup_seconds += start.elapsed().as_secs_f64();
                 self.run_once(x, progress)

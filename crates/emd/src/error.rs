@@ -61,6 +61,23 @@ pub enum EmdError {
         /// The configured limit.
         limit: usize,
     },
+    /// A solver's predicted memory exceeds the configured limit (checked before any
+    /// numeric work).
+    #[error(
+        "{what} would need about {:.2} GB, over the limit of {:.2} GB ({suggestion})",
+        *predicted as f64 / 1e9,
+        *limit as f64 / 1e9
+    )]
+    OverMemoryLimit {
+        /// What would need the memory.
+        what: &'static str,
+        /// Its predicted peak, in bytes.
+        predicted: u64,
+        /// The limit, in bytes.
+        limit: u64,
+        /// What to do instead.
+        suggestion: &'static str,
+    },
     /// A linear solve failed even after regularisation.
     #[error("the {envelope} envelope solve failed: {detail}")]
     SolverFailed {

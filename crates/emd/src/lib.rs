@@ -22,14 +22,15 @@ mod signal;
 mod sparse;
 
 pub use decompose::{
-    Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, StopReason,
-    decompose, decompose_signal, envelope_pair, find_extrema,
+    Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, SolverChoice,
+    StopReason, decompose, decompose_signal, envelope_pair, find_extrema,
 };
 pub use envelope::{Envelope, EnvelopeFit};
 pub use error::{EmdError, ParseOptionError};
 pub use extrema::{Extrema, ExtremaCount};
 pub use numeric::acos_fast;
 pub use options::{
-    BiharmonicSolver, DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind, RillingThresholds, StopRule,
+    BiharmonicSolver, DEFAULT_MAX_SOLVER_MEMORY, DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind,
+    RillingThresholds, StopRule,
 };
 pub use signal::{Channel, Signal, SignalGeometry};

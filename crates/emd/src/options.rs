@@ -94,33 +94,22 @@ impl FromStr for Domain {
 /// envelope up to the iterative tolerance; see docs/EMD.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BiharmonicSolver {
-    /// Direct below [`BiharmonicSolver::AUTO_ITERATIVE_VERTICES`] vertices, iterative
-    /// from there: the direct solve is faster wherever its factor fits (per sift on
-    /// igea with noise, 3.6 s against 6.1 s at 134k vertices and 30 s against 37 s at
-    /// 537k), and its factor needs 3.5 GB at 537k vertices and more than 12 GB at
-    /// 1.6M (the iterative solver: 1.07 GB at 537k, 3.69 GB at 2.15M).
+    /// Direct where its predicted peak memory fits [`EmdOptions::max_solver_memory`],
+    /// iterative elsewhere: the direct solve is faster wherever its factors fit (per
+    /// sift on igea with noise, 3.6 s against 6.1 s at 134k vertices and 30 s against
+    /// 37 s at 537k), but each factor grows as V^1.2 (igea: 0.26 GB at 134k vertices,
+    /// 1.35 GB at 537k, 7.1 GB at 2.15M) and a decomposition holds three; the
+    /// iterative solver needs 1.07 GB at 537k and 3.69 GB at 2.15M. The prediction
+    /// comes from the symbolic analysis, before any numeric work.
     #[default]
     Auto,
     /// Sparse Cholesky of the constrained system, refactored when the extrema change:
-    /// exact to rounding, O(V^1.5) time and fill.
+    /// exact to rounding, O(V^1.5) time and fill. Refused when its predicted peak
+    /// memory exceeds [`EmdOptions::max_solver_memory`].
     Direct,
     /// Conjugate gradients preconditioned by multigrid, warm-started across sifts:
     /// O(V) memory and time per iteration.
     Iterative,
-}
-
-impl BiharmonicSolver {
-    /// Vertex count from which [`BiharmonicSolver::Auto`] picks the iterative solver.
-    pub const AUTO_ITERATIVE_VERTICES: usize = 1_000_000;
-
-    /// The solver `Auto` resolves to on a mesh of `vertices` (others map to themselves).
-    pub fn resolve(self, vertices: usize) -> Self {
-        match self {
-            Self::Auto if vertices >= Self::AUTO_ITERATIVE_VERTICES => Self::Iterative,
-            Self::Auto => Self::Direct,
-            other => other,
-        }
-    }
 }
 
 impl fmt::Display for BiharmonicSolver {
@@ -322,7 +311,15 @@ pub struct EmdOptions {
     /// needs 8·(n+4)² bytes. Above it the decomposition fails with
     /// [`EmdError::TooManyExtrema`] instead of exhausting memory.
     pub max_dense_extrema: usize,
+    /// Bytes the direct biharmonic solver may use (its predicted peak, see
+    /// [`BiharmonicSolver::Auto`]). A resource limit, not part of the result: a
+    /// finished decomposition records the solver it chose.
+    pub max_solver_memory: u64,
 }
+
+/// The library's default [`EmdOptions::max_solver_memory`]: 4 GiB. The command line
+/// passes its `--max-memory` (default half the RAM) instead.
+pub const DEFAULT_MAX_SOLVER_MEMORY: u64 = 4 << 30;
 
 /// The default stopping rule, chosen by measurement (see docs/EMD.md).
 pub const DEFAULT_STOP: StopRule = StopRule::Cauchy(0.2);
@@ -338,6 +335,7 @@ impl Default for EmdOptions {
             max_imfs: 64,
             solver_tasks: 2,
             max_dense_extrema: 12_000,
+            max_solver_memory: DEFAULT_MAX_SOLVER_MEMORY,
         }
     }
 }
@@ -360,6 +358,7 @@ impl EmdOptions {
         positive("max_imfs", u64::from(self.max_imfs))?;
         positive("solver_tasks", self.solver_tasks as u64)?;
         positive("max_dense_extrema", self.max_dense_extrema as u64)?;
+        positive("max_solver_memory", self.max_solver_memory)?;
         Ok(())
     }
 }
@@ -427,16 +426,6 @@ mod tests {
             assert_eq!(s.to_string().parse::<BiharmonicSolver>().unwrap(), s);
         }
         assert!("cg".parse::<BiharmonicSolver>().is_err());
-        let auto = BiharmonicSolver::Auto;
-        assert_eq!(auto.resolve(10), BiharmonicSolver::Direct);
-        assert_eq!(
-            auto.resolve(BiharmonicSolver::AUTO_ITERATIVE_VERTICES),
-            BiharmonicSolver::Iterative
-        );
-        assert_eq!(
-            BiharmonicSolver::Direct.resolve(1 << 30),
-            BiharmonicSolver::Direct
-        );
         assert!("plane".parse::<Domain>().is_err());
     }
 

@@ -559,3 +559,48 @@ fn iterative_and_direct_solvers_agree() {
             .all(|(a, b)| a.to_bits() == b.to_bits())
     );
 }
+
+/// `Auto` takes the direct solver only where its predicted peak fits the memory
+/// limit, `Direct` is refused above it, and the prediction is what the analysis says.
+#[test]
+fn the_solver_choice_follows_the_memory_limit() {
+    use empiq_emd::{BiharmonicSolver, Decomposer};
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let choose = |solver, max_solver_memory| {
+        let options = EmdOptions {
+            solver,
+            max_solver_memory,
+            ..EmdOptions::default()
+        };
+        Decomposer::new(&mesh, &sphere, &options).map(|d| d.solver_choice().unwrap())
+    };
+    let roomy = choose(BiharmonicSolver::Auto, 1 << 30).unwrap();
+    assert_eq!(roomy.solver, BiharmonicSolver::Direct);
+    let predicted = roomy.direct_bytes.unwrap();
+    let op = BiharmonicOperator::new(&sphere, mesh.triangles(), "sphere").unwrap();
+    // At least the three factors, at most twice everything else on top.
+    assert!(predicted >= 3 * 8 * op.factor_nnz() as u64, "{predicted}");
+    assert!(
+        predicted <= 6 * 8 * op.factor_nnz() as u64 + (1 << 30) / 4,
+        "{predicted}"
+    );
+
+    let tight = choose(BiharmonicSolver::Auto, predicted - 1).unwrap();
+    assert_eq!(tight.solver, BiharmonicSolver::Iterative);
+    assert_eq!(tight.direct_bytes, Some(predicted));
+    assert_eq!(
+        choose(BiharmonicSolver::Direct, predicted).unwrap().solver,
+        BiharmonicSolver::Direct
+    );
+    match choose(BiharmonicSolver::Direct, predicted - 1) {
+        Err(e @ EmdError::OverMemoryLimit { .. }) => {
+            assert!(e.to_string().contains("iterative solver"), "{e}")
+        }
+        other => panic!("expected OverMemoryLimit, got {other:?}"),
+    }
+    let iterative = choose(BiharmonicSolver::Iterative, 1).unwrap();
+    assert_eq!(
+        (iterative.solver, iterative.direct_bytes),
+        (BiharmonicSolver::Iterative, None)
+    );
+}

@@ -194,6 +194,7 @@ fn golden_content() -> EmqFile {
             max_imfs: 2,
             solver_tasks: 1,
             max_dense_extrema: 5000,
+            max_solver_memory: empiq_emd::DEFAULT_MAX_SOLVER_MEMORY,
         },
         provenance: Provenance {
             tool_version: "empiq-io emq test".to_owned(),

@@ -64,7 +64,9 @@ pub struct EmdArgs {
     /// Cap on the number of IMFs.
     #[arg(long)]
     pub max_imfs: Option<u32>,
-    /// Refuse dense envelopes whose matrix would exceed this many bytes (suffixes K, M, G; default: half the RAM).
+    /// Memory limit in bytes (suffixes K, M, G; default: half the RAM). Dense envelopes whose
+    /// matrix would exceed it are refused; the auto solver uses the direct biharmonic solver only
+    /// where its predicted peak fits, and `--solver direct` is refused above it.
     #[arg(long, value_parser = pipeline::parse_bytes)]
     pub max_memory: Option<u64>,
 }
@@ -95,6 +97,7 @@ impl EmdArgs {
             .max_memory
             .unwrap_or_else(pipeline::default_memory_budget);
         options.max_dense_extrema = pipeline::dense_extrema_within(budget);
+        options.max_solver_memory = budget;
         options
     }
 }

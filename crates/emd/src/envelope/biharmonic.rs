@@ -194,6 +194,40 @@ impl BiharmonicOperator {
         self.symbolic.len_val()
     }
 
+    /// Work space of one engine's factorisation and solves with `par`.
+    fn engine_scratch(&self, par: Par) -> StackReq {
+        StackReq::any_of(&[
+            self.symbolic
+                .factorize_numeric_llt_scratch::<f64>(par, Default::default()),
+            self.symbolic.solve_in_place_scratch::<f64>(1, par),
+        ])
+    }
+
+    /// Predicted peak bytes of a decomposition's upper and lower engines over this
+    /// operator with `solver_tasks`: per engine a numeric factor, the pattern's values,
+    /// a right-hand side, the factorisation's work space and a full Green's-function
+    /// cache; the shared pinned factor; Q itself and its lower pattern. Measured peak
+    /// resident memory on noisy igea subdivided once (537k vertices, no pinned factor
+    /// used): 3.48 GB, where this predicts 3.2 GB without the pinned factor.
+    pub fn predicted_pair_bytes(&self, solver_tasks: usize) -> u64 {
+        let n = self.n as u64;
+        let factor = 8 * self.symbolic.len_val() as u64;
+        let pattern = self.row_idx.len() as u64;
+        let green = (8 * n * self.few_limit() as u64).min(GREEN_CACHE_BYTES as u64);
+        let engine = factor
+            + 8 * pattern
+            + 8 * n
+            + self.engine_scratch(par_of(solver_tasks)).size_bytes() as u64
+            + green;
+        let operator = 8 * n + 12 * self.vals.len() as u64 + 4 * n + 16 * pattern;
+        2 * engine + factor + operator
+    }
+
+    /// The default largest constraint count of the Green's-function path here.
+    fn few_limit(&self) -> usize {
+        FEW_CONSTRAINTS.min((GREEN_CACHE_BYTES / (8 * self.n.max(1))).max(1))
+    }
+
     /// The numeric factor of K = Q + ε e_0 e_0ᵀ (computed once, shared by all engines).
     fn pinned_factor(&self, par: Par) -> Result<&[f64], EmdError> {
         let result = self.pinned.get_or_init(|| {
@@ -313,11 +347,7 @@ impl Biharmonic {
     pub fn new(op: Arc<BiharmonicOperator>, solver_tasks: usize) -> Self {
         let par = par_of(solver_tasks);
         let n = op.n;
-        let scratch = StackReq::any_of(&[
-            op.symbolic
-                .factorize_numeric_llt_scratch::<f64>(par, Default::default()),
-            op.symbolic.solve_in_place_scratch::<f64>(1, par),
-        ]);
+        let scratch = op.engine_scratch(par);
         Self {
             par,
             values: vec![0.0; op.entry_q.len()],
@@ -332,7 +362,7 @@ impl Biharmonic {
             saddle_rhs: Vec::new(),
             perm: Vec::new(),
             perm_inv: Vec::new(),
-            few_limit: FEW_CONSTRAINTS.min((GREEN_CACHE_BYTES / (8 * n.max(1))).max(1)),
+            few_limit: op.few_limit(),
             op,
         }
     }

@@ -518,6 +518,8 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
         max_imfs: o.max_imfs,
         solver_tasks: size(o.solver_tasks, "options.solver_tasks")?,
         max_dense_extrema: size(o.max_dense_extrema, "options.max_dense_extrema")?,
+        // A resource limit, not stored: `solver` records what it chose.
+        max_solver_memory: empiq_emd::DEFAULT_MAX_SOLVER_MEMORY,
     };
     options.validate().map_err(|e| format!("options: {e}"))?;
     Ok(options)
