@@ -96,8 +96,8 @@ impl FromStr for Domain {
 pub enum BiharmonicSolver {
     /// Direct where its predicted peak memory fits [`EmdOptions::max_solver_memory`],
     /// iterative elsewhere: the direct solve is faster wherever its factors fit (per
-    /// sift on igea with noise, 3.6 s against 6.1 s at 134k vertices and 30 s against
-    /// 37 s at 537k), but each factor grows as V^1.2 (igea: 0.26 GB at 134k vertices,
+    /// sift on igea with noise, 3.6 s against 5.7 s at 134k vertices and 30 s against
+    /// 35 s at 537k), but each factor grows as V^1.2 (igea: 0.26 GB at 134k vertices,
     /// 1.35 GB at 537k, 7.1 GB at 2.15M) and a decomposition holds three; the
     /// iterative solver needs 1.07 GB at 537k and 3.69 GB at 2.15M. The prediction
     /// comes from the symbolic analysis, before any numeric work.

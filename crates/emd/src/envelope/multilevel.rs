@@ -50,8 +50,11 @@ pub const STRENGTH: f64 = 0.08;
 /// lion's sphere).
 pub const PROLONGATOR_SMOOTHING: usize = 2;
 /// Smoothing steps (products with the level's operator) before and after each
-/// coarse correction.
-pub const SWEEPS: usize = 3;
+/// coarse correction. Two cost 5 fine-level products per CG iteration, three 7:
+/// with two, iterations rose by 15–35% but fits were 4–14% faster on igea's and
+/// lion's spheres (one: no faster than two, with 1.5–2× the iterations; four:
+/// slower).
+pub const SWEEPS: usize = 2;
 /// The Chebyshev smoother damps the part [ρ/ratio, ρ] of D⁻¹A's spectrum.
 pub const CHEBYSHEV_RATIO: f64 = 30.0;
 /// Power-iteration steps that estimate the top of D⁻¹A's spectrum on each level of
