@@ -492,6 +492,12 @@ impl Decomposer {
 
         'imfs: for imf_index in 0..opts.max_imfs as usize {
             h.copy_from_slice(&remainder);
+            if imf_index > 0 {
+                // The remainder is the sum of the last IMF's mean envelopes: smooth,
+                // and equal to both new envelopes at their extrema.
+                self.upper.warm_start_hint(&h);
+                self.lower.warm_start_hint(&h);
+            }
             let t = Instant::now();
             self.adjacency
                 .find_extrema_into(&h, &mut flags, &mut maxima, &mut minima);
@@ -563,6 +569,9 @@ impl Decomposer {
 
                 let t = Instant::now();
                 let stats = sift_update(&mut h, &upper, &lower, &opts.stop, &mut partials);
+                hint_sifted_envelopes(&mut upper, &mut lower);
+                self.upper.warm_start_hint(&upper);
+                self.lower.warm_start_hint(&lower);
                 times.update += t.elapsed().as_secs_f64();
                 sifts_done += 1;
 
@@ -714,6 +723,20 @@ fn sift_update(
             above_theta1: a.above_theta1 + b.above_theta1,
             above_theta2: a.above_theta2 + b.above_theta2,
         })
+}
+
+/// Turns the envelopes U, L of a sift into guesses of the next sift's: that sift
+/// interpolates h − m (m = (U + L)/2) at nearly the same extrema, so U − m = (U − L)/2
+/// and L − m = −(U − L)/2, in place.
+fn hint_sifted_envelopes(upper: &mut [f64], lower: &mut [f64]) {
+    upper
+        .par_iter_mut()
+        .zip(lower.par_iter_mut())
+        .with_min_len(CHUNK)
+        .for_each(|(u, l)| {
+            let half = 0.5 * (*u - *l);
+            (*u, *l) = (half, -half);
+        });
 }
 
 /// r = x − Σ_k c_k per vertex with Neumaier's compensated sum of the IMFs.

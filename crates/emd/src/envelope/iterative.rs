@@ -20,9 +20,11 @@
 //! Q_FF's first term): 10–40% fewer iterations on icospheres and on lion's
 //! conformal sphere (docs/EMD.md).
 //!
-//! Iteration: conjugate gradients on Q_FF, warm-started from this engine's previous
-//! envelope (consecutive sifts have nearly the same envelope; a new IMF falls back to
-//! zero when the warm start's residual is worse), stopped when
+//! Iteration: conjugate gradients on Q_FF, warm-started from the sifting loop's
+//! guess ([`Envelope::warm_start_hint`]: after a sift ±(U − L)/2, since the next
+//! sift interpolates h − (U + L)/2 at nearly the same extrema; at a new IMF the
+//! remainder itself) or else this engine's previous envelope, and from zero when
+//! that start's residual is worse, stopped when
 //! ‖b − Q_FF f_F‖₂ ≤ [`TOLERANCE`]·‖b‖₂ or after [`MAX_ITERATIONS`] (then the fit
 //! fails rather than return an unconverged envelope). Every reduction uses fixed
 //! chunks, so the result is bit-identical for any rayon pool size.
@@ -393,6 +395,13 @@ impl Envelope for BiharmonicCg {
         };
         Ok(EnvelopeFit::default())
     }
+
+    /// The guess replaces the previous envelope as the next start (still only taken
+    /// when its residual beats a zero start's).
+    fn warm_start_hint(&mut self, guess: &[f64]) {
+        self.previous.copy_from_slice(guess);
+        self.warm = true;
+    }
 }
 
 #[cfg(test)]
@@ -513,6 +522,48 @@ mod tests {
         let fewer_values: Vec<f64> = fewer.iter().map(|&v| signal[v as usize]).collect();
         engine.fit(&fewer, &fewer_values, &mut fast).unwrap();
         assert!(!engine.last_report().gershgorin_fallback);
+    }
+
+    #[test]
+    fn the_sifting_hint_saves_iterations_and_changes_nothing_else() {
+        // One real sift: envelopes at the signal's extrema, h' = h − m, then the
+        // upper envelope of h' with and without the hint ±(U − L)/2.
+        let (positions, triangles, signal) = bumpy(5);
+        let n = positions.len();
+        let mesh = empiq_mesh::SphereMesh::from_soup(empiq_mesh::TriangleSoup {
+            positions: positions.clone(),
+            triangles: triangles.clone(),
+        })
+        .unwrap();
+        let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
+        let at = |h: &[f64], vs: &[u32]| vs.iter().map(|&v| h[v as usize]).collect::<Vec<_>>();
+        let extrema = crate::find_extrema(&mesh, &signal).unwrap();
+        let mut hinted = BiharmonicCg::new(op.clone());
+        let mut plain = BiharmonicCg::new(op.clone());
+        let mut lower = BiharmonicCg::new(op);
+        let (mut u, mut u_plain, mut l) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let max_values = at(&signal, &extrema.maxima);
+        hinted.fit(&extrema.maxima, &max_values, &mut u).unwrap();
+        plain
+            .fit(&extrema.maxima, &max_values, &mut u_plain)
+            .unwrap();
+        lower
+            .fit(&extrema.minima, &at(&signal, &extrema.minima), &mut l)
+            .unwrap();
+        let sifted: Vec<f64> = (0..n).map(|i| signal[i] - 0.5 * (u[i] + l[i])).collect();
+        let next = crate::find_extrema(&mesh, &sifted).unwrap().maxima;
+        let values = at(&sifted, &next);
+        let half_amplitude: Vec<f64> = u.iter().zip(&l).map(|(u, l)| 0.5 * (u - l)).collect();
+        hinted.warm_start_hint(&half_amplitude);
+        let (mut with_hint, mut without) = (vec![0.0; n], vec![0.0; n]);
+        hinted.fit(&next, &values, &mut with_hint).unwrap();
+        plain.fit(&next, &values, &mut without).unwrap();
+        let (a, b) = (hinted.last_report(), plain.last_report());
+        // Without the hint the engine starts from its previous envelope or from
+        // zero, whichever is closer.
+        assert!(a.warm_started, "{a:?}");
+        assert!(a.iterations < b.iterations, "{a:?} {b:?}");
+        assert!(relative_l2_difference(&with_hint, &without) < 1e-8);
     }
 
     #[test]

@@ -66,6 +66,11 @@ pub trait Envelope: Send {
         values: &[f64],
         out: &mut [f64],
     ) -> Result<EnvelopeFit, EmdError>;
+
+    /// A guess of the next fit's field (length V) from the sifting loop, for engines
+    /// that iterate from a starting guess; the default ignores it. It must not change
+    /// what the next fit returns beyond the engine's own tolerance.
+    fn warm_start_hint(&mut self, _guess: &[f64]) {}
 }
 
 /// The constrained vertices of a fit, as an ascending list and as per-vertex flags
