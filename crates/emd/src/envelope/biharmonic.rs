@@ -98,8 +98,7 @@ impl BiharmonicOperator {
         triangles: &[[u32; 3]],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let laplacian = empiq_mesh::laplacian::cotangent_laplacian(positions, triangles);
-        let mass = empiq_mesh::laplacian::lumped_mass(positions, triangles);
+        let (laplacian, mass) = mesh_operators(positions, triangles);
         Self::from_operators(positions.len(), &laplacian, &mass, domain)
     }
 
@@ -110,14 +109,12 @@ impl BiharmonicOperator {
         mass: &[f64],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let l = checked_operators(n, laplacian, mass, domain)?;
+        let (_, q) = checked_biharmonic(n, laplacian, mass, domain)?;
         let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
             domain,
             index,
             detail,
         };
-        let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-        let q = biharmonic_matrix(&l, &inverse_mass);
         // Lower triangle in compressed columns: column j = row j of symmetric Q, rows ≥ j.
         let mut col_ptr = Vec::with_capacity(n + 1);
         let mut row_idx = Vec::new();
@@ -272,10 +269,38 @@ impl BiharmonicOperator {
     }
 }
 
+/// The cotangent Laplacian and lumped mass of a mesh geometry, the inputs of both
+/// engines' `from_operators`.
+pub(super) fn mesh_operators(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+) -> (sprs::CsMat<f64>, Vec<f64>) {
+    (
+        empiq_mesh::laplacian::cotangent_laplacian(positions, triangles),
+        empiq_mesh::laplacian::lumped_mass(positions, triangles),
+    )
+}
+
+/// Checks an assembled Laplacian and lumped mass for `n` vertices (see
+/// [`checked_operators`]) and returns L and Q = Lᵀ M⁻¹ L in compressed rows, which
+/// both engines need: the direct one factors Q, the iterative one builds its
+/// multigrid on it.
+pub(super) fn checked_biharmonic(
+    n: usize,
+    laplacian: &sprs::CsMat<f64>,
+    mass: &[f64],
+    domain: &'static str,
+) -> Result<(Csr, Csr), EmdError> {
+    let l = checked_operators(n, laplacian, mass, domain)?;
+    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+    let q = l.transpose().multiply_scaled(Some(&inverse_mass), &l);
+    Ok((l, q))
+}
+
 /// Checks an assembled Laplacian and lumped mass for `n` vertices (shapes, positive
 /// finite masses, finite weights) and returns L in compressed rows. `domain` names
 /// the geometry in errors.
-pub(super) fn checked_operators(
+fn checked_operators(
     n: usize,
     laplacian: &sprs::CsMat<f64>,
     mass: &[f64],
@@ -312,14 +337,6 @@ pub(super) fn checked_operators(
         ));
     }
     Ok(l)
-}
-
-/// Q = Lᵀ M⁻¹ L, assembled (both engines need it: the direct one factors it, the
-/// iterative one builds its multigrid on it).
-pub(super) fn biharmonic_matrix(laplacian: &Csr, inverse_mass: &[f64]) -> Csr {
-    laplacian
-        .transpose()
-        .multiply_scaled(Some(inverse_mass), laplacian)
 }
 
 /// Biharmonic envelope engine: shares an operator, owns its factor and scratch.

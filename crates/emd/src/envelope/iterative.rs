@@ -34,7 +34,7 @@ use std::sync::Arc;
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use super::biharmonic::{biharmonic_matrix, checked_operators};
+use super::biharmonic::{checked_biharmonic, mesh_operators};
 use super::multilevel::{ConstrainedCycle, Hierarchy};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
@@ -71,8 +71,7 @@ impl IterativeOperator {
         triangles: &[[u32; 3]],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let laplacian = empiq_mesh::laplacian::cotangent_laplacian(positions, triangles);
-        let mass = empiq_mesh::laplacian::lumped_mass(positions, triangles);
+        let (laplacian, mass) = mesh_operators(positions, triangles);
         Self::from_operators(positions.len(), &laplacian, &mass, domain)
     }
 
@@ -83,9 +82,7 @@ impl IterativeOperator {
         mass: &[f64],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let laplacian = checked_operators(n, laplacian, mass, domain)?;
-        let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-        let q = biharmonic_matrix(&laplacian, &inverse_mass);
+        let (laplacian, q) = checked_biharmonic(n, laplacian, mass, domain)?;
         let hierarchy = Hierarchy::new(q, &positive_weight_guide(&laplacian))?;
         Ok(Self { hierarchy })
     }
