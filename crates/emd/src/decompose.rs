@@ -25,8 +25,8 @@ use empiq_mesh::{SphereMesh, Vec3};
 use rayon::prelude::*;
 
 use crate::envelope::{
-    Biharmonic, BiharmonicCg, BiharmonicOperator, CubicChordKernel, DenseEnvelope, Envelope,
-    GreatCircleKernel, IterativeOperator,
+    Biharmonic, BiharmonicCg, BiharmonicOperator, BiharmonicSystem, CubicChordKernel,
+    DenseEnvelope, Envelope, GreatCircleKernel, IterativeOperator,
 };
 use crate::error::EmdError;
 use crate::extrema::{Adjacency, ExtremaCount};
@@ -183,9 +183,8 @@ pub struct Decomposer {
     /// sphere's operator is numerically singular.
     surface_fallback: Option<(Vec<Vec3>, Vec<[u32; 3]>)>,
     domain_used: Domain,
-    /// The biharmonic solver the engines use (`Auto` resolved), recorded in results.
-    solver_used: BiharmonicSolver,
-    /// How it was chosen (biharmonic envelopes built by [`Decomposer::new`]).
+    /// The biharmonic solver the engines use and how it was chosen (biharmonic
+    /// envelopes built by [`Decomposer::new`]); results record its solver.
     solver_choice: Option<SolverChoice>,
 }
 
@@ -293,9 +292,11 @@ fn biharmonic_pair(
                 || positions.len() as u64 * MIN_DIRECT_BYTES_PER_VERTEX <= limit
         }
     };
+    let BiharmonicSystem { laplacian, mut q } =
+        BiharmonicSystem::new(positions, triangles, domain)?;
     let mut direct_bytes = None;
     if analyse {
-        let op = BiharmonicOperator::new(positions, triangles, domain)?;
+        let op = BiharmonicOperator::from_matrix(q, domain)?;
         let bytes = op.predicted_pair_bytes(options.solver_tasks);
         direct_bytes = Some(bytes);
         if bytes <= limit {
@@ -320,8 +321,12 @@ fn biharmonic_pair(
                 suggestion: "use the iterative solver or raise max_solver_memory",
             });
         }
+        q = op.into_matrix();
     }
-    let op = Arc::new(IterativeOperator::new(positions, triangles, domain)?);
+    let op = Arc::new(IterativeOperator::from_system(BiharmonicSystem {
+        laplacian,
+        q,
+    })?);
     let pair: EnvelopePair = (
         Box::new(BiharmonicCg::new(op.clone())),
         Box::new(BiharmonicCg::new(op)),
@@ -355,7 +360,6 @@ impl Decomposer {
         let ((upper, lower), choice) = planned_envelope_pair(mesh, sphere, options)?;
         let mut this = Self::with_envelopes(mesh, options, upper, lower)?;
         if let Some(choice) = choice {
-            this.solver_used = choice.solver;
             this.solver_choice = Some(choice);
             if options.domain == Domain::Sphere {
                 this.surface_fallback =
@@ -385,7 +389,6 @@ impl Decomposer {
             setup_seconds: start.elapsed().as_secs_f64(),
             surface_fallback: None,
             domain_used: options.domain,
-            solver_used: options.solver,
             solver_choice: None,
         })
     }
@@ -399,6 +402,13 @@ impl Decomposer {
     /// (`None` for dense envelopes and caller-provided engines).
     pub fn solver_choice(&self) -> Option<SolverChoice> {
         self.solver_choice
+    }
+
+    /// The solver results record: the chosen one, or the options' for engines built
+    /// elsewhere.
+    fn solver_used(&self) -> BiharmonicSolver {
+        self.solver_choice
+            .map_or(self.options.solver, |choice| choice.solver)
     }
 
     /// Decomposes every channel of a signal, in order.
@@ -445,7 +455,7 @@ impl Decomposer {
                 let start = Instant::now();
                 let (positions, triangles) = self.surface_fallback.take().expect("checked above");
                 let options = EmdOptions {
-                    solver: self.solver_used,
+                    solver: self.solver_used(),
                     ..self.options.clone()
                 };
                 let choice;
@@ -470,7 +480,7 @@ impl Decomposer {
         check_signal(x, n, "signal")?;
         let opts = EmdOptions {
             domain: self.domain_used,
-            solver: self.solver_used,
+            solver: self.solver_used(),
             ..self.options.clone()
         };
         let mut times = PhaseTimes {

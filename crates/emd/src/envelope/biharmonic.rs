@@ -98,8 +98,10 @@ impl BiharmonicOperator {
         triangles: &[[u32; 3]],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let (laplacian, mass) = mesh_operators(positions, triangles);
-        Self::from_operators(positions.len(), &laplacian, &mass, domain)
+        Self::from_matrix(
+            BiharmonicSystem::new(positions, triangles, domain)?.q,
+            domain,
+        )
     }
 
     /// Q = Lᵀ M⁻¹ L from an assembled Laplacian and lumped mass.
@@ -109,7 +111,13 @@ impl BiharmonicOperator {
         mass: &[f64],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let (_, q) = checked_biharmonic(n, laplacian, mass, domain)?;
+        let system = BiharmonicSystem::from_operators(n, laplacian, mass, domain)?;
+        Self::from_matrix(system.q, domain)
+    }
+
+    /// Analyses an assembled Q (see [`BiharmonicSystem`]).
+    pub(crate) fn from_matrix(q: Csr, domain: &'static str) -> Result<Self, EmdError> {
+        let n = q.n_rows();
         let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
             domain,
             index,
@@ -176,6 +184,16 @@ impl BiharmonicOperator {
         })
     }
 
+    /// Gives Q back (for the iterative engine, when the direct one is not used).
+    pub(crate) fn into_matrix(self) -> Csr {
+        Csr {
+            n_cols: self.n,
+            offsets: self.offsets,
+            cols: self.cols,
+            vals: self.vals,
+        }
+    }
+
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.n
@@ -203,14 +221,15 @@ impl BiharmonicOperator {
     /// Predicted peak bytes of a decomposition's upper and lower engines over this
     /// operator with `solver_tasks`: per engine a numeric factor, the pattern's values,
     /// a right-hand side, the factorisation's work space and a full Green's-function
-    /// cache; the shared pinned factor; Q itself and its lower pattern. Measured peak
-    /// resident memory on noisy igea subdivided once (537k vertices, no pinned factor
-    /// used): 3.48 GB, where this predicts 3.2 GB without the pinned factor.
+    /// cache; the shared pinned factor; Q itself and its lower pattern. Noisy igea
+    /// subdivided once (537k vertices): 5.0 GB predicted; its dense-regime bench, which
+    /// never builds the pinned factor or the caches, peaked at 3.48 GB resident, where
+    /// the sum without those two parts is 3.1 GB.
     pub fn predicted_pair_bytes(&self, solver_tasks: usize) -> u64 {
         let n = self.n as u64;
         let factor = 8 * self.symbolic.len_val() as u64;
         let pattern = self.row_idx.len() as u64;
-        let green = (8 * n * self.few_limit() as u64).min(GREEN_CACHE_BYTES as u64);
+        let green = 8 * n * self.few_limit() as u64;
         let engine = factor
             + 8 * pattern
             + 8 * n
@@ -269,32 +288,41 @@ impl BiharmonicOperator {
     }
 }
 
-/// The cotangent Laplacian and lumped mass of a mesh geometry, the inputs of both
-/// engines' `from_operators`.
-pub(super) fn mesh_operators(
-    positions: &[Vec3],
-    triangles: &[[u32; 3]],
-) -> (sprs::CsMat<f64>, Vec<f64>) {
-    (
-        empiq_mesh::laplacian::cotangent_laplacian(positions, triangles),
-        empiq_mesh::laplacian::lumped_mass(positions, triangles),
-    )
+/// A mesh geometry's checked cotangent Laplacian L and Q = Lᵀ M⁻¹ L in compressed
+/// rows: what both engines start from (the direct one factors Q, the iterative one
+/// builds its multigrid on Q and L), assembled once when one is built after the other.
+pub(crate) struct BiharmonicSystem {
+    pub(crate) laplacian: Csr,
+    pub(crate) q: Csr,
 }
 
-/// Checks an assembled Laplacian and lumped mass for `n` vertices (see
-/// [`checked_operators`]) and returns L and Q = Lᵀ M⁻¹ L in compressed rows, which
-/// both engines need: the direct one factors Q, the iterative one builds its
-/// multigrid on it.
-pub(super) fn checked_biharmonic(
-    n: usize,
-    laplacian: &sprs::CsMat<f64>,
-    mass: &[f64],
-    domain: &'static str,
-) -> Result<(Csr, Csr), EmdError> {
-    let l = checked_operators(n, laplacian, mass, domain)?;
-    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-    let q = l.transpose().multiply_scaled(Some(&inverse_mass), &l);
-    Ok((l, q))
+impl BiharmonicSystem {
+    /// Assembles L and the lumped mass M of `positions` with the given triangles.
+    pub(crate) fn new(
+        positions: &[Vec3],
+        triangles: &[[u32; 3]],
+        domain: &'static str,
+    ) -> Result<Self, EmdError> {
+        let laplacian = empiq_mesh::laplacian::cotangent_laplacian(positions, triangles);
+        let mass = empiq_mesh::laplacian::lumped_mass(positions, triangles);
+        Self::from_operators(positions.len(), &laplacian, &mass, domain)
+    }
+
+    /// Checks an assembled Laplacian and lumped mass for `n` vertices (see
+    /// [`checked_operators`]) and forms Q.
+    pub(crate) fn from_operators(
+        n: usize,
+        laplacian: &sprs::CsMat<f64>,
+        mass: &[f64],
+        domain: &'static str,
+    ) -> Result<Self, EmdError> {
+        let laplacian = checked_operators(n, laplacian, mass, domain)?;
+        let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+        let q = laplacian
+            .transpose()
+            .multiply_scaled(Some(&inverse_mass), &laplacian);
+        Ok(Self { laplacian, q })
+    }
 }
 
 /// Checks an assembled Laplacian and lumped mass for `n` vertices (shapes, positive

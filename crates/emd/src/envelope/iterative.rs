@@ -34,7 +34,7 @@ use std::sync::Arc;
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use super::biharmonic::{checked_biharmonic, mesh_operators};
+use super::biharmonic::BiharmonicSystem;
 use super::multilevel::{ConstrainedCycle, Hierarchy};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
@@ -71,8 +71,7 @@ impl IterativeOperator {
         triangles: &[[u32; 3]],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let (laplacian, mass) = mesh_operators(positions, triangles);
-        Self::from_operators(positions.len(), &laplacian, &mass, domain)
+        Self::from_system(BiharmonicSystem::new(positions, triangles, domain)?)
     }
 
     /// The same from an assembled (symmetric) Laplacian and lumped mass.
@@ -82,9 +81,17 @@ impl IterativeOperator {
         mass: &[f64],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let (laplacian, q) = checked_biharmonic(n, laplacian, mass, domain)?;
-        let hierarchy = Hierarchy::new(q, &positive_weight_guide(&laplacian))?;
-        Ok(Self { hierarchy })
+        Self::from_system(BiharmonicSystem::from_operators(
+            n, laplacian, mass, domain,
+        )?)
+    }
+
+    /// The multigrid hierarchy of an assembled system.
+    pub(crate) fn from_system(system: BiharmonicSystem) -> Result<Self, EmdError> {
+        let guide = positive_weight_guide(&system.laplacian);
+        Ok(Self {
+            hierarchy: Hierarchy::new(system.q, &guide)?,
+        })
     }
 
     /// Number of vertices.

@@ -11,6 +11,7 @@ mod dense;
 mod iterative;
 pub mod multilevel;
 
+pub(crate) use biharmonic::BiharmonicSystem;
 pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
