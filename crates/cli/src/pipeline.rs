@@ -131,10 +131,7 @@ impl Pipeline<'_> {
                     self.emd.solver,
                     human_bytes(self.emd.max_solver_memory)
                 ),
-                format!(
-                    "the iterative solver needs about {}",
-                    human_bytes(ITERATIVE_BYTES_PER_VERTEX * v as u64)
-                ),
+                format!("the iterative solver needs about {}", iterative_memory(v)),
             ),
             other => {
                 let n = signal
@@ -187,6 +184,11 @@ impl PipelineResult {
 /// process) on noisy igea: 2.0 KB at 537k vertices, 1.7 KB at 2.15M.
 const ITERATIVE_BYTES_PER_VERTEX: u64 = 2_000;
 
+/// The iterative solver's expected memory on `vertices`, for people.
+fn iterative_memory(vertices: usize) -> String {
+    human_bytes(ITERATIVE_BYTES_PER_VERTEX * vertices as u64)
+}
+
 /// What the biharmonic envelopes will use, once the solver is chosen.
 fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
     let direct = choice.direct_bytes.map(human_bytes);
@@ -198,12 +200,12 @@ fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
         (_, Some(bytes)) => format!(
             "envelopes: iterative solver, about {} (the direct solver would need {bytes}, over \
              the limit of {}; raise --max-memory to use it)",
-            human_bytes(ITERATIVE_BYTES_PER_VERTEX * vertices as u64),
+            iterative_memory(vertices),
             human_bytes(choice.limit)
         ),
         (solver, None) => format!(
             "envelopes: {solver} solver, about {}",
-            human_bytes(ITERATIVE_BYTES_PER_VERTEX * vertices as u64)
+            iterative_memory(vertices)
         ),
     }
 }
