@@ -52,7 +52,7 @@ pub struct EmdArgs {
     /// biharmonic: measure smoothness on the parameter sphere (default) or the surface.
     #[arg(long)]
     pub domain: Option<Domain>,
-    /// biharmonic: auto (default: direct below 1,000,000 vertices, iterative above), direct (sparse Cholesky) or iterative (multigrid-preconditioned conjugate gradients, O(V) memory).
+    /// biharmonic: auto (default: direct where its predicted peak fits --max-memory, else iterative), direct (sparse Cholesky) or iterative (multigrid-preconditioned conjugate gradients, O(V) memory).
     #[arg(long)]
     pub solver: Option<BiharmonicSolver>,
     /// Stopping rule: rms:T, rms-rel:T, cauchy:T, snumber:S, rilling[:t1,t2,a], fixed:N.
