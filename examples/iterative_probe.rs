@@ -1,6 +1,7 @@
 //! Convergence probe of the iterative biharmonic envelope on a real mesh: conjugate
 //! gradient iterations and agreement with the direct solve for the extrema of the
-//! radius signal and for sparser constraint sets.
+//! radius signal and for sparser constraint sets, and for sets of at most
+//! `ITERATIVE_FEW_CONSTRAINTS` the Green's-function path as well.
 //!
 //! `cargo run --release --example iterative_probe -- MESH [STRIDE...]`
 
@@ -8,7 +9,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use empiquency::emd::envelope::{
-    Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator, relative_l2_difference,
+    Biharmonic, BiharmonicCg, BiharmonicOperator, ITERATIVE_FEW_CONSTRAINTS, IterativeOperator,
+    relative_l2_difference,
 };
 use empiquency::emd::{Envelope, Signal, find_extrema};
 use empiquency::mesh::SphereMesh;
@@ -59,7 +61,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .with_few_constraints(0)
             .fit(&vertices, &values, &mut e)?;
         let t = Instant::now();
-        let mut engine = BiharmonicCg::new(fast_op.clone());
+        let mut engine = BiharmonicCg::new(fast_op.clone()).with_few_constraints(0);
         engine.fit(&vertices, &values, &mut f)?;
         let seconds = t.elapsed().as_secs_f64();
         println!(
@@ -68,6 +70,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             engine.last_report().iterations,
             relative_l2_difference(&f, &e)
         );
+        if vertices.len() <= ITERATIVE_FEW_CONSTRAINTS {
+            let t = Instant::now();
+            let mut engine = BiharmonicCg::new(fast_op.clone());
+            engine.fit(&vertices, &values, &mut f)?;
+            let report = engine.last_report();
+            println!(
+                "  Green's functions: {} columns, {} Laplacian iterations, {:.2} s, relative L2 {:.1e}",
+                report.green_columns,
+                report.iterations,
+                t.elapsed().as_secs_f64(),
+                relative_l2_difference(&f, &e)
+            );
+        }
     }
     Ok(())
 }

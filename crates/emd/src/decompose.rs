@@ -292,8 +292,11 @@ fn biharmonic_pair(
                 || positions.len() as u64 * MIN_DIRECT_BYTES_PER_VERTEX <= limit
         }
     };
-    let BiharmonicSystem { laplacian, mut q } =
-        BiharmonicSystem::new(positions, triangles, domain)?;
+    let BiharmonicSystem {
+        laplacian,
+        mass,
+        mut q,
+    } = BiharmonicSystem::new(positions, triangles, domain)?;
     let mut direct_bytes = None;
     if analyse {
         let op = BiharmonicOperator::from_matrix(q, domain)?;
@@ -325,6 +328,7 @@ fn biharmonic_pair(
     }
     let op = Arc::new(IterativeOperator::from_system(BiharmonicSystem {
         laplacian,
+        mass,
         q,
     })?);
     let pair: EnvelopePair = (

@@ -45,8 +45,9 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Side};
 use rayon::prelude::*;
 
-use super::dense::{lu_solve, par_of};
-use super::{ConstraintSet, Envelope, EnvelopeFit};
+use super::dense::par_of;
+use super::green::{GreenCache, column_limit};
+use super::{ConstraintSet, Envelope, EnvelopeFit, check_range};
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
 use crate::sparse::Csr;
@@ -75,10 +76,6 @@ pub struct BiharmonicOperator {
 /// Constraint counts up to this use the cached-Green's-function path (no refactor).
 /// Measured at 41k vertices: 64 cold columns cost 0.22 s against 0.39 s for a refactor.
 pub const FEW_CONSTRAINTS: usize = 64;
-
-/// Memory the column cache of one engine may use (k·V·8 bytes); lowers the limit on
-/// very large meshes (32 columns at a million vertices).
-const GREEN_CACHE_BYTES: usize = 256 << 20;
 
 impl std::fmt::Debug for BiharmonicOperator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -241,7 +238,7 @@ impl BiharmonicOperator {
 
     /// The default largest constraint count of the Green's-function path here.
     fn few_limit(&self) -> usize {
-        FEW_CONSTRAINTS.min((GREEN_CACHE_BYTES / (8 * self.n.max(1))).max(1))
+        column_limit(FEW_CONSTRAINTS, self.n)
     }
 
     /// The numeric factor of K = Q + ε e_0 e_0ᵀ (computed once, shared by all engines).
@@ -290,9 +287,12 @@ impl BiharmonicOperator {
 
 /// A mesh geometry's checked cotangent Laplacian L and Q = Lᵀ M⁻¹ L in compressed
 /// rows: what both engines start from (the direct one factors Q, the iterative one
-/// builds its multigrid on Q and L), assembled once when one is built after the other.
+/// builds its multigrid on Q and L and its Green's functions on L and M), assembled
+/// once when one is built after the other.
 pub(crate) struct BiharmonicSystem {
     pub(crate) laplacian: Csr,
+    /// The lumped mass M (positive).
+    pub(crate) mass: Vec<f64>,
     pub(crate) q: Csr,
 }
 
@@ -321,7 +321,11 @@ impl BiharmonicSystem {
         let q = laplacian
             .transpose()
             .multiply_scaled(Some(&inverse_mass), &laplacian);
-        Ok(Self { laplacian, q })
+        Ok(Self {
+            laplacian,
+            mass: mass.to_vec(),
+            q,
+        })
     }
 }
 
@@ -377,13 +381,8 @@ pub struct Biharmonic {
     constraints: ConstraintSet,
     factored: bool,
     mem: MemBuffer,
-    /// Cached columns K⁻¹ e_j (column-major, V each) for the vertices in `green_ids`.
-    green_ids: Vec<u32>,
-    green: Vec<f64>,
-    saddle: Vec<f64>,
-    saddle_rhs: Vec<f64>,
-    perm: Vec<usize>,
-    perm_inv: Vec<usize>,
+    /// The columns K⁻¹ e_j of the last few-constraint fit.
+    green: GreenCache,
     few_limit: usize,
 }
 
@@ -401,12 +400,7 @@ impl Biharmonic {
             constraints: ConstraintSet::new(n),
             factored: false,
             mem: MemBuffer::new(scratch),
-            green_ids: Vec::new(),
-            green: Vec::new(),
-            saddle: Vec::new(),
-            saddle_rhs: Vec::new(),
-            perm: Vec::new(),
-            perm_inv: Vec::new(),
+            green: GreenCache::default(),
             few_limit: op.few_limit(),
             op,
         }
@@ -459,91 +453,35 @@ impl Biharmonic {
 }
 
 impl Biharmonic {
-    /// The cached-Green's-function path for few constraints (see the module doc).
+    /// The cached-Green's-function path for few constraints (see the module doc):
+    /// the missing columns K⁻¹ e_v are solved together with the pinned factor.
     fn fit_few(
         &mut self,
         vertices: &[u32],
         values: &[f64],
         out: &mut [f64],
     ) -> Result<(), EmdError> {
-        let op = Arc::clone(&self.op);
+        let op = &*self.op;
         let n = op.n;
-        let k = vertices.len();
-        let factor = op.pinned_factor(self.par)?;
-        // New column block: reuse cached columns, solve the missing ones together.
-        let mut columns = vec![0.0; k * n];
-        let mut missing: Vec<usize> = Vec::new();
-        for (slot, &v) in vertices.iter().enumerate() {
-            match self.green_ids.binary_search(&v) {
-                Ok(c) => columns[slot * n..(slot + 1) * n]
-                    .copy_from_slice(&self.green[c * n..(c + 1) * n]),
-                Err(_) => {
-                    columns[slot * n + v as usize] = 1.0;
-                    missing.push(slot);
-                }
-            }
-        }
-        if !missing.is_empty() {
-            let mut block = vec![0.0; missing.len() * n];
-            for (b, &slot) in missing.iter().enumerate() {
-                block[b * n + vertices[slot] as usize] = 1.0;
+        let par = self.par;
+        let factor = op.pinned_factor(par)?;
+        self.green.fit(vertices, values, out, |missing, block| {
+            for (b, &v) in missing.iter().enumerate() {
+                block[b * n + v as usize] = 1.0;
             }
             let llt = faer::sparse::linalg::cholesky::LltRef::new(&op.symbolic, factor);
             let mut mem = MemBuffer::new(
                 op.symbolic
-                    .solve_in_place_scratch::<f64>(missing.len(), self.par),
+                    .solve_in_place_scratch::<f64>(missing.len(), par),
             );
             llt.solve_in_place_with_conj(
                 Conj::No,
-                MatMut::from_column_major_slice_mut(&mut block, n, missing.len()),
-                self.par,
+                MatMut::from_column_major_slice_mut(block, n, missing.len()),
+                par,
                 MemStack::new(&mut mem),
             );
-            for (b, &slot) in missing.iter().enumerate() {
-                columns[slot * n..(slot + 1) * n].copy_from_slice(&block[b * n..(b + 1) * n]);
-            }
-        }
-        // Saddle system [G 1; 1ᵀ 0][μ; c] = [z; 0].
-        let m = k + 1;
-        self.saddle.clear();
-        self.saddle.resize(m * m, 0.0);
-        for j in 0..k {
-            for (i, &vi) in vertices.iter().enumerate() {
-                self.saddle[j * m + i] = columns[j * n + vi as usize];
-            }
-            self.saddle[j * m + k] = 1.0;
-            self.saddle[k * m + j] = 1.0;
-        }
-        self.saddle_rhs.clear();
-        self.saddle_rhs.extend_from_slice(values);
-        self.saddle_rhs.push(0.0);
-        if !lu_solve(
-            &mut self.saddle,
-            &mut self.saddle_rhs,
-            &mut self.perm,
-            &mut self.perm_inv,
-            Par::Seq,
-        ) {
-            return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
-                detail: format!("singular {m}x{m} Green's-function system"),
-            });
-        }
-        let (mu, c) = (&self.saddle_rhs[..k], self.saddle_rhs[k]);
-        let cols = &columns;
-        out.par_iter_mut()
-            .enumerate()
-            .with_min_len(CHUNK)
-            .for_each(|(i, o)| {
-                let mut s = c;
-                for (j, &w) in mu.iter().enumerate() {
-                    s += w * cols[j * n + i];
-                }
-                *o = s;
-            });
-        self.green_ids.clear();
-        self.green_ids.extend_from_slice(vertices);
-        self.green = columns;
+            Ok(())
+        })?;
         Ok(())
     }
 }
@@ -572,13 +510,7 @@ impl Envelope for Biharmonic {
         // masses spanning many decades) either can fail numerically, and the fit then
         // takes the constrained factorisation below (the choice depends on the data
         // only, so it stays deterministic).
-        if vertices.len() <= self.few_limit
-            && self.fit_few(vertices, values, out).is_ok()
-            && check_range(out, values).is_ok()
-        {
-            for (&j, &z) in vertices.iter().zip(values) {
-                out[j as usize] = z;
-            }
+        if vertices.len() <= self.few_limit && self.fit_few(vertices, values, out).is_ok() {
             return Ok(EnvelopeFit::default());
         }
         if self.constraints.replace(vertices) || !self.factored {
@@ -613,50 +545,5 @@ impl Envelope for Biharmonic {
         }
         check_range(out, values)?;
         Ok(EnvelopeFit::default())
-    }
-}
-
-/// Rejects envelopes that are not finite or exceed max|z| + 100·(max z − min z): the
-/// sign of a numerically singular operator (a badly graded mesh), not of a correct
-/// biharmonic interpolant.
-fn check_range(out: &[f64], values: &[f64]) -> Result<(), EmdError> {
-    let (lo, hi) = values
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &z| {
-            (a.min(z), b.max(z))
-        });
-    // A biharmonic interpolant overshoots its data by a modest factor of their spread;
-    // a numerically singular solve is off by orders of magnitude.
-    let bound = lo.abs().max(hi.abs()) * (1.0 + 1e-9) + 100.0 * (hi - lo);
-    match out
-        .iter()
-        .position(|x| !(x.is_finite() && x.abs() <= bound))
-    {
-        None => Ok(()),
-        Some(i) => Err(EmdError::SolverFailed {
-            envelope: "biharmonic",
-            detail: format!(
-                "envelope value {} at vertex {i} is far outside the data range [{lo}, {hi}]: the \
-                 operator is numerically singular (badly graded mesh)",
-                out[i]
-            ),
-        }),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn range_check_rejects_blown_up_envelopes_only() {
-        let values = [1.0, 1.5, 0.5];
-        assert!(check_range(&[0.2, 1.7, 0.9], &values).is_ok());
-        assert!(check_range(&[1.5 + 99.0, 0.0], &values).is_ok());
-        assert!(check_range(&[1.5 + 101.0, 0.0], &values).is_err());
-        assert!(check_range(&[f64::NAN], &values).is_err());
-        // Constant data: only rounding-level deviations pass.
-        assert!(check_range(&[2.0, 2.0], &[2.0, 2.0]).is_ok());
-        assert!(check_range(&[2.001], &[2.0, 2.0]).is_err());
     }
 }

@@ -28,14 +28,28 @@
 //! ‖b − Q_FF f_F‖₂ ≤ [`TOLERANCE`]·‖b‖₂ or after [`MAX_ITERATIONS`] (then the fit
 //! fails rather than return an unconverged envelope). Every reduction uses fixed
 //! chunks, so the result is bit-identical for any rayon pool size.
+//!
+//! Few constraints (k ≤ [`ITERATIVE_FEW_CONSTRAINTS`], the coarse IMFs) take the Green's-function
+//! path of [`super::green`], as the direct engine does, because a few point
+//! constraints barely pin a fourth-order operator and conjugate gradients on Q_FF then
+//! take hundreds of iterations. A column g_v (Q g_v = e_v − e_0) costs two solves with
+//! the Laplacian instead, a second-order operator whose multigrid converges in about
+//! 20 iterations: with A = −L, A w = e_v − e_0, then A g_v = M(w + α1) with
+//! α = −1ᵀMw / 1ᵀM1, which makes the right-hand side sum to zero, so that
+//! Q g_v = A M⁻¹ A g_v = A(w + α1) = e_v − e_0. Both are singular but consistent, and
+//! are solved with vertex 0 pinned (conjugate gradients on A_FF, F all but vertex 0,
+//! preconditioned by a V-cycle of a multigrid of −L built on first use). A fit whose
+//! columns fail to converge or give a singular saddle system takes the
+//! conjugate-gradient path.
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
 use super::biharmonic::BiharmonicSystem;
-use super::multilevel::{ConstrainedCycle, Hierarchy};
+use super::green::{GreenCache, column_limit};
+use super::multilevel::{ConstrainedCycle, Hierarchy, PROLONGATOR_SMOOTHING};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, dot};
@@ -45,12 +59,24 @@ use crate::sparse::Csr;
 /// igea's 249 maxima was 1.1e-6 (relative L2) from the direct solve; at 1e-12 the
 /// difference stays below 1e-7 on the meshes measured (docs/EMD.md).
 pub const TOLERANCE: f64 = 1e-12;
-/// Iteration cap of one fit.
+/// Iteration cap of one solve.
 pub const MAX_ITERATIONS: usize = 2000;
+/// Constraint counts up to this take the Green's-function path (fewer on meshes too
+/// large for the column cache). Full decompositions with the iterative solver, against
+/// none: lion 38.4 → 26.9 s (12: 25.9 s), igea 129.9 → 88.1 s (12: 88.9 s).
+pub const ITERATIVE_FEW_CONSTRAINTS: usize = 24;
+/// Prolongator smoothings of the Laplacian's multigrid: one, the classical choice for
+/// a second-order operator (two: 8% fewer iterations but 20% slower columns on igea).
+const LAPLACE_PROLONGATOR_SMOOTHING: usize = 1;
 
-/// The mesh-dependent part of the iterative engine: L, M and the multigrid hierarchy.
+/// The mesh-dependent part of the iterative engine: the multigrid hierarchy of Q, and
+/// what the Green's-function path needs.
 pub struct IterativeOperator {
     hierarchy: Hierarchy,
+    /// L (libigl sign), until the Laplacian solver is built from it.
+    laplacian: Mutex<Option<Csr>>,
+    mass: Vec<f64>,
+    laplace: OnceLock<Result<Hierarchy, EmdError>>,
 }
 
 impl std::fmt::Debug for IterativeOperator {
@@ -90,7 +116,10 @@ impl IterativeOperator {
     pub(crate) fn from_system(system: BiharmonicSystem) -> Result<Self, EmdError> {
         let guide = positive_weight_guide(&system.laplacian);
         Ok(Self {
-            hierarchy: Hierarchy::new(system.q, &guide)?,
+            hierarchy: Hierarchy::new(system.q, &guide, PROLONGATOR_SMOOTHING)?,
+            laplacian: Mutex::new(Some(system.laplacian)),
+            mass: system.mass,
+            laplace: OnceLock::new(),
         })
     }
 
@@ -104,9 +133,26 @@ impl IterativeOperator {
         self.hierarchy.level_sizes()
     }
 
-    /// y = Q x.
-    fn apply_q(&self, x: &[f64], y: &mut [f64]) {
-        self.hierarchy.operator().apply(x, y);
+    /// The multigrid of −L (same guide as Q's), built on the first call.
+    fn laplace(&self) -> Result<&Hierarchy, EmdError> {
+        self.laplace
+            .get_or_init(|| {
+                let laplacian = self
+                    .laplacian
+                    .lock()
+                    .map_err(|_| EmdError::SolverFailed {
+                        envelope: "biharmonic",
+                        detail: "the Laplacian was poisoned by a panic".to_owned(),
+                    })?
+                    .take()
+                    .expect("the Laplacian is taken only here, once");
+                let guide = positive_weight_guide(&laplacian);
+                let mut negated = laplacian;
+                negated.vals.iter_mut().for_each(|w| *w = -*w);
+                Hierarchy::new(negated, &guide, LAPLACE_PROLONGATOR_SMOOTHING)
+            })
+            .as_ref()
+            .map_err(Clone::clone)
     }
 }
 
@@ -148,62 +194,50 @@ fn positive_weight_guide(laplacian: &Csr) -> Csr {
     guide
 }
 
-/// What the last fit's conjugate gradients did.
+/// What the last fit did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CgReport {
-    /// Iterations taken.
+    /// Conjugate-gradient iterations taken: on Q_FF, or on the Laplacian for the
+    /// Green's-function path's new columns (two solves each).
     pub iterations: usize,
-    /// Final ‖b − Q_FF f_F‖ / ‖b‖.
+    /// Final ‖b − A_FF x_F‖ / ‖b‖ (the worst column's on the Green's-function path).
     pub relative_residual: f64,
     /// True when the previous envelope was used as the starting guess.
     pub warm_started: bool,
     /// True when the estimated smoother bounds failed and the fit was redone with
     /// the Gershgorin bounds.
     pub gershgorin_fallback: bool,
+    /// Green's-function columns solved (0 on the conjugate-gradient path; cached
+    /// columns are not counted).
+    pub green_columns: usize,
 }
 
-/// Iterative biharmonic envelope engine: shares an operator, owns its work space.
-pub struct BiharmonicCg {
-    op: Arc<IterativeOperator>,
-    /// The multigrid cycle, which also holds the current constraints.
+/// Conjugate gradients on A_FF preconditioned by one V-cycle of a multigrid of A, for
+/// the constraints of its cycle: the iteration of both the envelope's Q solves and
+/// the Green's columns' Laplacian solves. The vectors are zero on constrained vertices.
+struct ConstrainedPcg {
+    /// The multigrid cycle, which also holds the constraints.
     cycle: ConstrainedCycle,
-    /// The previous envelope (valid when `warm` is true).
-    previous: Vec<f64>,
-    warm: bool,
-    // Conjugate-gradient vectors (length V, zero on constrained vertices).
     solution: Vec<f64>,
     residual: Vec<f64>,
     direction: Vec<f64>,
     preconditioned: Vec<f64>,
     product: Vec<f64>,
-    /// z̃ (z on constrained vertices, 0 elsewhere), then the warm start's residual.
-    scratch: Vec<f64>,
-    last: CgReport,
 }
 
-impl BiharmonicCg {
-    /// An engine over a shared operator.
-    pub fn new(op: Arc<IterativeOperator>) -> Self {
-        let n = op.vertex_count();
+impl ConstrainedPcg {
+    /// Work space for `hierarchy` (no constraints until the cycle is constrained).
+    fn new(hierarchy: &Hierarchy) -> Self {
+        let n = hierarchy.operator().n_rows();
         let zeros = || vec![0.0; n];
         Self {
-            cycle: ConstrainedCycle::new(&op.hierarchy),
-            previous: zeros(),
-            warm: false,
+            cycle: ConstrainedCycle::new(hierarchy),
             solution: zeros(),
             residual: zeros(),
             direction: zeros(),
             preconditioned: zeros(),
             product: zeros(),
-            scratch: zeros(),
-            last: CgReport::default(),
-            op,
         }
-    }
-
-    /// What the last fit's iteration did.
-    pub fn last_report(&self) -> CgReport {
-        self.last
     }
 
     /// Zeroes the constrained entries of `v`.
@@ -218,70 +252,43 @@ impl BiharmonicCg {
             });
     }
 
-    /// out = Q_FF x (x zero on C; out zero on C).
-    fn apply_free(&mut self, which: Vector) {
+    /// Zeroes the constrained entries of the residual.
+    fn mask_residual(&mut self) {
+        Self::mask(self.cycle.constraints().flags(), &mut self.residual);
+    }
+
+    /// product = A_FF x (x zero on C; the product zero on C).
+    fn apply_free(&mut self, hierarchy: &Hierarchy, which: Vector) {
         let x = match which {
             Vector::Solution => &self.solution,
             Vector::Direction => &self.direction,
         };
-        self.op.apply_q(x, &mut self.product);
+        hierarchy.operator().apply(x, &mut self.product);
         Self::mask(self.cycle.constraints().flags(), &mut self.product);
     }
 
-    /// preconditioned = one multigrid V-cycle of Q_FF applied to the residual.
-    fn precondition(&mut self) {
-        let op = &*self.op;
+    /// preconditioned = one multigrid V-cycle of A_FF applied to the residual.
+    fn precondition(&mut self, hierarchy: &Hierarchy) {
         self.cycle
-            .solve(&op.hierarchy, &self.residual, &mut self.preconditioned);
+            .solve(hierarchy, &self.residual, &mut self.preconditioned);
         Self::mask(self.cycle.constraints().flags(), &mut self.preconditioned);
-    }
-
-    /// b = −(Q z̃)_F (z̃ = z on C, 0 on F) into `residual`, and the starting guess:
-    /// the previous envelope on F when its residual beats zero's. Returns ‖b‖ and
-    /// whether the start is warm.
-    fn start(&mut self, vertices: &[u32], values: &[f64]) -> (f64, bool) {
-        self.scratch.fill(0.0);
-        for (&v, &z) in vertices.iter().zip(values) {
-            self.scratch[v as usize] = z;
-        }
-        self.op.apply_q(&self.scratch, &mut self.residual);
-        self.residual.par_iter_mut().for_each(|r| *r = -*r);
-        Self::mask(self.cycle.constraints().flags(), &mut self.residual);
-        let b_norm = dot(&self.residual, &self.residual).sqrt();
-        let mut warm_started = false;
-        self.solution.fill(0.0);
-        if self.warm && b_norm > 0.0 {
-            self.solution.copy_from_slice(&self.previous);
-            Self::mask(self.cycle.constraints().flags(), &mut self.solution);
-            self.apply_free(Vector::Solution);
-            let mut trial = std::mem::take(&mut self.scratch);
-            trial
-                .par_iter_mut()
-                .zip(self.residual.par_iter().zip(self.product.par_iter()))
-                .with_min_len(CHUNK)
-                .for_each(|(t, (b, q))| *t = b - q);
-            if dot(&trial, &trial).sqrt() < b_norm {
-                std::mem::swap(&mut self.residual, &mut trial);
-                warm_started = true;
-            } else {
-                self.solution.fill(0.0);
-            }
-            self.scratch = trial;
-        }
-        (b_norm, warm_started)
     }
 
     /// Preconditioned conjugate gradients from `solution` and its `residual` until
     /// ‖r‖ ≤ [`TOLERANCE`]·‖b‖. Returns (iterations, ‖r‖), or the same at the point
     /// where it stopped: the iteration cap, or a breakdown (rᵀz ≤ 0 or not finite).
-    fn iterate(&mut self, b_norm: f64) -> Result<(usize, f64), (usize, f64)> {
+    fn iterate(
+        &mut self,
+        hierarchy: &Hierarchy,
+        b_norm: f64,
+    ) -> Result<(usize, f64), (usize, f64)> {
         let mut iterations = 0;
         let mut r_norm = dot(&self.residual, &self.residual).sqrt();
         let target = TOLERANCE * b_norm;
         if r_norm <= target {
             return Ok((0, r_norm));
         }
-        self.precondition();
+        self.precondition(hierarchy);
         self.direction.copy_from_slice(&self.preconditioned);
         let mut rz = dot(&self.residual, &self.preconditioned);
         loop {
@@ -289,7 +296,7 @@ impl BiharmonicCg {
                 return Err((iterations, r_norm));
             }
             iterations += 1;
-            self.apply_free(Vector::Direction);
+            self.apply_free(hierarchy, Vector::Direction);
             let alpha = rz / dot(&self.direction, &self.product);
             self.solution
                 .par_iter_mut()
@@ -305,7 +312,7 @@ impl BiharmonicCg {
             if r_norm <= target {
                 return Ok((iterations, r_norm));
             }
-            self.precondition();
+            self.precondition(hierarchy);
             let rz_next = dot(&self.residual, &self.preconditioned);
             let beta = rz_next / rz;
             rz = rz_next;
@@ -315,6 +322,160 @@ impl BiharmonicCg {
                 .with_min_len(CHUNK)
                 .for_each(|(p, z)| *p = z + beta * *p);
         }
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Vector {
+    Solution,
+    Direction,
+}
+
+/// The Green's-function columns g_v, Q g_v = e_v − e_0, by two pinned Laplacian
+/// solves each (see the module doc).
+struct LaplaceGreen {
+    pcg: ConstrainedPcg,
+    /// 1ᵀM.
+    total_mass: f64,
+}
+
+impl LaplaceGreen {
+    /// Work space over the Laplacian multigrid, vertex 0 pinned.
+    fn new(laplace: &Hierarchy, mass: &[f64]) -> Result<Self, EmdError> {
+        let mut pcg = ConstrainedPcg::new(laplace);
+        pcg.cycle.constrain(laplace, &[0])?;
+        let ones = vec![1.0; mass.len()];
+        Ok(Self {
+            pcg,
+            total_mass: dot(mass, &ones),
+        })
+    }
+
+    /// Solves A x = (the residual vector, zero at vertex 0) from zero into `solution`;
+    /// returns the iterations and the relative residual.
+    fn pinned_solve(&mut self, laplace: &Hierarchy) -> Result<(usize, f64), EmdError> {
+        self.pcg.mask_residual();
+        let b_norm = dot(&self.pcg.residual, &self.pcg.residual).sqrt();
+        self.pcg.solution.fill(0.0);
+        match self.pcg.iterate(laplace, b_norm) {
+            Ok((iterations, r)) => Ok((iterations, if b_norm > 0.0 { r / b_norm } else { 0.0 })),
+            Err((iterations, r)) => Err(EmdError::SolverFailed {
+                envelope: "biharmonic",
+                detail: format!(
+                    "the Laplacian solve of a Green's function stopped at relative \
+                     residual {:.3e} after {iterations} iterations",
+                    r / b_norm
+                ),
+            }),
+        }
+    }
+
+    /// g_v into `column`; returns the iterations and the worse relative residual.
+    fn column(
+        &mut self,
+        laplace: &Hierarchy,
+        mass: &[f64],
+        v: u32,
+        column: &mut [f64],
+    ) -> Result<(usize, f64), EmdError> {
+        self.pcg.residual.fill(0.0);
+        self.pcg.residual[v as usize] = 1.0;
+        let (first, r1) = self.pinned_solve(laplace)?;
+        let alpha = -dot(mass, &self.pcg.solution) / self.total_mass;
+        self.pcg
+            .residual
+            .par_iter_mut()
+            .zip(mass.par_iter().zip(self.pcg.solution.par_iter()))
+            .with_min_len(CHUNK)
+            .for_each(|(r, (m, w))| *r = m * (w + alpha));
+        let (second, r2) = self.pinned_solve(laplace)?;
+        column.copy_from_slice(&self.pcg.solution);
+        Ok((first + second, r1.max(r2)))
+    }
+}
+
+/// Iterative biharmonic envelope engine: shares an operator, owns its work space.
+pub struct BiharmonicCg {
+    op: Arc<IterativeOperator>,
+    /// Conjugate gradients on Q_FF; its cycle holds the current constraints.
+    pcg: ConstrainedPcg,
+    /// The previous envelope (valid when `warm` is true).
+    previous: Vec<f64>,
+    warm: bool,
+    /// z̃ (z on constrained vertices, 0 elsewhere), then the warm start's residual.
+    scratch: Vec<f64>,
+    /// The few-constraint path: cached columns and the Laplacian solver (made on
+    /// first use).
+    green: GreenCache,
+    laplace_green: Option<LaplaceGreen>,
+    few_limit: usize,
+    last: CgReport,
+}
+
+impl BiharmonicCg {
+    /// An engine over a shared operator.
+    pub fn new(op: Arc<IterativeOperator>) -> Self {
+        let n = op.vertex_count();
+        Self {
+            pcg: ConstrainedPcg::new(&op.hierarchy),
+            previous: vec![0.0; n],
+            warm: false,
+            scratch: vec![0.0; n],
+            green: GreenCache::default(),
+            laplace_green: None,
+            few_limit: column_limit(ITERATIVE_FEW_CONSTRAINTS, n),
+            last: CgReport::default(),
+            op,
+        }
+    }
+
+    /// Sets the largest constraint count that takes the Green's-function path
+    /// (default [`ITERATIVE_FEW_CONSTRAINTS`], less on meshes too large for the column cache;
+    /// 0: always conjugate gradients on Q_FF). Both paths solve the same problem.
+    pub fn with_few_constraints(mut self, limit: usize) -> Self {
+        self.few_limit = limit;
+        self
+    }
+
+    /// What the last fit's iteration did.
+    pub fn last_report(&self) -> CgReport {
+        self.last
+    }
+
+    /// b = −(Q z̃)_F (z̃ = z on C, 0 on F) into the residual, and the starting guess:
+    /// the previous envelope on F when its residual beats zero's. Returns ‖b‖ and
+    /// whether the start is warm.
+    fn start(&mut self, vertices: &[u32], values: &[f64]) -> (f64, bool) {
+        let hierarchy = &self.op.hierarchy;
+        let pcg = &mut self.pcg;
+        self.scratch.fill(0.0);
+        for (&v, &z) in vertices.iter().zip(values) {
+            self.scratch[v as usize] = z;
+        }
+        hierarchy.operator().apply(&self.scratch, &mut pcg.residual);
+        pcg.residual.par_iter_mut().for_each(|r| *r = -*r);
+        pcg.mask_residual();
+        let b_norm = dot(&pcg.residual, &pcg.residual).sqrt();
+        let mut warm_started = false;
+        pcg.solution.fill(0.0);
+        if self.warm && b_norm > 0.0 {
+            pcg.solution.copy_from_slice(&self.previous);
+            ConstrainedPcg::mask(pcg.cycle.constraints().flags(), &mut pcg.solution);
+            pcg.apply_free(hierarchy, Vector::Solution);
+            let trial = &mut self.scratch;
+            trial
+                .par_iter_mut()
+                .zip(pcg.residual.par_iter().zip(pcg.product.par_iter()))
+                .with_min_len(CHUNK)
+                .for_each(|(t, (b, q))| *t = b - q);
+            if dot(trial, trial).sqrt() < b_norm {
+                std::mem::swap(&mut pcg.residual, trial);
+                warm_started = true;
+            } else {
+                pcg.solution.fill(0.0);
+            }
+        }
+        (b_norm, warm_started)
     }
 
     /// The error of a fit that did not converge (and forgets the warm start).
@@ -335,12 +496,77 @@ impl BiharmonicCg {
             ),
         }
     }
-}
 
-#[derive(Clone, Copy)]
-enum Vector {
-    Solution,
-    Direction,
+    /// The Green's-function path (see the module doc); returns its report.
+    fn fit_few(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<CgReport, EmdError> {
+        let op = &*self.op;
+        let laplace = op.laplace()?;
+        if self.laplace_green.is_none() {
+            self.laplace_green = Some(LaplaceGreen::new(laplace, &op.mass)?);
+        }
+        let solver = self.laplace_green.as_mut().expect("made above");
+        let n = out.len();
+        let mut report = CgReport::default();
+        report.green_columns = self.green.fit(vertices, values, out, |missing, block| {
+            for (b, &v) in missing.iter().enumerate() {
+                let (iterations, residual) =
+                    solver.column(laplace, &op.mass, v, &mut block[b * n..(b + 1) * n])?;
+                report.iterations += iterations;
+                report.relative_residual = report.relative_residual.max(residual);
+            }
+            Ok(())
+        })?;
+        Ok(report)
+    }
+
+    /// The conjugate-gradient path on Q_FF; returns its report.
+    fn fit_constrained(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<CgReport, EmdError> {
+        if self.pcg.cycle.constraints().vertices() != vertices {
+            self.pcg.cycle.constrain(&self.op.hierarchy, vertices)?;
+        }
+        let (b_norm, warm_started) = self.start(vertices, values);
+        let mut gershgorin_fallback = false;
+        let (iterations, r_norm) = match self.pcg.iterate(&self.op.hierarchy, b_norm) {
+            Ok(done) => done,
+            // The estimated smoother bounds fell short: retry with the guaranteed ones.
+            Err(_) if self.pcg.cycle.use_gershgorin_bounds() => {
+                gershgorin_fallback = true;
+                self.start(vertices, values);
+                self.pcg
+                    .iterate(&self.op.hierarchy, b_norm)
+                    .map_err(|e| self.failed(e, b_norm, vertices))?
+            }
+            Err(e) => return Err(self.failed(e, b_norm, vertices)),
+        };
+        out.copy_from_slice(&self.pcg.solution);
+        for (&v, &z) in vertices.iter().zip(values) {
+            out[v as usize] = z;
+        }
+        if let Some(i) = out.iter().position(|x| !x.is_finite()) {
+            self.warm = false;
+            return Err(EmdError::SolverFailed {
+                envelope: "biharmonic",
+                detail: format!("conjugate gradients produced a non-finite value at vertex {i}"),
+            });
+        }
+        Ok(CgReport {
+            iterations,
+            relative_residual: if b_norm > 0.0 { r_norm / b_norm } else { 0.0 },
+            warm_started,
+            gershgorin_fallback,
+            green_columns: 0,
+        })
+    }
 }
 
 impl Envelope for BiharmonicCg {
@@ -354,49 +580,25 @@ impl Envelope for BiharmonicCg {
         values: &[f64],
         out: &mut [f64],
     ) -> Result<EnvelopeFit, EmdError> {
-        let n = self.op.vertex_count();
-        debug_assert_eq!(out.len(), n);
+        debug_assert_eq!(out.len(), self.op.vertex_count());
         if vertices.is_empty() {
             return Err(EmdError::SolverFailed {
                 envelope: "biharmonic",
                 detail: "no vertex to interpolate".to_owned(),
             });
         }
-        if self.cycle.constraints().vertices() != vertices {
-            self.cycle.constrain(&self.op.hierarchy, vertices)?;
-        }
-        let (b_norm, warm_started) = self.start(vertices, values);
-        let mut gershgorin_fallback = false;
-        let (iterations, r_norm) = match self.iterate(b_norm) {
-            Ok(done) => done,
-            // The estimated smoother bounds fell short: retry with the guaranteed ones.
-            Err(_) if self.cycle.use_gershgorin_bounds() => {
-                gershgorin_fallback = true;
-                self.start(vertices, values);
-                self.iterate(b_norm)
-                    .map_err(|e| self.failed(e, b_norm, vertices))?
-            }
-            Err(e) => return Err(self.failed(e, b_norm, vertices)),
+        // The choice depends on the data only, so it stays deterministic.
+        let few = if vertices.len() <= self.few_limit {
+            self.fit_few(vertices, values, out).ok()
+        } else {
+            None
         };
-        out.copy_from_slice(&self.solution);
-        for (&v, &z) in vertices.iter().zip(values) {
-            out[v as usize] = z;
-        }
-        if let Some(i) = out.iter().position(|x| !x.is_finite()) {
-            self.warm = false;
-            return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
-                detail: format!("conjugate gradients produced a non-finite value at vertex {i}"),
-            });
-        }
+        self.last = match few {
+            Some(report) => report,
+            None => self.fit_constrained(vertices, values, out)?,
+        };
         self.previous.copy_from_slice(out);
         self.warm = true;
-        self.last = CgReport {
-            iterations,
-            relative_residual: if b_norm > 0.0 { r_norm / b_norm } else { 0.0 },
-            warm_started,
-            gershgorin_fallback,
-        };
         Ok(EnvelopeFit::default())
     }
 
@@ -465,6 +667,57 @@ mod tests {
     }
 
     #[test]
+    fn few_constraints_take_cached_greens_functions_that_match_the_direct_solve() {
+        let (positions, triangles, signal) = bumpy(5);
+        let n = positions.len();
+        let direct_op = Arc::new(BiharmonicOperator::new(&positions, &triangles, "test").unwrap());
+        let mut direct = Biharmonic::new(direct_op, 1).with_few_constraints(0);
+        let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
+        // Vertex 0, the counterweight of every column, is among the constraints.
+        let mut vertices: Vec<u32> = (0..n as u32).step_by(n / 9).collect();
+        assert!(vertices.len() <= ITERATIVE_FEW_CONSTRAINTS && vertices[0] == 0);
+        let run = |threads: usize, vertices: &[Vec<u32>]| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let mut engine = BiharmonicCg::new(op.clone());
+                vertices
+                    .iter()
+                    .map(|vs| {
+                        let values: Vec<f64> = vs.iter().map(|&v| signal[v as usize]).collect();
+                        let mut out = vec![0.0; n];
+                        engine.fit(vs, &values, &mut out).unwrap();
+                        (out, engine.last_report())
+                    })
+                    .collect::<Vec<_>>()
+            })
+        };
+        // The next fit moves one constraint to a neighbouring id: one new column.
+        let first = vertices.clone();
+        vertices[3] += 1;
+        let fits = run(1, &[first.clone(), vertices.clone()]);
+        for ((out, report), vs) in fits.iter().zip([&first, &vertices]) {
+            let values: Vec<f64> = vs.iter().map(|&v| signal[v as usize]).collect();
+            let mut exact = vec![0.0; n];
+            direct.fit(vs, &values, &mut exact).unwrap();
+            let difference = relative_l2_difference(out, &exact);
+            assert!(difference < 1e-8, "{difference:e} after {report:?}");
+            for (&v, &z) in vs.iter().zip(&values) {
+                assert_eq!(out[v as usize], z);
+            }
+        }
+        assert_eq!(fits[0].1.green_columns, first.len());
+        assert_eq!(fits[1].1.green_columns, 1);
+        assert!(fits[1].1.iterations < fits[0].1.iterations);
+        let parallel = run(2, &[first, vertices]);
+        for ((a, _), (b, _)) in fits.iter().zip(&parallel) {
+            assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()));
+        }
+    }
+
+    #[test]
     fn the_guide_keeps_only_positive_weights_and_sums_to_zero() {
         // A flattened icosphere has obtuse angles, hence negative cotangent weights.
         let soup = shapes::icosphere(2);
@@ -514,9 +767,13 @@ mod tests {
             .unwrap();
         let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
         let mut engine = BiharmonicCg::new(op.clone());
-        engine.cycle.constrain(&op.hierarchy, &vertices).unwrap();
+        engine
+            .pcg
+            .cycle
+            .constrain(&op.hierarchy, &vertices)
+            .unwrap();
         // Smoothers tuned to a spectrum 50 times too narrow amplify its top.
-        engine.cycle.scale_bounds(0.02);
+        engine.pcg.cycle.scale_bounds(0.02);
         let mut fast = vec![0.0; n];
         engine.fit(&vertices, &values, &mut fast).unwrap();
         assert!(engine.last_report().gershgorin_fallback);
@@ -542,9 +799,10 @@ mod tests {
         let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
         let at = |h: &[f64], vs: &[u32]| vs.iter().map(|&v| h[v as usize]).collect::<Vec<_>>();
         let extrema = crate::find_extrema(&mesh, &signal).unwrap();
-        let mut hinted = BiharmonicCg::new(op.clone());
-        let mut plain = BiharmonicCg::new(op.clone());
-        let mut lower = BiharmonicCg::new(op);
+        // The conjugate-gradient path only: the hint is what it starts from.
+        let cg =
+            |op: &Arc<IterativeOperator>| BiharmonicCg::new(op.clone()).with_few_constraints(0);
+        let (mut hinted, mut plain, mut lower) = (cg(&op), cg(&op), cg(&op));
         let (mut u, mut u_plain, mut l) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let max_values = at(&signal, &extrema.maxima);
         hinted.fit(&extrema.maxima, &max_values, &mut u).unwrap();

@@ -8,6 +8,7 @@
 
 mod biharmonic;
 mod dense;
+mod green;
 mod iterative;
 pub mod multilevel;
 
@@ -16,7 +17,7 @@ pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
 };
-pub use iterative::{BiharmonicCg, CgReport, IterativeOperator};
+pub use iterative::{BiharmonicCg, CgReport, ITERATIVE_FEW_CONSTRAINTS, IterativeOperator};
 
 use crate::error::EmdError;
 
@@ -35,6 +36,34 @@ pub fn relative_l2_difference(approximate: &[f64], reference: &[f64]) -> f64 {
         0.0
     } else {
         (difference / norm.max(f64::MIN_POSITIVE)).sqrt()
+    }
+}
+
+/// Rejects envelopes that are not finite or exceed max|z| + 100·(max z − min z): the
+/// sign of a numerically singular operator (a badly graded mesh), not of a correct
+/// biharmonic interpolant.
+pub(crate) fn check_range(out: &[f64], values: &[f64]) -> Result<(), EmdError> {
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &z| {
+            (a.min(z), b.max(z))
+        });
+    // A biharmonic interpolant overshoots its data by a modest factor of their spread;
+    // a numerically singular solve is off by orders of magnitude.
+    let bound = lo.abs().max(hi.abs()) * (1.0 + 1e-9) + 100.0 * (hi - lo);
+    match out
+        .iter()
+        .position(|x| !(x.is_finite() && x.abs() <= bound))
+    {
+        None => Ok(()),
+        Some(i) => Err(EmdError::SolverFailed {
+            envelope: "biharmonic",
+            detail: format!(
+                "envelope value {} at vertex {i} is far outside the data range [{lo}, {hi}]: the \
+                 operator is numerically singular (badly graded mesh)",
+                out[i]
+            ),
+        }),
     }
 }
 
@@ -121,5 +150,22 @@ impl ConstraintSet {
     /// The constrained vertices, ascending.
     pub(crate) fn vertices(&self) -> &[u32] {
         &self.vertices
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_check_rejects_blown_up_envelopes_only() {
+        let values = [1.0, 1.5, 0.5];
+        assert!(check_range(&[0.2, 1.7, 0.9], &values).is_ok());
+        assert!(check_range(&[1.5 + 99.0, 0.0], &values).is_ok());
+        assert!(check_range(&[1.5 + 101.0, 0.0], &values).is_err());
+        assert!(check_range(&[f64::NAN], &values).is_err());
+        // Constant data: only rounding-level deviations pass.
+        assert!(check_range(&[2.0, 2.0], &[2.0, 2.0]).is_ok());
+        assert!(check_range(&[2.001], &[2.0, 2.0]).is_err());
     }
 }

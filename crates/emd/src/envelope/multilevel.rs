@@ -102,7 +102,7 @@ impl Hierarchy {
     /// constants as kernel, positive stored diagonal: −L or Q = L M⁻¹ L), whose
     /// aggregates and prolongators follow `guide` (a graph Laplacian of the same
     /// mesh, kernel the constants, which Q shares).
-    pub(crate) fn new(operator: Csr, guide: &Csr) -> Result<Self, EmdError> {
+    pub(crate) fn new(operator: Csr, guide: &Csr, smoothing: usize) -> Result<Self, EmdError> {
         let fine_diagonal = operator.diagonal();
         if let Some(i) = fine_diagonal
             .iter()
@@ -127,7 +127,7 @@ impl Hierarchy {
             if count as f64 > MIN_SHRINK * n as f64 || count == 0 {
                 break;
             }
-            let prolong = smoothed_prolongator(&guide_level, &aggregate, count);
+            let prolong = smoothed_prolongator(&guide_level, &aggregate, count, smoothing);
             let restrict = prolong.transpose();
             guide_level =
                 restrict.multiply_scaled(None, &guide_level.multiply_scaled(None, &prolong));
@@ -229,7 +229,7 @@ fn aggregates(a: &Csr) -> (Vec<u32>, usize) {
 
 /// P = (I − ω D⁻¹ A)^k P_tent for the aggregates (k = [`PROLONGATOR_SMOOTHING`]),
 /// ω = 4/(3ρ), ρ = max_i Σ_j |a_ij| / a_ii.
-fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize) -> Csr {
+fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize, smoothing: usize) -> Csr {
     let n = a.n_rows();
     let mut p = Csr {
         n_cols: count,
@@ -240,7 +240,7 @@ fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize) -> Csr {
     let diagonal = a.diagonal();
     let rho = gershgorin(&row_abs_sums(a), &diagonal);
     let omega = if rho > 0.0 { 4.0 / (3.0 * rho) } else { 0.0 };
-    for _ in 0..PROLONGATOR_SMOOTHING {
+    for _ in 0..smoothing {
         // The pattern of A·P contains P's (A has a stored diagonal).
         let mut smoothed = a.multiply_scaled(None, &p);
         for (i, &d) in diagonal.iter().enumerate() {
