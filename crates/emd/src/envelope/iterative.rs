@@ -29,7 +29,7 @@
 //! fails rather than return an unconverged envelope). Every reduction uses fixed
 //! chunks, so the result is bit-identical for any rayon pool size.
 //!
-//! Few constraints (k ≤ [`ITERATIVE_FEW_CONSTRAINTS`], the coarse IMFs) take the Green's-function
+//! Few constraints (k ≤ [`ITERATIVE_FEW_CONSTRAINTS`], the last IMFs) take the Green's-function
 //! path of [`super::green`], as the direct engine does, because a few point
 //! constraints barely pin a fourth-order operator and conjugate gradients on Q_FF then
 //! take hundreds of iterations. A column g_v (Q g_v = e_v − e_0) costs two solves with
@@ -62,9 +62,13 @@ pub const TOLERANCE: f64 = 1e-12;
 /// Iteration cap of one solve.
 pub const MAX_ITERATIONS: usize = 2000;
 /// Constraint counts up to this take the Green's-function path (fewer on meshes too
-/// large for the column cache). Full decompositions with the iterative solver, against
-/// none: lion 38.4 → 26.9 s (12: 25.9 s), igea 129.9 → 88.1 s (12: 88.9 s).
-pub const ITERATIVE_FEW_CONSTRAINTS: usize = 24;
+/// large for the column cache). Cold, 11 columns cost about as much as conjugate
+/// gradients on Q_FF (lion 2.8 s against 2.7 s, igea 6.1 s against 8.4 s) and 23 twice
+/// as much (igea); in full decompositions the cache never hit, since a few extrema
+/// move by a vertex or more every sift. Full decompositions with the iterative
+/// solver, against no Green's-function path: lion 38.4 → 25.9 s (24: 26.9 s), igea
+/// 129.9 → 88.9 s (24: 88.1 s).
+pub const ITERATIVE_FEW_CONSTRAINTS: usize = 12;
 /// Prolongator smoothings of the Laplacian's multigrid: one, the classical choice for
 /// a second-order operator (two: 8% fewer iterations but 20% slower columns on igea).
 const LAPLACE_PROLONGATOR_SMOOTHING: usize = 1;
