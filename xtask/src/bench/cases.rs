@@ -681,7 +681,18 @@ fn scale_1m(runs: usize) -> Result<Sample> {
             &sphere.positions,
             &x,
             &EmdOptions::default(),
-            &mut |_| {},
+            &mut |p| {
+                super::report_progress(&format!(
+                    "IMF {} sift {} ({} maxima, {} minima; sifts done: {}) at {:.0} s, \
+                     after {param_at:.0} s of validation and parametrisation",
+                    p.imf,
+                    p.sift,
+                    p.maxima,
+                    p.minima,
+                    p.sifts_done,
+                    param_at + p.elapsed
+                ))
+            },
         )?;
         phases = (
             validated_at,

@@ -47,6 +47,14 @@ use cases::Case;
 pub const CASE_TASK: &str = "__bench-case";
 /// Marks the child's result line on its stdout.
 const RESULT_PREFIX: &str = "BENCH-RESULT ";
+/// Marks a progress line of a long case on its stdout; the last one is quoted when
+/// the case is stopped at its time limit, to record how far it got.
+const PROGRESS_PREFIX: &str = "BENCH-PROGRESS ";
+
+/// Reports how far a long case has got (from the child; see [`PROGRESS_PREFIX`]).
+pub(crate) fn report_progress(text: &str) {
+    println!("{PROGRESS_PREFIX}{text}");
+}
 /// The id of the derived row: growth of the time per sift.
 const GROWTH_ID: &str = "scale-growth";
 
@@ -290,14 +298,24 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
     });
     let stdout = child.stdout.take().context("the child's stdout")?;
     // Read the child's output on a thread, so that this one can enforce the time limit.
+    // The reader also keeps the last progress line, shared so that a stopped case
+    // can quote it.
+    let progress = std::sync::Arc::new(std::sync::Mutex::new(None::<String>));
+    let last_progress = progress.clone();
     let reader = std::thread::spawn(move || -> Result<Option<Value>> {
         let mut result = None;
         for line in std::io::BufReader::new(stdout).lines() {
             let line = line.context("reading the child's output")?;
-            match line.strip_prefix(RESULT_PREFIX) {
-                Some(json) => result = Some(serde_json::from_str::<Value>(json)?),
-                None => println!("   {line}"),
+            if let Some(json) = line.strip_prefix(RESULT_PREFIX) {
+                result = Some(serde_json::from_str::<Value>(json)?);
+                continue;
             }
+            if let Some(text) = line.strip_prefix(PROGRESS_PREFIX)
+                && let Ok(mut last) = last_progress.lock()
+            {
+                *last = Some(text.to_owned());
+            }
+            println!("   {line}");
         }
         Ok(result)
     });
@@ -319,8 +337,13 @@ fn spawn_case(case: &Case, runs: usize) -> Result<Value> {
             child.wait()?;
             let _ = reader.join();
             let _ = allocation_failure.join();
+            let reached = progress
+                .lock()
+                .ok()
+                .and_then(|p| p.clone())
+                .map_or_else(String::new, |p| format!("; reached {p}"));
             bail!(
-                "stopped after {} s, the case's time limit{}",
+                "stopped after {} s, the case's time limit{}{reached}",
                 case.time_limit_seconds,
                 peak_note(peak_seen)
             );
