@@ -3,7 +3,9 @@
 //! radius signal and for sparser constraint sets, and for sets of at most
 //! `ITERATIVE_FEW_CONSTRAINTS` the Green's-function path as well.
 //!
-//! `cargo run --release --example iterative_probe -- MESH [STRIDE...]`
+//! `cargo run --release --example iterative_probe -- MESH [STRIDE...]`; with
+//! `PROBE_SUBDIVIDE=N` the mesh is midpoint-subdivided N times first (as the scaling
+//! benchmarks do), with `PROBE_SURFACE` the envelopes use the surface, not the sphere.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -26,7 +28,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|s| s.parse())
         .collect::<Result<_, _>>()?;
     let loaded = empiquency::io::read_mesh(path)?;
-    let mesh = SphereMesh::from_soup(loaded.soup)?;
+    let subdivisions: u32 = match std::env::var("PROBE_SUBDIVIDE") {
+        Ok(n) => n.parse()?,
+        Err(_) => 0,
+    };
+    let soup = (0..subdivisions).fold(loaded.soup, |s, _| {
+        empiquency::mesh::shapes::midpoint_subdivide(&s)
+    });
+    let mesh = SphereMesh::from_soup(soup)?;
     let sphere = if std::env::var_os("PROBE_SURFACE").is_some() {
         mesh.positions().to_vec()
     } else {
