@@ -49,8 +49,8 @@ pub(crate) struct GreenCache {
 
 impl GreenCache {
     /// Interpolates `values` at `vertices` (ascending) into `out` (length V), reusing
-    /// cached columns. `solve_missing(vertices, block)` must write g_v for each
-    /// vertex v of its list into the matching V-long column of `block` (column-major,
+    /// cached columns. `solve_missing(vertices, block)`, called only when a column is
+    /// missing, must write g_v for each vertex v of its list into the matching V-long column of `block` (column-major,
     /// zero on entry). Afterwards the cache holds exactly this fit's columns; they are
     /// rearranged in place, so a fit never holds more than the larger of the old and
     /// the new column sets.
@@ -85,7 +85,9 @@ impl GreenCache {
             .collect();
         self.columns.truncate(kept * n);
         self.columns.resize(k * n, 0.0);
-        if let Err(e) = solve_missing(&missing, &mut self.columns[kept * n..]) {
+        if !missing.is_empty()
+            && let Err(e) = solve_missing(&missing, &mut self.columns[kept * n..])
+        {
             self.columns.truncate(kept * n);
             return Err(e);
         }

@@ -1,6 +1,9 @@
 //! A smoothed-aggregation multigrid for the constrained biharmonic system Q_FF, the
 //! preconditioner of the iterative biharmonic envelope.
 //!
+//! Also the preconditioner of the Laplacian solves behind the iterative engine's
+//! Green's functions (the operator −L).
+//!
 //! Why: a sparse Cholesky of the biharmonic system costs O(V^1.5) time and more than
 //! 8 GB at a million vertices, and its pattern changes every sift. Multigrid costs
 //! O(V) per cycle with a hierarchy that depends only on the mesh: it is built once
@@ -21,8 +24,8 @@
 //!   vertices join the aggregate of their first aggregated strong neighbour, or seed
 //!   their own. The order is the data's, so the hierarchy is deterministic.
 //! - **Prolongation.** The piecewise-constant tentative prolongator (the constants
-//!   span the kernel) smoothed by [`PROLONGATOR_SMOOTHING`] damped Jacobi steps of
-//!   the guide, P = (I − ω D⁻¹A_guide)^k P_tent with ω = 4/(3ρ), ρ the Gershgorin
+//!   span the kernel) smoothed by k damped Jacobi steps of the guide (k =
+//!   [`PROLONGATOR_SMOOTHING`] for Q; the iterative engine's −L takes one), P = (I − ω D⁻¹A_guide)^k P_tent with ω = 4/(3ρ), ρ the Gershgorin
 //!   bound on ρ(D⁻¹A_guide). The guide is coarsened with the same P.
 //! - **Coarse operators.** Galerkin, A_{ℓ+1} = Pᵀ A′_ℓ P. Level 1's unconstrained
 //!   Pᵀ A P and A P are computed once; per fit the elimination changes only terms
@@ -45,7 +48,7 @@ use crate::sparse::Csr;
 
 /// Connection strength threshold θ of the aggregation.
 pub const STRENGTH: f64 = 0.08;
-/// Damped-Jacobi smoothings of the tentative prolongator (2: quadratic-like basis
+/// Damped-Jacobi smoothings of Q's tentative prolongators (2: quadratic-like basis
 /// functions, which a fourth-order operator needs; 1 took 1.6× the iterations on
 /// lion's sphere).
 pub const PROLONGATOR_SMOOTHING: usize = 2;
@@ -101,7 +104,8 @@ impl Hierarchy {
     /// Builds the hierarchy of `operator` (symmetric, positive semi-definite with the
     /// constants as kernel, positive stored diagonal: −L or Q = L M⁻¹ L), whose
     /// aggregates and prolongators follow `guide` (a graph Laplacian of the same
-    /// mesh, kernel the constants, which Q shares).
+    /// mesh, kernel the constants, which Q shares), the tentative prolongators
+    /// smoothed `smoothing` times ([`PROLONGATOR_SMOOTHING`] for Q).
     pub(crate) fn new(operator: Csr, guide: &Csr, smoothing: usize) -> Result<Self, EmdError> {
         let fine_diagonal = operator.diagonal();
         if let Some(i) = fine_diagonal
@@ -227,7 +231,7 @@ fn aggregates(a: &Csr) -> (Vec<u32>, usize) {
     (aggregate, count as usize)
 }
 
-/// P = (I − ω D⁻¹ A)^k P_tent for the aggregates (k = [`PROLONGATOR_SMOOTHING`]),
+/// P = (I − ω D⁻¹ A)^k P_tent for the aggregates (k = `smoothing`),
 /// ω = 4/(3ρ), ρ = max_i Σ_j |a_ij| / a_ii.
 fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize, smoothing: usize) -> Csr {
     let n = a.n_rows();
