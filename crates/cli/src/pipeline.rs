@@ -183,8 +183,8 @@ impl PipelineResult {
 /// Memory of the iterative biharmonic solver per vertex, measured (peak resident, whole
 /// process) on noisy igea: 2.0 KB at 537k vertices, 1.7 KB at 2.15M in the dense
 /// regime, plus what the few-constraint path adds in the last IMFs (the −L multigrid,
-/// its work vectors and the columns: 0.43 KB per vertex on igea).
-const ITERATIVE_BYTES_PER_VERTEX: u64 = 2_400;
+/// its work vectors and the columns: 0.19 KB per vertex on igea).
+const ITERATIVE_BYTES_PER_VERTEX: u64 = 2_200;
 
 /// The iterative solver's expected memory on `vertices`, for people.
 fn iterative_memory(vertices: usize) -> String {

@@ -46,7 +46,7 @@ use faer::{Conj, MatMut, Side};
 use rayon::prelude::*;
 
 use super::dense::par_of;
-use super::green::{GreenCache, column_limit};
+use super::green::{self, GreenCache, column_limit};
 use super::{ConstraintSet, Envelope, EnvelopeFit, check_range};
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
@@ -465,7 +465,7 @@ impl Biharmonic {
         let n = op.n;
         let par = self.par;
         let factor = op.pinned_factor(par)?;
-        self.green.fit(vertices, values, out, |missing, block| {
+        self.green.update(n, vertices, |missing, block| {
             for (b, &v) in missing.iter().enumerate() {
                 block[b * n + v as usize] = 1.0;
             }
@@ -482,7 +482,16 @@ impl Biharmonic {
             );
             Ok(())
         })?;
-        Ok(())
+        let k = vertices.len();
+        let (mu, c) = self.green.solve_saddle(vertices, values, |columns, g| {
+            for j in 0..k {
+                for (i, &v) in vertices.iter().enumerate() {
+                    g[j * k + i] = columns[j * n + v as usize];
+                }
+            }
+        })?;
+        green::combine(self.green.columns(), &mu, c, out);
+        green::finish(out, vertices, values)
     }
 }
 

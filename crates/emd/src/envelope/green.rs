@@ -13,7 +13,10 @@
 //! solution of Q g_j = e_{v_j} − e_0 (vertex 0 as the fixed counterweight; g_j is
 //! defined up to a constant). Then f = c + Σ_j μ_j g_j, and interpolation gives the
 //! (k+1)² saddle system [G 1; 1ᵀ 0][μ; c] = [z; 0] with G_ij = g_j(v_i), solved by
-//! a dense LU. Each engine supplies the columns g_j its own way.
+//! a dense LU. Each engine supplies its cached columns, G and the combination its
+//! own way: the direct one caches g_j itself and reads G off it; the iterative one
+//! caches a half-way vector from which G is a Gram matrix and the combination one
+//! more solve (`super::iterative`).
 
 use faer::Par;
 use rayon::prelude::*;
@@ -39,7 +42,7 @@ pub(crate) struct GreenCache {
     /// The vertex of each cached column, in storage order (the data's history: kept
     /// columns first, in their previous order, then the new ones in vertex order).
     ids: Vec<u32>,
-    /// The cached g_j, column-major, V values each.
+    /// The cached columns, column-major, V values each.
     columns: Vec<f64>,
     saddle: Vec<f64>,
     saddle_rhs: Vec<f64>,
@@ -48,27 +51,18 @@ pub(crate) struct GreenCache {
 }
 
 impl GreenCache {
-    /// Interpolates `values` at `vertices` (ascending) into `out` (length V), reusing
-    /// cached columns. `solve_missing(vertices, block)`, called only when a column is
-    /// missing, must write g_v for each vertex v of its list into the matching V-long column of `block` (column-major,
-    /// zero on entry). Afterwards the cache holds exactly this fit's columns; they are
-    /// rearranged in place, so a fit never holds more than the larger of the old and
-    /// the new column sets.
-    ///
-    /// Fails, and leaves `out` unspecified, when a column cannot be solved, the
-    /// saddle system is singular or the envelope fails [`check_range`] (a badly
-    /// graded mesh): the engine then takes its constrained solve. Returns the number
-    /// of columns solved.
-    pub(crate) fn fit(
+    /// Makes the cache hold exactly the columns of `vertices` (ascending) on `n`
+    /// vertices, in place: kept columns move to the front, so a fit never holds more
+    /// than the larger of the old and the new column sets. `solve_missing(vertices,
+    /// block)`, called only when a column is missing, must write the column of each
+    /// vertex of its list into the matching V-long column of `block` (column-major,
+    /// zero on entry). Returns the number of columns solved.
+    pub(crate) fn update(
         &mut self,
+        n: usize,
         vertices: &[u32],
-        values: &[f64],
-        out: &mut [f64],
         solve_missing: impl FnOnce(&[u32], &mut [f64]) -> Result<(), EmdError>,
     ) -> Result<usize, EmdError> {
-        let n = out.len();
-        let k = vertices.len();
-        // Keep the cached columns still constrained, compacted to the front.
         let mut kept = 0;
         for c in 0..self.ids.len() {
             if vertices.binary_search(&self.ids[c]).is_ok() {
@@ -81,10 +75,10 @@ impl GreenCache {
         let missing: Vec<u32> = vertices
             .iter()
             .copied()
-            .filter(|v| !self.ids[..kept].contains(v))
+            .filter(|v| !self.ids.contains(v))
             .collect();
         self.columns.truncate(kept * n);
-        self.columns.resize(k * n, 0.0);
+        self.columns.resize(vertices.len() * n, 0.0);
         if !missing.is_empty()
             && let Err(e) = solve_missing(&missing, &mut self.columns[kept * n..])
         {
@@ -92,15 +86,37 @@ impl GreenCache {
             return Err(e);
         }
         self.ids.extend_from_slice(&missing);
-        // Saddle system [G 1; 1ᵀ 0][μ; c] = [z; 0]: row i is constraint v_i, column j
-        // is the stored column g_j.
+        Ok(missing.len())
+    }
+
+    /// The cached columns (column-major, in storage order).
+    pub(crate) fn columns(&self) -> &[f64] {
+        &self.columns
+    }
+
+    /// The vertex of each cached column, in storage order.
+    pub(crate) fn ids(&self) -> &[u32] {
+        &self.ids
+    }
+
+    /// Solves [G 1; 1ᵀ 0][μ; c] = [z; 0] for the current columns, where
+    /// `fill(columns, g)` writes G column-major into g (k × k, zero on entry):
+    /// g[j·k + i] = G_ij = g_j(v_i), row i the constraint `vertices[i]`, column j the
+    /// stored column j. Returns μ (in storage order) and c.
+    pub(crate) fn solve_saddle(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        fill: impl FnOnce(&[f64], &mut [f64]),
+    ) -> Result<(Vec<f64>, f64), EmdError> {
+        let k = vertices.len();
+        let mut g = vec![0.0; k * k];
+        fill(&self.columns, &mut g);
         let m = k + 1;
         self.saddle.clear();
         self.saddle.resize(m * m, 0.0);
         for j in 0..k {
-            for (i, &vi) in vertices.iter().enumerate() {
-                self.saddle[j * m + i] = self.columns[j * n + vi as usize];
-            }
+            self.saddle[j * m..j * m + k].copy_from_slice(&g[j * k..(j + 1) * k]);
             self.saddle[j * m + k] = 1.0;
             self.saddle[k * m + j] = 1.0;
         }
@@ -119,22 +135,32 @@ impl GreenCache {
                 detail: format!("singular {m}x{m} Green's-function system"),
             });
         }
-        let (mu, c) = (&self.saddle_rhs[..k], self.saddle_rhs[k]);
-        let cols = &self.columns;
-        out.par_iter_mut()
-            .enumerate()
-            .with_min_len(CHUNK)
-            .for_each(|(i, o)| {
-                let mut s = c;
-                for (j, &w) in mu.iter().enumerate() {
-                    s += w * cols[j * n + i];
-                }
-                *o = s;
-            });
-        check_range(out, values)?;
-        for (&j, &z) in vertices.iter().zip(values) {
-            out[j as usize] = z;
-        }
-        Ok(missing.len())
+        Ok((self.saddle_rhs[..k].to_vec(), self.saddle_rhs[k]))
     }
+}
+
+/// out = c + Σ_j μ_j column_j (columns column-major, V = out.len() each).
+pub(crate) fn combine(columns: &[f64], mu: &[f64], c: f64, out: &mut [f64]) {
+    let n = out.len();
+    out.par_iter_mut()
+        .enumerate()
+        .with_min_len(CHUNK)
+        .for_each(|(i, o)| {
+            let mut s = c;
+            for (j, &w) in mu.iter().enumerate() {
+                s += w * columns[j * n + i];
+            }
+            *o = s;
+        });
+}
+
+/// The last step of both engines' Green's-function paths: rejects an envelope that
+/// fails [`check_range`] (a badly graded mesh; the engine then takes its constrained
+/// solve) and sets the constrained values exactly.
+pub(crate) fn finish(out: &mut [f64], vertices: &[u32], values: &[f64]) -> Result<(), EmdError> {
+    check_range(out, values)?;
+    for (&j, &z) in vertices.iter().zip(values) {
+        out[j as usize] = z;
+    }
+    Ok(())
 }

@@ -29,18 +29,22 @@
 //! fails rather than return an unconverged envelope). Every reduction uses fixed
 //! chunks, so the result is bit-identical for any rayon pool size.
 //!
-//! Few constraints (k ≤ [`ITERATIVE_FEW_CONSTRAINTS`], the last IMFs) take the Green's-function
-//! path of [`super::green`], as the direct engine does, because a few point
-//! constraints barely pin a fourth-order operator and conjugate gradients on Q_FF then
-//! take hundreds of iterations. A column g_v (Q g_v = e_v − e_0) costs two solves with
-//! the Laplacian instead, a second-order operator whose multigrid converges in about
-//! 20 iterations: with A = −L, A w = e_v − e_0, then A g_v = M(w + α1) with
-//! α = −1ᵀMw / 1ᵀM1, which makes the right-hand side sum to zero, so that
-//! Q g_v = A M⁻¹ A g_v = A(w + α1) = e_v − e_0. Both are singular but consistent, and
-//! are solved with vertex 0 pinned (conjugate gradients on A_FF, F all but vertex 0,
-//! preconditioned by a V-cycle of a multigrid of −L built on first use). A fit whose
-//! columns fail to converge or give a singular saddle system takes the
-//! conjugate-gradient path.
+//! Few constraints (k ≤ [`ITERATIVE_FEW_CONSTRAINTS`], the last IMFs) take the
+//! Green's-function form of [`super::green`], as the direct engine does, because a few
+//! point constraints barely pin a fourth-order operator and conjugate gradients on
+//! Q_FF then take hundreds of iterations. Here nothing of fourth order is solved.
+//! With A = −L (Q = A M⁻¹ A) let ŵ_v be the solution of A w = e_v − e_0 shifted to
+//! M-mean zero (1ᵀMŵ_v = 0), and g_v the solution of A g = M ŵ_v with g_v(0) = 0; then
+//! Q g_v = A ŵ_v = e_v − e_0, so g_v is a Green's column, and
+//! g_j(v_i) = (e_{v_i} − e_0)ᵀ g_j = ŵ_{v_i}ᵀ M ŵ_j (A's symmetry). So the saddle
+//! matrix is the Gram matrix of the ŵ in the mass inner product, and the envelope
+//! c + Σ_j μ_j g_j is c plus the solution of A g = M Σ_j μ_j ŵ_j with g(0) = 0: one
+//! Laplacian solve per new column (the ŵ are cached) and one per fit. Both systems
+//! are singular but consistent and are solved with vertex 0 pinned, by the same
+//! conjugate-gradient loop ([`ConstrainedPcg`]) preconditioned by a V-cycle of a
+//! multigrid of −L, built on the first few-point fit; a second-order operator suits
+//! its constants-only coarse space (about 20 iterations). A fit whose solves fail to
+//! converge or whose saddle system is singular takes the conjugate-gradient path.
 
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -48,11 +52,11 @@ use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
 use super::biharmonic::BiharmonicSystem;
-use super::green::{GreenCache, column_limit};
+use super::green::{self, GreenCache, column_limit};
 use super::multilevel::{ConstrainedCycle, Hierarchy, PROLONGATOR_SMOOTHING};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
-use crate::numeric::{CHUNK, dot};
+use crate::numeric::{CHUNK, chunk_partials, dot};
 use crate::sparse::Csr;
 
 /// Relative residual at which conjugate gradients stop. At 1e-10 the envelope of
@@ -62,13 +66,15 @@ pub const TOLERANCE: f64 = 1e-12;
 /// Iteration cap of one solve.
 pub const MAX_ITERATIONS: usize = 2000;
 /// Constraint counts up to this take the Green's-function path (fewer on meshes too
-/// large for the column cache). Cold, 11 columns cost about as much as conjugate
-/// gradients on Q_FF (lion 2.8 s against 2.7 s, igea 6.1 s against 8.4 s) and 23 twice
-/// as much (igea); in full decompositions the cache never hit, since a few extrema
-/// move by a vertex or more every sift. Full decompositions with the iterative
-/// solver, against no Green's-function path: lion 38.4 → 25.9 s (24: 26.9 s), igea
-/// 129.9 → 88.9 s (24: 88.1 s).
-pub const ITERATIVE_FEW_CONSTRAINTS: usize = 12;
+/// large for the column cache). Cold, 23 columns cost as much as conjugate gradients
+/// on Q_FF on igea (6.6 s), 26 half as much again on lion (3.4 s against 2.3 s); in
+/// full decompositions the cache never hit, since a few extrema move by a vertex or
+/// more every sift. Full decompositions with the iterative solver: lion 38.4 s
+/// without the path, 23.1 s with a limit of 12, 18.8 s with 16, 18.9 s with 24; igea
+/// 129.9 s, then 80.1, 80.0 and 80.2 s. The conjugate-gradient count for few
+/// constraints grows with the mesh and the Laplacian's does not, so larger meshes
+/// favour the larger limit.
+pub const ITERATIVE_FEW_CONSTRAINTS: usize = 24;
 /// Prolongator smoothings of the Laplacian's multigrid: one, the classical choice for
 /// a second-order operator (two: 8% fewer iterations but 20% slower columns on igea).
 const LAPLACE_PROLONGATOR_SMOOTHING: usize = 1;
@@ -202,7 +208,7 @@ fn positive_weight_guide(laplacian: &Csr) -> Csr {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CgReport {
     /// Conjugate-gradient iterations taken: on Q_FF, or on the Laplacian for the
-    /// Green's-function path's new columns (two solves each).
+    /// Green's-function path (one solve per new column and one for the envelope).
     pub iterations: usize,
     /// Final ‖b − A_FF x_F‖ / ‖b‖ (the worst column's on the Green's-function path).
     pub relative_residual: f64,
@@ -335,8 +341,8 @@ enum Vector {
     Direction,
 }
 
-/// The Green's-function columns g_v, Q g_v = e_v − e_0, by two pinned Laplacian
-/// solves each (see the module doc).
+/// The Laplacian solves of the Green's-function path: the columns ŵ_v and the
+/// envelope from their combination (see the module doc).
 struct LaplaceGreen {
     pcg: ConstrainedPcg,
     /// 1ᵀM.
@@ -374,7 +380,8 @@ impl LaplaceGreen {
         }
     }
 
-    /// g_v into `column`; returns the iterations and the worse relative residual.
+    /// ŵ_v, the M-mean-free solution of A w = e_v − e_0, into `column`; returns the
+    /// iterations and the relative residual.
     fn column(
         &mut self,
         laplace: &Hierarchy,
@@ -384,18 +391,69 @@ impl LaplaceGreen {
     ) -> Result<(usize, f64), EmdError> {
         self.pcg.residual.fill(0.0);
         self.pcg.residual[v as usize] = 1.0;
-        let (first, r1) = self.pinned_solve(laplace)?;
+        let solved = self.pinned_solve(laplace)?;
         let alpha = -dot(mass, &self.pcg.solution) / self.total_mass;
+        column
+            .par_iter_mut()
+            .zip(self.pcg.solution.par_iter())
+            .with_min_len(CHUNK)
+            .for_each(|(c, w)| *c = w + alpha);
+        Ok(solved)
+    }
+
+    /// out = g with A g = M Σ_j μ_j ŵ_j and g(0) = 0: the envelope less its constant.
+    fn combine(
+        &mut self,
+        laplace: &Hierarchy,
+        mass: &[f64],
+        columns: &[f64],
+        mu: &[f64],
+        out: &mut [f64],
+    ) -> Result<(usize, f64), EmdError> {
+        green::combine(columns, mu, 0.0, &mut self.pcg.residual);
         self.pcg
             .residual
             .par_iter_mut()
-            .zip(mass.par_iter().zip(self.pcg.solution.par_iter()))
+            .zip(mass.par_iter())
             .with_min_len(CHUNK)
-            .for_each(|(r, (m, w))| *r = m * (w + alpha));
-        let (second, r2) = self.pinned_solve(laplace)?;
-        column.copy_from_slice(&self.pcg.solution);
-        Ok((first + second, r1.max(r2)))
+            .for_each(|(r, m)| *r *= m);
+        let solved = self.pinned_solve(laplace)?;
+        out.copy_from_slice(&self.pcg.solution);
+        Ok(solved)
     }
+}
+
+/// The Gram matrix ŵ_iᵀ M ŵ_j of the k columns (column-major, V = mass.len() each),
+/// k × k, summed in fixed chunks so that it does not depend on the thread count.
+fn mass_gram(columns: &[f64], mass: &[f64], k: usize) -> Vec<f64> {
+    let n = mass.len();
+    let mut partials: Vec<Vec<f64>> = Vec::new();
+    chunk_partials(n, &mut partials, |a, b| {
+        let mut p = vec![0.0; k * k];
+        for x in a..b {
+            for j in 0..k {
+                let weighted = mass[x] * columns[j * n + x];
+                for i in 0..=j {
+                    p[j * k + i] += columns[i * n + x] * weighted;
+                }
+            }
+        }
+        p
+    });
+    let mut gram = vec![0.0; k * k];
+    for p in &partials {
+        for j in 0..k {
+            for i in 0..=j {
+                gram[j * k + i] += p[j * k + i];
+            }
+        }
+    }
+    for j in 0..k {
+        for i in 0..j {
+            gram[i * k + j] = gram[j * k + i];
+        }
+    }
+    gram
 }
 
 /// Iterative biharmonic envelope engine: shares an operator, owns its work space.
@@ -516,15 +574,39 @@ impl BiharmonicCg {
         let solver = self.laplace_green.as_mut().expect("made above");
         let n = out.len();
         let mut report = CgReport::default();
-        report.green_columns = self.green.fit(vertices, values, out, |missing, block| {
+        let mut record = |(iterations, residual): (usize, f64)| {
+            report.iterations += iterations;
+            report.relative_residual = report.relative_residual.max(residual);
+        };
+        let new_columns = self.green.update(n, vertices, |missing, block| {
             for (b, &v) in missing.iter().enumerate() {
-                let (iterations, residual) =
-                    solver.column(laplace, &op.mass, v, &mut block[b * n..(b + 1) * n])?;
-                report.iterations += iterations;
-                report.relative_residual = report.relative_residual.max(residual);
+                record(solver.column(laplace, &op.mass, v, &mut block[b * n..(b + 1) * n])?);
             }
             Ok(())
         })?;
+        // G_ij = g_j(v_i) = ŵ_{v_i}ᵀ M ŵ_j: the Gram matrix, rows in constraint order.
+        let k = vertices.len();
+        let ids = self.green.ids();
+        let slots: Vec<usize> = vertices
+            .iter()
+            .map(|v| {
+                ids.iter()
+                    .position(|id| id == v)
+                    .expect("the cache holds every constrained vertex")
+            })
+            .collect();
+        let (mu, c) = self.green.solve_saddle(vertices, values, |columns, g| {
+            let gram = mass_gram(columns, &op.mass, k);
+            for j in 0..k {
+                for (i, &slot) in slots.iter().enumerate() {
+                    g[j * k + i] = gram[slot * k + j];
+                }
+            }
+        })?;
+        record(solver.combine(laplace, &op.mass, self.green.columns(), &mu, out)?);
+        out.par_iter_mut().with_min_len(CHUNK).for_each(|o| *o += c);
+        green::finish(out, vertices, values)?;
+        report.green_columns = new_columns;
         Ok(report)
     }
 
