@@ -329,6 +329,18 @@ impl BiharmonicSystem {
     }
 }
 
+/// Refuses a biharmonic fit without constraints (either engine): the energy's
+/// minimisers are then all the constants, so there is no envelope to return.
+pub(super) fn require_constraints(vertices: &[u32]) -> Result<(), EmdError> {
+    if vertices.is_empty() {
+        return Err(EmdError::SolverFailed {
+            envelope: "biharmonic",
+            detail: "no vertex to interpolate".to_owned(),
+        });
+    }
+    Ok(())
+}
+
 /// Checks an assembled Laplacian and lumped mass for `n` vertices (shapes, positive
 /// finite masses, finite weights) and returns L in compressed rows. `domain` names
 /// the geometry in errors.
@@ -508,12 +520,7 @@ impl Envelope for Biharmonic {
     ) -> Result<EnvelopeFit, EmdError> {
         let n = self.op.n;
         debug_assert_eq!(out.len(), n);
-        if vertices.is_empty() {
-            return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
-                detail: "no vertex to interpolate".to_owned(),
-            });
-        }
+        require_constraints(vertices)?;
         // The Green's-function path needs K = Q + ε e_0 e_0ᵀ to factor and G to be
         // well conditioned; on badly graded parametrisations (cotangent weights and
         // masses spanning many decades) either can fail numerically, and the fit then

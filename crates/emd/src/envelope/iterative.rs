@@ -51,7 +51,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
-use super::biharmonic::BiharmonicSystem;
+use super::biharmonic::{BiharmonicSystem, require_constraints};
 use super::green::{self, GreenCache, column_limit};
 use super::multilevel::{ConstrainedCycle, Hierarchy, PROLONGATOR_SMOOTHING};
 use super::{Envelope, EnvelopeFit};
@@ -354,10 +354,9 @@ impl LaplaceGreen {
     fn new(laplace: &Hierarchy, mass: &[f64]) -> Result<Self, EmdError> {
         let mut pcg = ConstrainedPcg::new(laplace);
         pcg.cycle.constrain(laplace, &[0])?;
-        let ones = vec![1.0; mass.len()];
         Ok(Self {
             pcg,
-            total_mass: dot(mass, &ones),
+            total_mass: empiq_mesh::sums::chunked_sum(mass, |m| *m),
         })
     }
 
@@ -667,12 +666,7 @@ impl Envelope for BiharmonicCg {
         out: &mut [f64],
     ) -> Result<EnvelopeFit, EmdError> {
         debug_assert_eq!(out.len(), self.op.vertex_count());
-        if vertices.is_empty() {
-            return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
-                detail: "no vertex to interpolate".to_owned(),
-            });
-        }
+        require_constraints(vertices)?;
         // The choice depends on the data only, so it stays deterministic.
         let few = if vertices.len() <= self.few_limit {
             self.fit_few(vertices, values, out).ok()
