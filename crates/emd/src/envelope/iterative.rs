@@ -747,6 +747,47 @@ mod tests {
     }
 
     #[test]
+    fn the_v_cycle_is_a_symmetric_positive_map_of_the_free_entries() {
+        let (positions, triangles, _) = bumpy(4);
+        let n = positions.len();
+        let op = IterativeOperator::new(&positions, &triangles, "test").unwrap();
+        let mut cycle = ConstrainedCycle::new(&op.hierarchy);
+        let constrained: Vec<u32> = (0..n as u32).step_by(7).collect();
+        cycle.constrain(&op.hierarchy, &constrained).unwrap();
+        let free = |v: &[f64]| -> Vec<f64> {
+            let mut v = v.to_vec();
+            for &c in &constrained {
+                v[c as usize] = 0.0;
+            }
+            v
+        };
+        let vector = |seed: f64| -> Vec<f64> {
+            (0..n)
+                .map(|i| ((i as f64 + seed) * 0.618_033_988_7).fract() - 0.5)
+                .collect()
+        };
+        let (x, y) = (vector(0.0), vector(0.3));
+        let (mut mx, mut my, mut m_free) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        cycle.solve(&op.hierarchy, &x, &mut mx);
+        cycle.solve(&op.hierarchy, &y, &mut my);
+        cycle.solve(&op.hierarchy, &free(&x), &mut m_free);
+        // b's constrained entries are ignored and x's are zero.
+        assert!(
+            mx.iter()
+                .zip(&m_free)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        );
+        assert!(constrained.iter().all(|&c| mx[c as usize] == 0.0));
+        let (x, y) = (free(&x), free(&y));
+        let (xmy, ymx) = (dot(&x, &my), dot(&y, &mx));
+        assert!(
+            (xmy - ymx).abs() <= 1e-10 * xmy.abs().max(ymx.abs()),
+            "{xmy} {ymx}"
+        );
+        assert!(dot(&x, &mx) > 0.0 && dot(&y, &my) > 0.0);
+    }
+
+    #[test]
     fn few_constraints_take_cached_greens_functions_that_match_the_direct_solve() {
         let (positions, triangles, signal) = bumpy(5);
         let n = positions.len();

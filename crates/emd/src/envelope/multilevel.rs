@@ -37,7 +37,9 @@
 //!   [`ConstrainedCycle::constrain`]; on lion's sphere 4–20% fewer iterations than
 //!   as many ℓ1-Jacobi sweeps) and a dense Cholesky on the coarsest level (at most
 //!   [`COARSEST`] unknowns). Started from zero it is a fixed symmetric positive
-//!   definite linear operator, so it can precondition conjugate gradients.
+//!   definite linear operator, so it can precondition conjugate gradients. Its
+//!   right-hand side vanishes on C (the CG residual does), and its finest iterate is
+//!   kept zero there, so the finest products need no per-entry constraint test.
 
 use rayon::prelude::*;
 
@@ -504,7 +506,40 @@ impl ConstrainedCycle {
 
     /// y = A_ℓ x for level ℓ (level 0: A′ = S A S + D_C diag(A)).
     fn apply(&self, hierarchy: &Hierarchy, level: usize, x: &[f64], y: &mut [f64]) {
-        if level == 0 {
+        self.apply_to(hierarchy, level, x, y, false);
+    }
+
+    /// [`Self::apply`], told whether x vanishes on the constrained vertices. Then
+    /// S x = x, and the finest level's rows need no test of each column: the same
+    /// sums (up to the sign of zero terms) at about three quarters of the time,
+    /// since the test is a random access per entry. The V-cycle keeps its finest
+    /// iterate zero there (see [`Self::cycle`]).
+    fn apply_to(
+        &self,
+        hierarchy: &Hierarchy,
+        level: usize,
+        x: &[f64],
+        y: &mut [f64],
+        zero_on_constraints: bool,
+    ) {
+        if level == 0 && zero_on_constraints {
+            let fine = &hierarchy.fine;
+            let constrained = self.constraints.flags();
+            y.par_iter_mut()
+                .enumerate()
+                .with_min_len(CHUNK)
+                .for_each(|(i, y)| {
+                    *y = if constrained[i] {
+                        hierarchy.fine_diagonal[i] * x[i]
+                    } else {
+                        let (cs, vs) = fine.row(i);
+                        cs.iter()
+                            .zip(vs)
+                            .map(|(&j, &v)| v * x[j as usize])
+                            .fold(0.0, |s, t| s + t)
+                    };
+                });
+        } else if level == 0 {
             let fine = &hierarchy.fine;
             let constrained = self.constraints.flags();
             y.par_iter_mut()
@@ -555,13 +590,29 @@ impl ConstrainedCycle {
             .zip(self.r[level].par_iter())
             .with_min_len(CHUNK)
             .for_each(|(x, c)| *x += c);
+        if level == 0 {
+            // The correction's constrained entries are dropped: the finest rows of
+            // constrained vertices are decoupled (A′ is diagonal there) and the
+            // result is masked, so only the free entries matter, and keeping the
+            // iterate zero on C lets every finest residual skip the column test.
+            let constrained = self.constraints.flags();
+            finer[0]
+                .par_iter_mut()
+                .zip(constrained.par_iter())
+                .with_min_len(CHUNK)
+                .for_each(|(x, &c)| {
+                    if c {
+                        *x = 0.0;
+                    }
+                });
+        }
         self.smooth(hierarchy, level, false);
     }
 
     /// r[ℓ] = b[ℓ] − A_ℓ x[ℓ].
     fn residual(&mut self, hierarchy: &Hierarchy, level: usize) {
         let mut r = std::mem::take(&mut self.r[level]);
-        self.apply(hierarchy, level, &self.x[level], &mut r);
+        self.apply_to(hierarchy, level, &self.x[level], &mut r, true);
         r.par_iter_mut()
             .zip(self.b[level].par_iter())
             .with_min_len(CHUNK)
@@ -619,9 +670,15 @@ impl ConstrainedCycle {
         }
     }
 
-    /// x ≈ (A₀)⁻¹ b by one V-cycle (a fixed SPD linear map of b).
+    /// x_F ≈ (Q_FF)⁻¹ b_F by one V-cycle (a fixed SPD linear map of b_F); the
+    /// constrained entries of b are ignored and those of x are zero.
     pub fn solve(&mut self, hierarchy: &Hierarchy, b: &[f64], x: &mut [f64]) {
-        self.b[0].copy_from_slice(b);
+        let constrained = self.constraints.flags();
+        self.b[0]
+            .par_iter_mut()
+            .zip(b.par_iter().zip(constrained.par_iter()))
+            .with_min_len(CHUNK)
+            .for_each(|(own, (&b, &c))| *own = if c { 0.0 } else { b });
         self.cycle(hierarchy, 0);
         x.copy_from_slice(&self.x[0]);
     }
