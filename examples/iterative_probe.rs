@@ -5,7 +5,10 @@
 //!
 //! `cargo run --release --example iterative_probe -- MESH [STRIDE...]`; with
 //! `PROBE_SUBDIVIDE=N` the mesh is midpoint-subdivided N times first (as the scaling
-//! benchmarks do), with `PROBE_SURFACE` the envelopes use the surface, not the sphere.
+//! benchmarks do), with `PROBE_NOISE=AMPLITUDE:SEED` radial noise is added then
+//! (`shapes::with_radial_noise`; the scaling benchmarks use `0.2:0xE3B1C02026`), with
+//! `PROBE_SURFACE` the envelopes use the surface, not the sphere, and with
+//! `PROBE_NO_DIRECT` the direct solve (and its comparison) is skipped.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -32,9 +35,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Ok(n) => n.parse()?,
         Err(_) => 0,
     };
-    let soup = (0..subdivisions).fold(loaded.soup, |s, _| {
+    let mut soup = (0..subdivisions).fold(loaded.soup, |s, _| {
         empiquency::mesh::shapes::midpoint_subdivide(&s)
     });
+    if let Ok(noise) = std::env::var("PROBE_NOISE") {
+        let (amplitude, seed) = noise
+            .split_once(':')
+            .ok_or("PROBE_NOISE is AMPLITUDE:SEED, e.g. 0.2:0xE3B1C02026")?;
+        let seed = match seed.strip_prefix("0x") {
+            Some(hex) => u64::from_str_radix(hex, 16)?,
+            None => seed.parse()?,
+        };
+        soup = empiquency::mesh::shapes::with_radial_noise(soup, amplitude.parse()?, seed);
+    }
     let mesh = SphereMesh::from_soup(soup)?;
     let sphere = if std::env::var_os("PROBE_SURFACE").is_some() {
         mesh.positions().to_vec()
@@ -50,11 +63,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         fast_op.level_sizes(),
         start.elapsed().as_secs_f64()
     );
-    let exact_op = Arc::new(BiharmonicOperator::new(
-        &sphere,
-        mesh.triangles(),
-        "sphere",
-    )?);
+    let exact_op = match std::env::var_os("PROBE_NO_DIRECT") {
+        Some(_) => None,
+        None => Some(Arc::new(BiharmonicOperator::new(
+            &sphere,
+            mesh.triangles(),
+            "sphere",
+        )?)),
+    };
     let extrema = find_extrema(&mesh, &x)?;
     let mut sets = vec![("maxima".to_owned(), extrema.maxima.clone())];
     for &stride in &strides {
@@ -66,18 +82,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (name, vertices) in sets {
         let values: Vec<f64> = vertices.iter().map(|&v| x[v as usize]).collect();
         let (mut e, mut f) = (vec![0.0; n], vec![0.0; n]);
-        Biharmonic::new(exact_op.clone(), 2)
-            .with_few_constraints(0)
-            .fit(&vertices, &values, &mut e)?;
+        if let Some(exact_op) = &exact_op {
+            Biharmonic::new(exact_op.clone(), 2)
+                .with_few_constraints(0)
+                .fit(&vertices, &values, &mut e)?;
+        }
+        // "-" when the direct solve was skipped.
+        let difference = |f: &[f64]| match exact_op {
+            Some(_) => format!("{:.1e}", relative_l2_difference(f, &e)),
+            None => "-".to_owned(),
+        };
         let t = Instant::now();
         let mut engine = BiharmonicCg::new(fast_op.clone()).with_few_constraints(0);
         engine.fit(&vertices, &values, &mut f)?;
         let seconds = t.elapsed().as_secs_f64();
         println!(
-            "{name}: {} constraints, {} iterations, {seconds:.2} s, relative L2 {:.1e}",
+            "{name}: {} constraints, {} iterations, {seconds:.2} s, relative L2 {}",
             vertices.len(),
             engine.last_report().iterations,
-            relative_l2_difference(&f, &e)
+            difference(&f)
         );
         if vertices.len() <= ITERATIVE_FEW_CONSTRAINTS {
             let t = Instant::now();
@@ -85,11 +108,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             engine.fit(&vertices, &values, &mut f)?;
             let report = engine.last_report();
             println!(
-                "  Green's functions: {} columns, {} Laplacian iterations, {:.2} s, relative L2 {:.1e}",
+                "  Green's functions: {} columns, {} Laplacian iterations, {:.2} s, relative L2 {}",
                 report.green_columns,
                 report.iterations,
                 t.elapsed().as_secs_f64(),
-                relative_l2_difference(&f, &e)
+                difference(&f)
             );
         }
     }

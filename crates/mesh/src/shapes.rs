@@ -7,6 +7,7 @@
 
 use std::collections::HashMap;
 
+use crate::geometry::surface_centroid;
 use crate::soup::{TriangleSoup, Vec3};
 
 /// The regular icosahedron, inscribed in the unit sphere, faces counter-clockwise outward.
@@ -90,6 +91,32 @@ pub fn icosphere(level: u32) -> TriangleSoup {
         soup = midpoint_subdivide(&soup);
         for p in &mut soup.positions {
             *p = p.normalize();
+        }
+    }
+    soup
+}
+
+/// `soup` with every vertex moved along its direction from the surface centroid by
+/// a uniform random distance in ±`amplitude` × the mean edge length, from `seed`.
+///
+/// The scaling benchmarks use it to give million-vertex subdivisions (whose faces are
+/// flat) a radius signal with many extrema; the probes use it to reproduce them.
+pub fn with_radial_noise(mut soup: TriangleSoup, amplitude: f64, seed: u64) -> TriangleSoup {
+    let centre = surface_centroid(&soup.positions, &soup.triangles);
+    let mut total = 0.0;
+    for t in &soup.triangles {
+        for k in 0..3 {
+            total +=
+                (soup.positions[t[k] as usize] - soup.positions[t[(k + 1) % 3] as usize]).norm();
+        }
+    }
+    let mean_edge = total / (3 * soup.triangles.len().max(1)) as f64;
+    let mut rng = SplitMix64::new(seed);
+    for p in &mut soup.positions {
+        let d = *p - centre;
+        let r = d.norm();
+        if r > 0.0 {
+            *p += d / r * (amplitude * mean_edge * (2.0 * rng.next_f64() - 1.0));
         }
     }
     soup
@@ -203,4 +230,33 @@ pub fn planet(level: u32, seed: u64) -> TriangleSoup {
         *p *= r;
     }
     soup
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn radial_noise_moves_each_vertex_radially_within_its_bound() {
+        let soup = icosphere(3);
+        let mean_edge = {
+            let t = &soup.triangles[0];
+            (soup.positions[t[0] as usize] - soup.positions[t[1] as usize]).norm()
+        };
+        let noisy = with_radial_noise(soup.clone(), 0.2, 7);
+        assert_eq!(noisy.triangles, soup.triangles);
+        let mut moved = 0;
+        for (p, q) in soup.positions.iter().zip(&noisy.positions) {
+            // The icosphere's centroid is the origin: displacements are radial.
+            let d = q - p;
+            assert!(d.cross(p).norm() <= 1e-12, "not radial: {d:?}");
+            // Edges of a subdivided icosahedron differ by under 30% from the first.
+            assert!(d.norm() <= 0.2 * 1.3 * mean_edge);
+            moved += usize::from(d.norm() > 0.0);
+        }
+        assert!(moved > soup.positions.len() * 9 / 10);
+        let again = with_radial_noise(soup.clone(), 0.2, 7);
+        assert_eq!(again.positions, noisy.positions, "fixed seed");
+        assert_ne!(with_radial_noise(soup, 0.2, 8).positions, noisy.positions);
+    }
 }

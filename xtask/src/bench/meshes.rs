@@ -11,7 +11,7 @@
 //! 894 at 537k; 0.2 gives about 6,500 and 25,000 ("tens of thousands").
 
 use anyhow::{Context, Result};
-use empiquency::mesh::{SphereMesh, TriangleSoup, geometry::surface_centroid, shapes};
+use empiquency::mesh::{SphereMesh, TriangleSoup, shapes};
 
 /// Largest radial displacement, as a fraction of the mean edge length.
 pub const NOISE_AMPLITUDE: f64 = 0.2;
@@ -32,25 +32,8 @@ pub fn subdivided(soup: TriangleSoup, times: u32) -> TriangleSoup {
 }
 
 /// `soup` with radial noise of [`NOISE_AMPLITUDE`] mean edge lengths from [`NOISE_SEED`].
-pub fn with_noise(mut soup: TriangleSoup) -> TriangleSoup {
-    let centre = surface_centroid(&soup.positions, &soup.triangles);
-    let mut total = 0.0;
-    for t in &soup.triangles {
-        for k in 0..3 {
-            total +=
-                (soup.positions[t[k] as usize] - soup.positions[t[(k + 1) % 3] as usize]).norm();
-        }
-    }
-    let mean_edge = total / (3 * soup.triangles.len().max(1)) as f64;
-    let mut rng = shapes::SplitMix64::new(NOISE_SEED);
-    for p in &mut soup.positions {
-        let d = *p - centre;
-        let r = d.norm();
-        if r > 0.0 {
-            *p += d / r * (NOISE_AMPLITUDE * mean_edge * (2.0 * rng.next_f64() - 1.0));
-        }
-    }
-    soup
+pub fn with_noise(soup: TriangleSoup) -> TriangleSoup {
+    shapes::with_radial_noise(soup, NOISE_AMPLITUDE, NOISE_SEED)
 }
 
 /// Validates a generated mesh.
