@@ -522,24 +522,7 @@ impl ConstrainedCycle {
         y: &mut [f64],
         zero_on_constraints: bool,
     ) {
-        if level == 0 && zero_on_constraints {
-            let fine = &hierarchy.fine;
-            let constrained = self.constraints.flags();
-            y.par_iter_mut()
-                .enumerate()
-                .with_min_len(CHUNK)
-                .for_each(|(i, y)| {
-                    *y = if constrained[i] {
-                        hierarchy.fine_diagonal[i] * x[i]
-                    } else {
-                        let (cs, vs) = fine.row(i);
-                        cs.iter()
-                            .zip(vs)
-                            .map(|(&j, &v)| v * x[j as usize])
-                            .fold(0.0, |s, t| s + t)
-                    };
-                });
-        } else if level == 0 {
+        if level == 0 {
             let fine = &hierarchy.fine;
             let constrained = self.constraints.flags();
             y.par_iter_mut()
@@ -553,7 +536,7 @@ impl ConstrainedCycle {
                     let (cs, vs) = fine.row(i);
                     let mut s = 0.0;
                     for (&j, &v) in cs.iter().zip(vs) {
-                        if !constrained[j as usize] {
+                        if zero_on_constraints || !constrained[j as usize] {
                             s += v * x[j as usize];
                         }
                     }
