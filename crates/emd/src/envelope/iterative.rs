@@ -277,11 +277,11 @@ impl ConstrainedPcg {
         Self::mask(self.cycle.constraints().flags(), &mut self.product);
     }
 
-    /// preconditioned = one multigrid V-cycle of A_FF applied to the residual.
+    /// preconditioned = one multigrid V-cycle of A_FF applied to the residual (zero
+    /// on C, as the cycle returns it).
     fn precondition(&mut self, hierarchy: &Hierarchy) {
         self.cycle
             .solve(hierarchy, &self.residual, &mut self.preconditioned);
-        Self::mask(self.cycle.constraints().flags(), &mut self.preconditioned);
     }
 
     /// Preconditioned conjugate gradients from `solution` and its `residual` until

@@ -568,27 +568,23 @@ impl ConstrainedCycle {
         hierarchy.coarse[level]
             .prolong
             .apply(&coarser[0], &mut self.r[level]);
+        // On the finest level the correction's constrained entries are dropped: the
+        // finest rows of constrained vertices are decoupled (A′ is diagonal there) and
+        // the result is masked, so only the free entries matter, and keeping the
+        // iterate zero on C lets every finest residual skip the column test.
+        let constrained = (level == 0).then(|| self.constraints.flags());
         finer[level]
             .par_iter_mut()
             .zip(self.r[level].par_iter())
+            .enumerate()
             .with_min_len(CHUNK)
-            .for_each(|(x, c)| *x += c);
-        if level == 0 {
-            // The correction's constrained entries are dropped: the finest rows of
-            // constrained vertices are decoupled (A′ is diagonal there) and the
-            // result is masked, so only the free entries matter, and keeping the
-            // iterate zero on C lets every finest residual skip the column test.
-            let constrained = self.constraints.flags();
-            finer[0]
-                .par_iter_mut()
-                .zip(constrained.par_iter())
-                .with_min_len(CHUNK)
-                .for_each(|(x, &c)| {
-                    if c {
-                        *x = 0.0;
-                    }
-                });
-        }
+            .for_each(|(i, (x, c))| {
+                *x = if constrained.is_some_and(|flags| flags[i]) {
+                    0.0
+                } else {
+                    *x + c
+                };
+            });
         self.smooth(hierarchy, level, false);
     }
 
