@@ -8,7 +8,9 @@
 //! benchmarks do), with `PROBE_NOISE=AMPLITUDE:SEED` radial noise is added then
 //! (`shapes::with_radial_noise`; the scaling benchmarks use `0.2:0xE3B1C02026`), with
 //! `PROBE_SURFACE` the envelopes use the surface, not the sphere, and with
-//! `PROBE_NO_DIRECT` the direct solve (and its comparison) is skipped.
+//! `PROBE_NO_DIRECT` the direct solve (and its comparison) is skipped, and with
+//! `PROBE_LAPLACIAN=cotangent` the envelopes use the mesh's own cotangent Laplacian
+//! instead of the default intrinsic Delaunay one. `MESH` may also be `icosphere:N`.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -17,7 +19,7 @@ use empiquency::emd::envelope::{
     Biharmonic, BiharmonicCg, BiharmonicOperator, ITERATIVE_FEW_CONSTRAINTS, IterativeOperator,
     relative_l2_difference,
 };
-use empiquency::emd::{Envelope, Signal, find_extrema};
+use empiquency::emd::{Envelope, LaplacianKind, Signal, find_extrema};
 use empiquency::mesh::SphereMesh;
 use empiquency::sphere::{ParamOptions, parametrize};
 
@@ -30,12 +32,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .map(|s| s.parse())
         .collect::<Result<_, _>>()?;
-    let loaded = empiquency::io::read_mesh(path)?;
+    let loaded_soup = match path.strip_prefix("icosphere:") {
+        Some(level) => empiquency::mesh::shapes::icosphere(level.parse()?),
+        None => empiquency::io::read_mesh(path)?.soup,
+    };
     let subdivisions: u32 = match std::env::var("PROBE_SUBDIVIDE") {
         Ok(n) => n.parse()?,
         Err(_) => 0,
     };
-    let mut soup = (0..subdivisions).fold(loaded.soup, |s, _| {
+    let mut soup = (0..subdivisions).fold(loaded_soup, |s, _| {
         empiquency::mesh::shapes::midpoint_subdivide(&s)
     });
     if let Ok(noise) = std::env::var("PROBE_NOISE") {
@@ -55,9 +60,33 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         parametrize(&mesh, &ParamOptions::default())?.positions
     };
     let x = Signal::radius(&mesh, None)?.channels.swap_remove(0).values;
+    let laplacian: LaplacianKind = match std::env::var("PROBE_LAPLACIAN") {
+        Ok(name) => name.parse()?,
+        Err(_) => LaplacianKind::default(),
+    };
     let n = mesh.vertex_count();
+    if laplacian == LaplacianKind::IntrinsicDelaunay {
+        let start = Instant::now();
+        let flipped =
+            empiquency::mesh::intrinsic::IntrinsicDelaunay::new(&sphere, mesh.triangles());
+        let flipping = start.elapsed().as_secs_f64();
+        let (l, mass) = (flipped.laplacian(), flipped.lumped_mass());
+        println!(
+            "intrinsic Delaunay: {} flips of {} edges in {flipping:.2} s, L and M {:.2} s more ({} entries, total mass {:.6})",
+            flipped.flips(),
+            mesh.edge_count(),
+            start.elapsed().as_secs_f64() - flipping,
+            l.nnz(),
+            mass.iter().sum::<f64>()
+        );
+    }
     let start = Instant::now();
-    let fast_op = Arc::new(IterativeOperator::new(&sphere, mesh.triangles(), "sphere")?);
+    let fast_op = Arc::new(IterativeOperator::new(
+        &sphere,
+        mesh.triangles(),
+        laplacian,
+        "sphere",
+    )?);
     println!(
         "{n} vertices, levels {:?}, set-up {:.2} s",
         fast_op.level_sizes(),
@@ -68,6 +97,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         None => Some(Arc::new(BiharmonicOperator::new(
             &sphere,
             mesh.triangles(),
+            laplacian,
             "sphere",
         )?)),
     };

@@ -209,6 +209,55 @@ fn decompose_then_info_then_reconstruct_returns_the_input() {
 }
 
 #[test]
+fn the_envelope_laplacian_is_chosen_and_recorded() {
+    let dir = temp_dir("laplacian");
+    let input = data("planet-small.obj");
+    for (flag, recorded) in [
+        (None, "intrinsic-delaunay"),
+        (Some("cotangent"), "cotangent"),
+    ] {
+        let emq = dir.join(format!("{recorded}.emq"));
+        let mut args = vec![
+            "decompose",
+            &input,
+            "-o",
+            emq.to_str().unwrap(),
+            "--max-imfs",
+            "1",
+            "--json",
+        ];
+        if let Some(name) = flag {
+            args.extend(["--envelope-laplacian", name]);
+        }
+        let out = empiq(&args);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(summary["options"]["laplacian"], recorded, "{summary}");
+        let info = empiq(&["info", emq.to_str().unwrap()]);
+        assert!(
+            String::from_utf8_lossy(&info.stdout).contains(&format!("{recorded} Laplacian")),
+            "{}",
+            String::from_utf8_lossy(&info.stdout)
+        );
+    }
+    let out = empiq(&[
+        "decompose",
+        &input,
+        "-o",
+        "x.emq",
+        "--envelope-laplacian",
+        "cot",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("intrinsic-delaunay or cotangent"),
+        "{}",
+        stderr(&out)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn the_iterative_solver_matches_the_direct_one_and_is_recorded() {
     let dir = temp_dir("solver");
     let input = data("planet-small.obj");

@@ -114,6 +114,7 @@ pub fn summary_json(file: &EmqFile) -> Value {
         "options": {
             "envelope": o.envelope.to_string(),
             "domain": o.domain.to_string(),
+            "laplacian": o.laplacian.to_string(),
             "solver": o.solver.to_string(),
             "stop": o.stop.to_string(),
             "max_sifts": o.max_sifts,
@@ -160,8 +161,8 @@ pub fn print_summary(file: &EmqFile) {
         (
             "options",
             format!(
-                "envelope {} ({} domain), stop {}, max {} sifts, max {} IMFs",
-                o.envelope, o.domain, o.stop, o.max_sifts, o.max_imfs
+                "envelope {} ({} domain, {} Laplacian, {} solver), stop {}, max {} sifts, max {} IMFs",
+                o.envelope, o.domain, o.laplacian, o.solver, o.stop, o.max_sifts, o.max_imfs
             ),
         ),
         (

@@ -296,7 +296,7 @@ fn biharmonic_pair(
         laplacian,
         mass,
         mut q,
-    } = BiharmonicSystem::new(positions, triangles, domain)?;
+    } = BiharmonicSystem::new(positions, triangles, options.laplacian, domain)?;
     let mut direct_bytes = None;
     if analyse {
         let op = BiharmonicOperator::from_matrix(q, domain)?;

@@ -31,6 +31,6 @@ pub use extrema::{Extrema, ExtremaCount};
 pub use numeric::acos_fast;
 pub use options::{
     BiharmonicSolver, DEFAULT_MAX_SOLVER_MEMORY, DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind,
-    RillingThresholds, StopRule,
+    LaplacianKind, RillingThresholds, StopRule,
 };
 pub use signal::{Channel, Signal, SignalGeometry};

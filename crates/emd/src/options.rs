@@ -90,6 +90,48 @@ impl FromStr for Domain {
     }
 }
 
+/// Which discretisation of the Laplace–Beltrami operator the biharmonic envelope's
+/// energy (Lf)ᵀM⁻¹(Lf) uses, on its domain (see docs/EMD.md, "The Laplacian").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum LaplacianKind {
+    /// The cotangent Laplacian of the intrinsic Delaunay triangulation of the domain
+    /// mesh (Bobenko & Springborn 2007): the same vertices and metric, edges flipped
+    /// until every one is Delaunay, so every weight is non-negative. The default: on
+    /// meshes with obtuse triangles the system is better conditioned (turbineblade's
+    /// sphere: 1.5–2.4× fewer multigrid iterations) and the energy has no negative
+    /// weights. On a Delaunay mesh it equals [`Self::Cotangent`].
+    #[default]
+    IntrinsicDelaunay,
+    /// The cotangent Laplacian of the mesh as given (Pinkall & Polthier 1993), with
+    /// negative weights on edges whose opposite angles sum to more than π. What
+    /// empiquency used before the option existed.
+    Cotangent,
+}
+
+impl fmt::Display for LaplacianKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::IntrinsicDelaunay => "intrinsic-delaunay",
+            Self::Cotangent => "cotangent",
+        })
+    }
+}
+
+impl FromStr for LaplacianKind {
+    type Err = ParseOptionError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "intrinsic-delaunay" => Ok(Self::IntrinsicDelaunay),
+            "cotangent" => Ok(Self::Cotangent),
+            _ => Err(ParseOptionError {
+                what: "laplacian",
+                input: s.to_owned(),
+                detail: "expected intrinsic-delaunay or cotangent".to_owned(),
+            }),
+        }
+    }
+}
+
 /// How the biharmonic envelope solves its constrained system (both give the same
 /// envelope up to the iterative tolerance; see docs/EMD.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -293,6 +335,9 @@ pub struct EmdOptions {
     pub envelope: EnvelopeKind,
     /// Where the biharmonic envelope measures smoothness (ignored by the dense envelopes).
     pub domain: Domain,
+    /// Which Laplacian the biharmonic envelope's energy uses (ignored by the dense
+    /// envelopes).
+    pub laplacian: LaplacianKind,
     /// How the biharmonic envelope is solved (ignored by the dense envelopes). A
     /// finished decomposition records the solver `Auto` resolved to.
     pub solver: BiharmonicSolver,
@@ -329,6 +374,7 @@ impl Default for EmdOptions {
         Self {
             envelope: EnvelopeKind::Biharmonic,
             domain: Domain::Sphere,
+            laplacian: LaplacianKind::IntrinsicDelaunay,
             solver: BiharmonicSolver::Auto,
             stop: DEFAULT_STOP,
             max_sifts: 100,
@@ -427,6 +473,10 @@ mod tests {
         }
         assert!("cg".parse::<BiharmonicSolver>().is_err());
         assert!("plane".parse::<Domain>().is_err());
+        for l in [LaplacianKind::IntrinsicDelaunay, LaplacianKind::Cotangent] {
+            assert_eq!(l.to_string().parse::<LaplacianKind>().unwrap(), l);
+        }
+        assert!("cot".parse::<LaplacianKind>().is_err());
     }
 
     #[test]

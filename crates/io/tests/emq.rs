@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 use empiq_emd::{
     BiharmonicSolver, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
-    ImfDiagnostics, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
+    ImfDiagnostics, LaplacianKind, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
 };
 use empiq_io::emq::{
     ChannelData, EmqError, EmqFile, FORMAT_MAJOR, FORMAT_MINOR, Provenance, SignalDescriptor,
@@ -183,7 +183,9 @@ fn golden_content() -> EmqFile {
         options: EmdOptions {
             envelope: EnvelopeKind::KrigingLinear,
             domain: Domain::Surface,
-            // Auto is also what a file without the field (the golden 1.0 file) reads as.
+            // Cotangent and Auto are also what a file without these fields (the golden
+            // 1.0 file) reads as.
+            laplacian: LaplacianKind::Cotangent,
             solver: BiharmonicSolver::Auto,
             stop: StopRule::Rilling(RillingThresholds {
                 theta1: 0.04,
@@ -559,7 +561,7 @@ fn the_layout_matches_the_spec() {
     let bytes = encode_emq(&golden_content()).unwrap();
     let (major, minor, sections) = spec::split(&bytes);
     assert_eq!((major, minor), (FORMAT_MAJOR, FORMAT_MINOR));
-    assert_eq!((major, minor), (1, 0));
+    assert_eq!((major, minor), (1, 1));
     let kinds: Vec<(u32, u32, u32, u32, u64)> = sections
         .iter()
         .map(|s| (s.kind, s.channel, s.dtype, s.columns, s.rows))
@@ -577,7 +579,7 @@ fn the_layout_matches_the_spec() {
         ]
     );
     // Re-assembling the sections with the spec's rules gives the same bytes.
-    assert_eq!(spec::assemble(1, 0, 48, &sections), bytes);
+    assert_eq!(spec::assemble(1, 1, 48, &sections), bytes);
     // Arrays are plain little-endian values.
     let file = golden_content();
     let x0 = f64::from_le_bytes(sections[1].data[0..8].try_into().unwrap());
@@ -599,6 +601,9 @@ fn the_layout_matches_the_spec() {
     assert_eq!(meta["mesh"]["vertex_count"], 12);
     assert_eq!(meta["signal"]["kind"], "radius");
     assert_eq!(meta["options"]["stop"]["rule"], "rilling");
+    // Fields of 1.1.
+    assert_eq!(meta["options"]["laplacian"], "cotangent");
+    assert_eq!(meta["options"]["solver"], "auto");
     assert_eq!(meta["channels"][0]["imfs"][1]["stop"], "max-sifts");
     assert_eq!(
         meta["provenance"]["mesh_crc32"],

@@ -18,6 +18,7 @@
 pub mod geometry;
 mod halfedge;
 mod ids;
+pub mod intrinsic;
 pub mod laplacian;
 pub mod shapes;
 pub mod smoothing;

@@ -788,12 +788,19 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
     let mesh = validated(with_noise(corpus_soup(IGEA)?))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
     let n = mesh.vertex_count();
+    let laplacian = EmdOptions::default().laplacian;
     let exact_op = std::sync::Arc::new(BiharmonicOperator::new(
         &sphere,
         mesh.triangles(),
+        laplacian,
         "sphere",
     )?);
-    let fast_op = std::sync::Arc::new(IterativeOperator::new(&sphere, mesh.triangles(), "sphere")?);
+    let fast_op = std::sync::Arc::new(IterativeOperator::new(
+        &sphere,
+        mesh.triangles(),
+        laplacian,
+        "sphere",
+    )?);
     let mut exact: Vec<Biharmonic> = (0..2)
         .map(|_| Biharmonic::new(exact_op.clone(), 2))
         .collect();

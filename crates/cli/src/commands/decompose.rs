@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use empiq_emd::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, StopRule};
+use empiq_emd::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, LaplacianKind, StopRule};
 use empiq_mesh::Vec3;
 
 use super::Context;
@@ -52,6 +52,9 @@ pub struct EmdArgs {
     /// biharmonic: measure smoothness on the parameter sphere (default) or the surface.
     #[arg(long)]
     pub domain: Option<Domain>,
+    /// biharmonic: the Laplacian of the energy, intrinsic-delaunay (default: the domain mesh's intrinsic Delaunay triangulation, no negative weights) or cotangent (the mesh's own, with negative weights at obtuse angles).
+    #[arg(long = "envelope-laplacian")]
+    pub laplacian: Option<LaplacianKind>,
     /// biharmonic: auto (default: direct where its predicted peak fits --max-memory, else iterative), direct (sparse Cholesky) or iterative (multigrid-preconditioned conjugate gradients, O(V) memory).
     #[arg(long)]
     pub solver: Option<BiharmonicSolver>,
@@ -80,6 +83,9 @@ impl EmdArgs {
         }
         if let Some(d) = self.domain {
             options.domain = d;
+        }
+        if let Some(l) = self.laplacian {
+            options.laplacian = l;
         }
         if let Some(s) = self.solver {
             options.solver = s;

@@ -2,10 +2,12 @@
 //! on surfaces" (Graphical Models 74, 2012).
 //!
 //! The envelope minimises the discrete biharmonic energy E(f) = (Lf)ᵀ M⁻¹ (Lf) subject
-//! to f = z at the extrema, with the cotangent Laplacian L (negative semi-definite,
+//! to f = z at the extrema, with a cotangent Laplacian L (negative semi-definite,
 //! (Lf)_i = Σ_j w_ij (f_j − f_i), w_ij = (cot α + cot β)/2) and the lumped (barycentric)
 //! mass M of the parameter sphere mesh, or of the original surface with
-//! [`crate::Domain::Surface`]. E is invariant to scaling the mesh (L is dimensionless,
+//! [`crate::Domain::Surface`]. By default L and M are those of the mesh's intrinsic
+//! Delaunay triangulation ([`crate::LaplacianKind`]; same vertices and metric, every
+//! w_ij ≥ 0), optionally the mesh's own. E is invariant to scaling the mesh (L is dimensionless,
 //! M scales by s², which only scales E) and to rotations.
 //!
 //! With Q = Lᵀ M⁻¹ L and the free vertices F, the minimiser solves
@@ -35,6 +37,7 @@
 use std::sync::{Arc, OnceLock};
 
 use empiq_mesh::Vec3;
+use empiq_mesh::intrinsic::IntrinsicDelaunay;
 use faer::Par;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
@@ -50,6 +53,7 @@ use super::green::{self, GreenCache, column_limit};
 use super::{ConstraintSet, Envelope, EnvelopeFit, check_range};
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
+use crate::options::LaplacianKind;
 use crate::sparse::Csr;
 
 /// Q = Lᵀ M⁻¹ L of one mesh geometry with its symbolic Cholesky analysis.
@@ -88,15 +92,16 @@ impl std::fmt::Debug for BiharmonicOperator {
 }
 
 impl BiharmonicOperator {
-    /// Assembles Q from the cotangent Laplacian and lumped mass of `positions` with the
-    /// given triangles, and analyses its pattern. `domain` names the geometry in errors.
+    /// Assembles Q from the `laplacian` and lumped mass of `positions` with the given
+    /// triangles, and analyses its pattern. `domain` names the geometry in errors.
     pub fn new(
         positions: &[Vec3],
         triangles: &[[u32; 3]],
+        laplacian: LaplacianKind,
         domain: &'static str,
     ) -> Result<Self, EmdError> {
         Self::from_matrix(
-            BiharmonicSystem::new(positions, triangles, domain)?.q,
+            BiharmonicSystem::new(positions, triangles, laplacian, domain)?.q,
             domain,
         )
     }
@@ -285,7 +290,7 @@ impl BiharmonicOperator {
     }
 }
 
-/// A mesh geometry's checked cotangent Laplacian L and Q = Lᵀ M⁻¹ L in compressed
+/// A mesh geometry's checked Laplacian L and Q = Lᵀ M⁻¹ L in compressed
 /// rows: what both engines start from (the direct one factors Q, the iterative one
 /// builds its multigrid on Q and L and its Green's functions on L and M), assembled
 /// once when one is built after the other.
@@ -297,14 +302,25 @@ pub(crate) struct BiharmonicSystem {
 }
 
 impl BiharmonicSystem {
-    /// Assembles L and the lumped mass M of `positions` with the given triangles.
+    /// Assembles the chosen Laplacian L and its lumped mass M of `positions` with the
+    /// given triangles: the mesh's own, or those of its intrinsic Delaunay
+    /// triangulation (same vertices, so Q acts on the same per-vertex values).
     pub(crate) fn new(
         positions: &[Vec3],
         triangles: &[[u32; 3]],
+        kind: LaplacianKind,
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let laplacian = empiq_mesh::laplacian::cotangent_laplacian(positions, triangles);
-        let mass = empiq_mesh::laplacian::lumped_mass(positions, triangles);
+        let (laplacian, mass) = match kind {
+            LaplacianKind::Cotangent => (
+                empiq_mesh::laplacian::cotangent_laplacian(positions, triangles),
+                empiq_mesh::laplacian::lumped_mass(positions, triangles),
+            ),
+            LaplacianKind::IntrinsicDelaunay => {
+                let flipped = IntrinsicDelaunay::new(positions, triangles);
+                (flipped.laplacian(), flipped.lumped_mass())
+            }
+        };
         Self::from_operators(positions.len(), &laplacian, &mass, domain)
     }
 

@@ -57,6 +57,7 @@ use super::multilevel::{ConstrainedCycle, Hierarchy, PROLONGATOR_SMOOTHING};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, chunk_partials, dot};
+use crate::options::LaplacianKind;
 use crate::sparse::Csr;
 
 /// Relative residual at which conjugate gradients stop. At 1e-10 the envelope of
@@ -99,15 +100,18 @@ impl std::fmt::Debug for IterativeOperator {
 }
 
 impl IterativeOperator {
-    /// Assembles the cotangent Laplacian and lumped mass of `positions` with the given
+    /// Assembles the `laplacian` and lumped mass of `positions` with the given
     /// triangles and builds the multigrid hierarchy. `domain` names the geometry in
     /// errors.
     pub fn new(
         positions: &[Vec3],
         triangles: &[[u32; 3]],
+        laplacian: LaplacianKind,
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        Self::from_system(BiharmonicSystem::new(positions, triangles, domain)?)
+        Self::from_system(BiharmonicSystem::new(
+            positions, triangles, laplacian, domain,
+        )?)
     }
 
     /// The same from an assembled (symmetric) Laplacian and lumped mass.
@@ -716,7 +720,10 @@ mod tests {
     fn matches_the_direct_solve_of_the_same_problem() {
         let (positions, triangles, signal) = bumpy(6);
         let n = positions.len();
-        let direct_op = Arc::new(BiharmonicOperator::new(&positions, &triangles, "test").unwrap());
+        let direct_op = Arc::new(
+            BiharmonicOperator::new(&positions, &triangles, LaplacianKind::Cotangent, "test")
+                .unwrap(),
+        );
         let laplacian = empiq_mesh::laplacian::cotangent_laplacian(&positions, &triangles);
         let mass = empiq_mesh::laplacian::lumped_mass(&positions, &triangles);
         let mut direct = Biharmonic::new(direct_op, 1).with_few_constraints(0);
@@ -750,7 +757,8 @@ mod tests {
     fn the_v_cycle_is_a_symmetric_positive_map_of_the_free_entries() {
         let (positions, triangles, _) = bumpy(4);
         let n = positions.len();
-        let op = IterativeOperator::new(&positions, &triangles, "test").unwrap();
+        let op = IterativeOperator::new(&positions, &triangles, LaplacianKind::default(), "test")
+            .unwrap();
         let mut cycle = ConstrainedCycle::new(&op.hierarchy);
         let constrained: Vec<u32> = (0..n as u32).step_by(7).collect();
         cycle.constrain(&op.hierarchy, &constrained).unwrap();
@@ -791,9 +799,15 @@ mod tests {
     fn few_constraints_take_cached_greens_functions_that_match_the_direct_solve() {
         let (positions, triangles, signal) = bumpy(5);
         let n = positions.len();
-        let direct_op = Arc::new(BiharmonicOperator::new(&positions, &triangles, "test").unwrap());
+        let direct_op = Arc::new(
+            BiharmonicOperator::new(&positions, &triangles, LaplacianKind::default(), "test")
+                .unwrap(),
+        );
         let mut direct = Biharmonic::new(direct_op, 1).with_few_constraints(0);
-        let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
+        let op = Arc::new(
+            IterativeOperator::new(&positions, &triangles, LaplacianKind::default(), "test")
+                .unwrap(),
+        );
         // Vertex 0, the counterweight of every column, is among the constraints.
         let mut vertices: Vec<u32> = (0..n as u32).step_by(n / 9).collect();
         assert!(vertices.len() <= ITERATIVE_FEW_CONSTRAINTS && vertices[0] == 0);
@@ -880,13 +894,19 @@ mod tests {
         let n = positions.len();
         let vertices: Vec<u32> = (0..n as u32).step_by(5).collect();
         let values: Vec<f64> = vertices.iter().map(|&v| signal[v as usize]).collect();
-        let direct_op = Arc::new(BiharmonicOperator::new(&positions, &triangles, "test").unwrap());
+        let direct_op = Arc::new(
+            BiharmonicOperator::new(&positions, &triangles, LaplacianKind::default(), "test")
+                .unwrap(),
+        );
         let mut exact = vec![0.0; n];
         Biharmonic::new(direct_op, 1)
             .with_few_constraints(0)
             .fit(&vertices, &values, &mut exact)
             .unwrap();
-        let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
+        let op = Arc::new(
+            IterativeOperator::new(&positions, &triangles, LaplacianKind::default(), "test")
+                .unwrap(),
+        );
         let mut engine = BiharmonicCg::new(op.clone());
         engine
             .pcg
@@ -917,7 +937,10 @@ mod tests {
             triangles: triangles.clone(),
         })
         .unwrap();
-        let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
+        let op = Arc::new(
+            IterativeOperator::new(&positions, &triangles, LaplacianKind::default(), "test")
+                .unwrap(),
+        );
         let at = |h: &[f64], vs: &[u32]| vs.iter().map(|&v| h[v as usize]).collect::<Vec<_>>();
         let extrema = crate::find_extrema(&mesh, &signal).unwrap();
         // The conjugate-gradient path only: the hint is what it starts from.
@@ -953,7 +976,10 @@ mod tests {
     fn warm_starts_and_is_deterministic_across_pool_sizes() {
         let (positions, triangles, signal) = bumpy(4);
         let n = positions.len();
-        let op = Arc::new(IterativeOperator::new(&positions, &triangles, "test").unwrap());
+        let op = Arc::new(
+            IterativeOperator::new(&positions, &triangles, LaplacianKind::default(), "test")
+                .unwrap(),
+        );
         let vertices: Vec<u32> = (0..n as u32).step_by(7).collect();
         let values: Vec<f64> = vertices.iter().map(|&v| signal[v as usize]).collect();
         let nudged: Vec<f64> = values.iter().map(|z| z * 1.001).collect();

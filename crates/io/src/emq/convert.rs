@@ -8,7 +8,8 @@
 
 use empiq_emd::{
     BiharmonicSolver, Channel, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
-    ImfDiagnostics, PhaseTimes, RillingThresholds, Signal, SignalGeometry, StopReason, StopRule,
+    ImfDiagnostics, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry,
+    StopReason, StopRule,
 };
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
 use empiq_sphere::{
@@ -314,6 +315,7 @@ pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
     OptionsMeta {
         envelope: o.envelope.name().to_owned(),
         domain: o.domain.to_string(),
+        laplacian: Some(o.laplacian.to_string()),
         solver: Some(o.solver.to_string()),
         stop: match o.stop {
             StopRule::Rms(threshold) => StopMeta::Rms { threshold },
@@ -492,6 +494,13 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
             .domain
             .parse::<Domain>()
             .map_err(|e| format!("options.domain: {e}"))?,
+        // Files written before the option existed used the mesh's own Laplacian.
+        laplacian: match &o.laplacian {
+            None => LaplacianKind::Cotangent,
+            Some(name) => name
+                .parse::<LaplacianKind>()
+                .map_err(|e| format!("options.laplacian: {e}"))?,
+        },
         solver: match &o.solver {
             None => BiharmonicSolver::Auto,
             Some(name) => name

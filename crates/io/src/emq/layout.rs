@@ -16,7 +16,7 @@ pub const MAGIC: [u8; 8] = [0x89, b'E', b'M', b'Q', b'\r', b'\n', 0x1a, b'\n'];
 /// The major format version this build writes and reads.
 pub const FORMAT_MAJOR: u16 = 1;
 /// The minor format version this build writes (it reads every 1.x).
-pub const FORMAT_MINOR: u16 = 0;
+pub const FORMAT_MINOR: u16 = 1;
 
 /// Size of the fixed header.
 pub const HEADER_LEN: usize = 64;

@@ -241,8 +241,12 @@ pub struct OptionsMeta {
     pub envelope: String,
     /// "sphere" or "surface".
     pub domain: String,
-    /// "auto", "direct" or "iterative"; absent in files written before the option
-    /// existed (read as "auto").
+    /// "intrinsic-delaunay" or "cotangent" (since 1.1); absent in files written
+    /// before the option existed, which used the cotangent Laplacian.
+    #[serde(default)]
+    pub laplacian: Option<String>,
+    /// "auto", "direct" or "iterative" (since 1.1); absent in files written before
+    /// the option existed (read as "auto").
     #[serde(default)]
     pub solver: Option<String>,
     /// The stopping rule.
