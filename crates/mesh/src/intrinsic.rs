@@ -31,9 +31,10 @@
 //! and the lumped mass, are those of [`crate::laplacian`]; the mass is a third of
 //! the area of each intrinsic triangle, which sums to the same total area.
 
-use sprs::{CsMat, TriMat};
+use sprs::CsMat;
 
 use crate::halfedge::EdgeGroups;
+use crate::laplacian::laplacian_from_pairs;
 use crate::soup::Vec3;
 
 /// An edge is flipped when cot α + cot β < −this (α, β its opposite angles).
@@ -102,17 +103,13 @@ impl IntrinsicDelaunay {
     /// The cotangent Laplacian of the intrinsic triangulation (libigl sign, see
     /// [`crate::laplacian`]). Degenerate triangles contribute zero weights.
     pub fn laplacian(&self) -> CsMat<f64> {
-        let n = self.vertex_count;
-        let mut tri = TriMat::with_capacity((n, n), self.tail.len() * 4);
-        for h in 0..self.tail.len() {
-            let [i, j] = [self.tail[h], self.tip(h)].map(|v| v as usize);
-            let w = 0.5 * self.opposite_cotangent(h).unwrap_or(0.0);
-            tri.add_triplet(i, j, w);
-            tri.add_triplet(j, i, w);
-            tri.add_triplet(i, i, -w);
-            tri.add_triplet(j, j, -w);
-        }
-        tri.to_csr()
+        let pairs: Vec<(u32, u32, f64)> = (0..self.tail.len())
+            .map(|h| {
+                let w = 0.5 * self.opposite_cotangent(h).unwrap_or(0.0);
+                (self.tail[h], self.tip(h), w)
+            })
+            .collect();
+        laplacian_from_pairs(self.vertex_count, &pairs)
     }
 
     /// The lumped mass of each vertex: a third of the area of each intrinsic
