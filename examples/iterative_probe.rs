@@ -11,6 +11,9 @@
 //! `PROBE_NO_DIRECT` the direct solve (and its comparison) is skipped, and with
 //! `PROBE_LAPLACIAN=cotangent` the envelopes use the mesh's own cotangent Laplacian
 //! instead of the default intrinsic Delaunay one. `MESH` may also be `icosphere:N`.
+//! With `PROBE_SIFTS=N` it then sifts the radius N times as a decomposition does
+//! (upper and lower fits side by side, each warm-started with ±(U − L)/2 of the
+//! previous sift) and prints the extrema, iterations and time of every sift.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -145,6 +148,43 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 difference(&f)
             );
         }
+    }
+    let sifts: usize = match std::env::var("PROBE_SIFTS") {
+        Ok(count) => count.parse()?,
+        Err(_) => 0,
+    };
+    let mut h = x;
+    let mut engines = [0, 1].map(|_| BiharmonicCg::new(fast_op.clone()));
+    let (mut upper, mut lower) = (vec![0.0; n], vec![0.0; n]);
+    for sift in 1..=sifts {
+        let extrema = find_extrema(&mesh, &h)?;
+        let values =
+            |vertices: &[u32]| -> Vec<f64> { vertices.iter().map(|&v| h[v as usize]).collect() };
+        let (max_values, min_values) = (values(&extrema.maxima), values(&extrema.minima));
+        let t = Instant::now();
+        let [up, lo] = &mut engines;
+        let (a, b) = std::thread::scope(|scope| {
+            let a = scope.spawn(|| up.fit(&extrema.maxima, &max_values, &mut upper));
+            let b = lo.fit(&extrema.minima, &min_values, &mut lower);
+            (a.join().expect("the upper fit does not panic"), b)
+        });
+        a?;
+        b?;
+        println!(
+            "sift {sift}: {} maxima, {} minima, {} + {} iterations, {:.2} s",
+            extrema.maxima.len(),
+            extrema.minima.len(),
+            engines[0].last_report().iterations,
+            engines[1].last_report().iterations,
+            t.elapsed().as_secs_f64()
+        );
+        for ((h, u), l) in h.iter_mut().zip(&mut upper).zip(&mut lower) {
+            let half_range = (*u - *l) / 2.0;
+            *h -= (*u + *l) / 2.0;
+            (*u, *l) = (half_range, -half_range);
+        }
+        engines[0].warm_start_hint(&upper);
+        engines[1].warm_start_hint(&lower);
     }
     Ok(())
 }

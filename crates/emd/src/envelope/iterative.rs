@@ -176,7 +176,8 @@ impl IterativeOperator {
 /// spreads those negative weights into the coarse basis: on igea's sphere (a scan,
 /// 20% of its triangles obtuse, angles up to 177°) the clamped guide took 241 instead
 /// of 370 iterations for the radius maxima. Q itself keeps every weight: only the
-/// preconditioner changes, not the solution.
+/// preconditioner changes, not the solution. (The default intrinsic Delaunay
+/// Laplacian has no negative weights, so there the guide is −L itself.)
 fn positive_weight_guide(laplacian: &Csr) -> Csr {
     let n = laplacian.n_rows();
     let mut guide = Csr {
