@@ -14,6 +14,11 @@ use empiq_mesh::Vec3;
 use proptest::prelude::*;
 use support::*;
 
+/// The default biharmonic operator of a mesh's sphere.
+fn sphere_operator(mesh: &empiq_mesh::SphereMesh, sphere: &[Vec3]) -> BiharmonicOperator {
+    BiharmonicOperator::new(sphere, mesh.triangles(), LaplacianKind::default(), "sphere").unwrap()
+}
+
 fn quiet() -> impl FnMut(&empiq_emd::Progress) {
     |_| {}
 }
@@ -187,15 +192,7 @@ fn every_envelope_interpolates_exactly_at_its_vertices() {
         .filter(|v| v % 7 == 3 || v % 11 == 0)
         .collect();
     let values: Vec<f64> = noise(99, ids.len()).iter().map(|v| 2.0 + v).collect();
-    let op = std::sync::Arc::new(
-        BiharmonicOperator::new(
-            &sphere,
-            mesh.triangles(),
-            LaplacianKind::default(),
-            "sphere",
-        )
-        .unwrap(),
-    );
+    let op = std::sync::Arc::new(sphere_operator(&mesh, &sphere));
     let mut engines: Vec<(Box<dyn Envelope>, f64)> = vec![
         (Box::new(KrigingLinear::new(&sphere, 10_000, 2)), 1e-9),
         (Box::new(RbfCubic::new(&sphere, 10_000, 2)), 1e-9),
@@ -228,15 +225,7 @@ fn every_envelope_interpolates_exactly_at_its_vertices() {
 fn biharmonic_paths_agree() {
     let (mesh, sphere) = bumpy_sphere(3, 0.05);
     let n = mesh.vertex_count();
-    let op = std::sync::Arc::new(
-        BiharmonicOperator::new(
-            &sphere,
-            mesh.triangles(),
-            LaplacianKind::default(),
-            "sphere",
-        )
-        .unwrap(),
-    );
+    let op = std::sync::Arc::new(sphere_operator(&mesh, &sphere));
     let mut direct = Biharmonic::new(op.clone(), 2).with_few_constraints(0);
     let mut green = Biharmonic::new(op, 2);
     for (round, step) in [(0u32, 23u32), (1, 29)] {
@@ -591,13 +580,7 @@ fn the_solver_choice_follows_the_memory_limit() {
     let roomy = choose(BiharmonicSolver::Auto, 1 << 30).unwrap();
     assert_eq!(roomy.solver, BiharmonicSolver::Direct);
     let predicted = roomy.direct_bytes.unwrap();
-    let op = BiharmonicOperator::new(
-        &sphere,
-        mesh.triangles(),
-        LaplacianKind::default(),
-        "sphere",
-    )
-    .unwrap();
+    let op = sphere_operator(&mesh, &sphere);
     // At least the three factors, at most twice everything else on top.
     assert!(predicted >= 3 * 8 * op.factor_nnz() as u64, "{predicted}");
     assert!(
