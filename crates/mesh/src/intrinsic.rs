@@ -123,6 +123,17 @@ impl IntrinsicDelaunay {
         mass
     }
 
+    /// The smallest intrinsic triangle area (tests).
+    #[cfg(test)]
+    fn min_area(&self) -> f64 {
+        (0..self.tail.len())
+            .map(|h| {
+                let [a, b, c] = self.face_lengths(h);
+                triangle_area(a, b, c)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     fn tip(&self, h: usize) -> u32 {
         self.tail[self.next[h] as usize]
     }
@@ -353,6 +364,30 @@ mod tests {
             e
         };
         assert!(energy(&l) <= energy(&cot) * (1.0 + 1e-12));
+    }
+
+    /// A triangle flattened to a segment (a vertex moved onto its opposite edge) has
+    /// an angle of π opposite that edge: the edge is flipped away, and the result
+    /// stays finite with L · 1 = 0 and the same area.
+    #[test]
+    fn flat_triangles_are_flipped_away() {
+        let mut soup = shapes::icosphere(2);
+        let [a, b, c] = soup.triangles[7];
+        let (pb, pc) = (soup.positions[b as usize], soup.positions[c as usize]);
+        soup.positions[a as usize] = (pb + pc) * 0.5;
+        let idt = IntrinsicDelaunay::new(&soup.positions, &soup.triangles);
+        assert!(idt.flips() > 0 && idt.fully_delaunay());
+        assert!(idt.min_area() > 0.0, "a flat triangle is left");
+        let l = idt.laplacian();
+        assert!(l.data().iter().all(|v| v.is_finite()));
+        assert!(off_diagonal_min(&l) >= -1e-12, "{}", off_diagonal_min(&l));
+        for row in l.outer_iterator() {
+            let sum: f64 = row.iter().map(|(_, v)| v).sum();
+            assert!(sum.abs() < 1e-9, "{sum}");
+        }
+        let area: f64 = lumped_mass(&soup.positions, &soup.triangles).iter().sum();
+        let flipped: f64 = idt.lumped_mass().iter().sum();
+        assert!((area - flipped).abs() < 1e-10 * area, "{area} {flipped}");
     }
 
     /// Open and non-manifold edges are never flipped, and nothing panics.
