@@ -48,8 +48,11 @@ use crate::error::EmdError;
 use crate::numeric::{CHUNK, dot};
 use crate::sparse::Csr;
 
-/// Connection strength threshold θ of the aggregation.
-pub const STRENGTH: f64 = 0.08;
+/// Connection strength threshold θ of the aggregation. 0.06 since the intrinsic
+/// Delaunay Laplacian (two sifts of noisy turbineblade ×1: 60.1 s against 75.1 s
+/// with 0.08, and fewer iterations; igea 9.3 s against 9.9 s; lion 4.3 s against
+/// 4.2 s). Lower thresholds make larger aggregates and cheaper, weaker cycles.
+pub const STRENGTH: f64 = 0.06;
 /// Damped-Jacobi smoothings of Q's tentative prolongators (2: quadratic-like basis
 /// functions, which a fourth-order operator needs; 1 took 1.6× the iterations on
 /// lion's sphere).
