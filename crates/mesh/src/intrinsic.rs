@@ -295,6 +295,7 @@ fn triangle_area(a: f64, b: f64, c: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::TriangleSoup;
     use crate::laplacian::{cotangent_laplacian, lumped_mass};
     use crate::shapes;
 
@@ -308,6 +309,19 @@ mod tests {
             }
         }
         min
+    }
+
+    /// What every flipped triangulation must keep: no negative weight, L · 1 = 0,
+    /// and the area of the mesh.
+    fn assert_sound_after_flips(soup: &TriangleSoup, idt: &IntrinsicDelaunay, l: &CsMat<f64>) {
+        assert!(off_diagonal_min(l) >= -1e-12, "{}", off_diagonal_min(l));
+        for row in l.outer_iterator() {
+            let sum: f64 = row.iter().map(|(_, v)| v).sum();
+            assert!(sum.abs() < 1e-9, "{sum}");
+        }
+        let area: f64 = lumped_mass(&soup.positions, &soup.triangles).iter().sum();
+        let flipped: f64 = idt.lumped_mass().iter().sum();
+        assert!((area - flipped).abs() < 1e-10 * area, "{area} {flipped}");
     }
 
     /// A Delaunay mesh is left alone: same Laplacian and mass as the cotangent ones.
@@ -344,14 +358,7 @@ mod tests {
         let idt = IntrinsicDelaunay::new(&soup.positions, &soup.triangles);
         assert!(idt.flips() > 0 && idt.fully_delaunay());
         let l = idt.laplacian();
-        assert!(off_diagonal_min(&l) >= -1e-12, "{}", off_diagonal_min(&l));
-        for row in l.outer_iterator() {
-            let sum: f64 = row.iter().map(|(_, v)| v).sum();
-            assert!(sum.abs() < 1e-9, "{sum}");
-        }
-        let area: f64 = lumped_mass(&soup.positions, &soup.triangles).iter().sum();
-        let flipped: f64 = idt.lumped_mass().iter().sum();
-        assert!((area - flipped).abs() < 1e-10 * area, "{area} {flipped}");
+        assert_sound_after_flips(&soup, &idt, &l);
         // The Dirichlet energy of any function can only fall (Rippa): check one.
         let f: Vec<f64> = soup.positions.iter().map(|p| p.y * p.z + p.x).collect();
         let energy = |l: &CsMat<f64>| -> f64 {
@@ -380,14 +387,7 @@ mod tests {
         assert!(idt.min_area() > 0.0, "a flat triangle is left");
         let l = idt.laplacian();
         assert!(l.data().iter().all(|v| v.is_finite()));
-        assert!(off_diagonal_min(&l) >= -1e-12, "{}", off_diagonal_min(&l));
-        for row in l.outer_iterator() {
-            let sum: f64 = row.iter().map(|(_, v)| v).sum();
-            assert!(sum.abs() < 1e-9, "{sum}");
-        }
-        let area: f64 = lumped_mass(&soup.positions, &soup.triangles).iter().sum();
-        let flipped: f64 = idt.lumped_mass().iter().sum();
-        assert!((area - flipped).abs() < 1e-10 * area, "{area} {flipped}");
+        assert_sound_after_flips(&soup, &idt, &l);
     }
 
     /// Open and non-manifold edges are never flipped, and nothing panics.
