@@ -125,6 +125,47 @@ impl Csr {
         }
     }
 
+    /// The entries of A · B on B's own pattern (A square): entry k is
+    /// (A·B)_{i, cols[k]} for the row i that holds k. The rest of the product is
+    /// never formed, so its cost is that of the full product without its fill.
+    pub(crate) fn multiply_on_pattern(&self, b: &Csr) -> Vec<f64> {
+        debug_assert_eq!(self.n_cols, b.n_rows());
+        debug_assert_eq!(self.n_rows(), b.n_rows());
+        let n = self.n_rows();
+        let blocks: Vec<Vec<f64>> = (0..n.div_ceil(ROWS_PER_TASK))
+            .into_par_iter()
+            .map(|block| {
+                let rows = block * ROWS_PER_TASK..((block + 1) * ROWS_PER_TASK).min(n);
+                let mut out = vec![0.0; b.offsets[rows.end] - b.offsets[rows.start]];
+                let base = b.offsets[rows.start];
+                // slot[j]: position of column j in the current row of B, if present.
+                let mut slot = vec![u32::MAX; b.n_cols];
+                for i in rows {
+                    let start = b.offsets[i];
+                    let own = b.row(i).0;
+                    for (k, &j) in own.iter().enumerate() {
+                        slot[j as usize] = k as u32;
+                    }
+                    let (ks, aik) = self.row(i);
+                    for (&k, &a) in ks.iter().zip(aik) {
+                        let (js, bkj) = b.row(k as usize);
+                        for (&j, &bv) in js.iter().zip(bkj) {
+                            let s = slot[j as usize];
+                            if s != u32::MAX {
+                                out[start - base + s as usize] += a * bv;
+                            }
+                        }
+                    }
+                    for &j in own {
+                        slot[j as usize] = u32::MAX;
+                    }
+                }
+                out
+            })
+            .collect();
+        blocks.concat()
+    }
+
     /// A · diag(scale) · B (scale `None` = identity), keeping every structurally
     /// touched entry (no numeric dropping, so patterns are stable across values).
     pub(crate) fn multiply_scaled(&self, scale: Option<&[f64]>, b: &Csr) -> Csr {
@@ -241,5 +282,21 @@ mod tests {
             assert!((y[i] - want).abs() < 1e-12);
         }
         assert_eq!(a.find(0, a.row(0).0[0]), Some(a.offsets[0]));
+    }
+
+    #[test]
+    fn products_on_a_pattern_are_the_full_products_entries() {
+        let a = example(6, 6, 3);
+        let b = example(6, 4, 4);
+        let full = dense(&a.multiply_scaled(None, &b));
+        let on_pattern = a.multiply_on_pattern(&b);
+        assert_eq!(on_pattern.len(), b.nnz());
+        for (i, full_row) in full.iter().enumerate() {
+            let entries = b.offsets[i]..b.offsets[i + 1];
+            for (&j, &value) in b.cols[entries.clone()].iter().zip(&on_pattern[entries]) {
+                let want = full_row[j as usize];
+                assert!((value - want).abs() < 1e-12, "({i},{j})");
+            }
+        }
     }
 }

@@ -13,8 +13,8 @@
 //! The preconditioner: one V-cycle of the smoothed-aggregation multigrid of
 //! [`super::multilevel`] for Q_FF itself, with aggregates and prolongators taken from
 //! the Laplacian without its negative weights ([`positive_weight_guide`]; its kernel,
-//! the constants, Q shares) and the constraints eliminated in the Galerkin coarse
-//! operators. Its hierarchy depends only on the mesh; per fit the constrained rows
+//! the constants, Q shares), the prolongators' energy in Q then lowered over their
+//! pattern, and the constraints eliminated in the Galerkin coarse operators. Its hierarchy depends only on the mesh; per fit the constrained rows
 //! update it and each smoothed level's spectrum is re-estimated. Measured against the
 //! alternative B = (−L_FF)⁻¹ M_F (−L_FF)⁻¹ (two Laplacian V-cycles, exact on
 //! Q_FF's first term): 10–40% fewer iterations on icospheres and on lion's
@@ -53,7 +53,7 @@ use rayon::prelude::*;
 
 use super::biharmonic::{BiharmonicSystem, require_constraints};
 use super::green::{self, GreenCache, column_limit};
-use super::multilevel::{ConstrainedCycle, Hierarchy, PROLONGATOR_SMOOTHING};
+use super::multilevel::{ConstrainedCycle, ENERGY_STEPS, Hierarchy, PROLONGATOR_SMOOTHING};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, chunk_partials, dot};
@@ -130,7 +130,7 @@ impl IterativeOperator {
     pub(crate) fn from_system(system: BiharmonicSystem) -> Result<Self, EmdError> {
         let guide = positive_weight_guide(&system.laplacian);
         Ok(Self {
-            hierarchy: Hierarchy::new(system.q, &guide, PROLONGATOR_SMOOTHING)?,
+            hierarchy: Hierarchy::new(system.q, &guide, PROLONGATOR_SMOOTHING, ENERGY_STEPS)?,
             laplacian: Mutex::new(Some(system.laplacian)),
             mass: system.mass,
             laplace: OnceLock::new(),
@@ -163,7 +163,7 @@ impl IterativeOperator {
                 let guide = positive_weight_guide(&laplacian);
                 let mut negated = laplacian;
                 negated.vals.iter_mut().for_each(|w| *w = -*w);
-                Hierarchy::new(negated, &guide, LAPLACE_PROLONGATOR_SMOOTHING)
+                Hierarchy::new(negated, &guide, LAPLACE_PROLONGATOR_SMOOTHING, 0)
             })
             .as_ref()
             .map_err(Clone::clone)
@@ -178,7 +178,7 @@ impl IterativeOperator {
 /// of 370 iterations for the radius maxima. Q itself keeps every weight: only the
 /// preconditioner changes, not the solution. (The default intrinsic Delaunay
 /// Laplacian has no negative weights, so there the guide is −L itself.)
-fn positive_weight_guide(laplacian: &Csr) -> Csr {
+pub(super) fn positive_weight_guide(laplacian: &Csr) -> Csr {
     let n = laplacian.n_rows();
     let mut guide = Csr {
         n_cols: laplacian.n_cols,

@@ -26,7 +26,13 @@
 //! - **Prolongation.** The piecewise-constant tentative prolongator (the constants
 //!   span the kernel) smoothed by k damped Jacobi steps of the guide (k =
 //!   [`PROLONGATOR_SMOOTHING`] for Q; the iterative engine's −L takes one), P = (I − ω D⁻¹A_guide)^k P_tent with ω = 4/(3ρ), ρ the Gershgorin
-//!   bound on ρ(D⁻¹A_guide). The guide is coarsened with the same P.
+//!   bound on ρ(D⁻¹A_guide). For Q, [`ENERGY_STEPS`] steps of conjugate gradients
+//!   then lower the energy trace(Pᵀ A P) of the level's own operator over that
+//!   pattern, keeping P's row sums so that P still maps constants to constants
+//!   (energy-minimising prolongators: Mandel, Brezina & Vaněk 1999; Olson, Schroder &
+//!   Tuminaro 2011). The guide smooths with a second-order operator, whose basis
+//!   functions are too stiff for a fourth-order one; the steps bend them towards Q
+//!   without adding entries. The guide is coarsened with the final P.
 //! - **Coarse operators.** Galerkin, A_{ℓ+1} = Pᵀ A′_ℓ P. Level 1's unconstrained
 //!   Pᵀ A P and A P are computed once; per fit the elimination changes only terms
 //!   with a constrained row, O(|C|) work (see `constrained_level_one`). Deeper
@@ -57,6 +63,12 @@ pub const STRENGTH: f64 = 0.06;
 /// functions, which a fourth-order operator needs; 1 took 1.6× the iterations on
 /// lion's sphere).
 pub const PROLONGATOR_SMOOTHING: usize = 2;
+/// Conjugate-gradient steps that lower each Q prolongator's energy (see the module
+/// doc). Two sifts of noisy meshes as a decomposition does them, seconds for both
+/// (0, 1, 2, 3, 5 steps): lion 4.26, 3.70, 3.09, 3.06, 3.33; igea 9.29, 8.17, 7.75,
+/// 7.34, 8.32; turbineblade ×1 59.5, 49.1, 45.1, 46.0, 51.2. More steps fit the
+/// unconstrained Q ever better and the constrained systems worse.
+pub const ENERGY_STEPS: usize = 2;
 /// Smoothing steps (products with the level's operator) before and after each
 /// coarse correction. Two cost 5 fine-level products per CG iteration, three 7:
 /// with two, iterations rose by 15–35% but fits were 4–14% faster on igea's and
@@ -110,8 +122,15 @@ impl Hierarchy {
     /// constants as kernel, positive stored diagonal: −L or Q = L M⁻¹ L), whose
     /// aggregates and prolongators follow `guide` (a graph Laplacian of the same
     /// mesh, kernel the constants, which Q shares), the tentative prolongators
-    /// smoothed `smoothing` times ([`PROLONGATOR_SMOOTHING`] for Q).
-    pub(crate) fn new(operator: Csr, guide: &Csr, smoothing: usize) -> Result<Self, EmdError> {
+    /// smoothed `smoothing` times ([`PROLONGATOR_SMOOTHING`] for Q) and then given
+    /// `energy_steps` steps of energy minimisation in each level's operator
+    /// ([`ENERGY_STEPS`] for Q, 0 for −L).
+    pub(crate) fn new(
+        operator: Csr,
+        guide: &Csr,
+        smoothing: usize,
+        energy_steps: usize,
+    ) -> Result<Self, EmdError> {
         let fine_diagonal = operator.diagonal();
         if let Some(i) = fine_diagonal
             .iter()
@@ -136,7 +155,11 @@ impl Hierarchy {
             if count as f64 > MIN_SHRINK * n as f64 || count == 0 {
                 break;
             }
-            let prolong = smoothed_prolongator(&guide_level, &aggregate, count, smoothing);
+            let prolong = energy_minimised(
+                current,
+                smoothed_prolongator(&guide_level, &aggregate, count, smoothing),
+                energy_steps,
+            );
             let restrict = prolong.transpose();
             guide_level =
                 restrict.multiply_scaled(None, &guide_level.multiply_scaled(None, &prolong));
@@ -261,6 +284,70 @@ fn smoothed_prolongator(a: &Csr, aggregate: &[u32], count: usize, smoothing: usi
             }
         }
         p = smoothed;
+    }
+    p
+}
+
+/// Lowers trace(Pᵀ A P) over P's pattern with P's row sums kept, by `steps` steps of
+/// conjugate gradients in the Frobenius inner product, preconditioned by A's
+/// diagonal (row scaling, which keeps zero row sums). The search space, matrices of
+/// P's pattern with zero row sums, is reached by subtracting each row's mean.
+fn energy_minimised(a: &Csr, mut p: Csr, steps: usize) -> Csr {
+    if steps == 0 {
+        return p;
+    }
+    let inverse_diagonal: Vec<f64> = a
+        .diagonal()
+        .iter()
+        .map(|&d| if d > 0.0 { 1.0 / d } else { 0.0 })
+        .collect();
+    let offsets = p.offsets.clone();
+    let zero_row_sums = |x: &mut [f64]| {
+        for row in offsets.windows(2) {
+            let row = &mut x[row[0]..row[1]];
+            let mean = row.iter().sum::<f64>() / row.len().max(1) as f64;
+            row.iter_mut().for_each(|v| *v -= mean);
+        }
+    };
+    let precondition = |r: &[f64]| -> Vec<f64> {
+        let mut z = r.to_vec();
+        for (i, &s) in inverse_diagonal.iter().enumerate() {
+            z[offsets[i]..offsets[i + 1]]
+                .iter_mut()
+                .for_each(|v| *v *= s);
+        }
+        z
+    };
+    // r = −(A P) projected: the descent direction of ½ trace(Pᵀ A P).
+    let mut r: Vec<f64> = a.multiply_on_pattern(&p).iter().map(|v| -v).collect();
+    zero_row_sums(&mut r);
+    let mut z = precondition(&r);
+    let mut rz = dot(&r, &z);
+    let mut direction = Csr {
+        vals: z.clone(),
+        ..p.clone()
+    };
+    for _ in 0..steps {
+        let mut w = a.multiply_on_pattern(&direction);
+        zero_row_sums(&mut w);
+        let curvature = dot(&direction.vals, &w);
+        if !(curvature > 0.0 && rz > 0.0) {
+            break;
+        }
+        let alpha = rz / curvature;
+        for (pv, dv) in p.vals.iter_mut().zip(&direction.vals) {
+            *pv += alpha * dv;
+        }
+        for (rv, wv) in r.iter_mut().zip(&w) {
+            *rv -= alpha * wv;
+        }
+        z = precondition(&r);
+        let rz_next = dot(&r, &z);
+        let beta = rz_next / rz;
+        rz = rz_next;
+        for (dv, zv) in direction.vals.iter_mut().zip(&z) {
+            *dv = zv + beta * *dv;
+        }
     }
     p
 }
@@ -716,5 +803,62 @@ fn dense_cholesky_solve(g: &[f64], n: usize, x: &mut [f64]) {
             s -= g[k * n + i] * x[k];
         }
         x[i] = s / g[i * n + i];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::envelope::biharmonic::BiharmonicSystem;
+    use crate::envelope::iterative::positive_weight_guide;
+    use crate::options::LaplacianKind;
+    use empiq_mesh::shapes;
+
+    /// trace(Pᵀ A P): P vanishes off its pattern, so the pattern's entries suffice.
+    fn energy(a: &Csr, p: &Csr) -> f64 {
+        dot(&p.vals, &a.multiply_on_pattern(p))
+    }
+
+    fn row_sums(p: &Csr) -> Vec<f64> {
+        (0..p.n_rows()).map(|i| p.row(i).1.iter().sum()).collect()
+    }
+
+    #[test]
+    fn energy_minimisation_lowers_q_energy_and_keeps_pattern_and_constants() {
+        let soup = shapes::icosphere(4);
+        let positions: Vec<_> = soup
+            .positions
+            .iter()
+            .map(|p| p * (1.0 + 0.2 * (3.0 * p.x).sin() * (2.0 * p.y).cos()))
+            .collect();
+        let system = BiharmonicSystem::new(
+            &positions,
+            &soup.triangles,
+            LaplacianKind::Cotangent,
+            "test",
+        )
+        .unwrap();
+        let guide = positive_weight_guide(&system.laplacian);
+        let (aggregate, count) = aggregates(&guide);
+        let smoothed = smoothed_prolongator(&guide, &aggregate, count, PROLONGATOR_SMOOTHING);
+        let minimised = energy_minimised(&system.q, smoothed.clone(), ENERGY_STEPS);
+
+        assert_eq!(
+            (&minimised.offsets, &minimised.cols),
+            (&smoothed.offsets, &smoothed.cols)
+        );
+        let (before, after) = (energy(&system.q, &smoothed), energy(&system.q, &minimised));
+        assert!(after < 0.9 * before, "energy {before} -> {after}");
+        for (i, (s, m)) in row_sums(&smoothed)
+            .iter()
+            .zip(row_sums(&minimised))
+            .enumerate()
+        {
+            assert!(
+                (s - 1.0).abs() < 1e-12 && (m - 1.0).abs() < 1e-12,
+                "row {i}: {s}, {m}"
+            );
+        }
+        assert_eq!(energy_minimised(&system.q, smoothed.clone(), 0), smoothed);
     }
 }
