@@ -696,13 +696,14 @@ impl Envelope for BiharmonicCg {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::envelope::{Biharmonic, BiharmonicOperator, relative_l2_difference};
     use empiq_mesh::shapes;
 
-    /// A bumpy sphere (graded cotangent weights) with a deterministic signal.
-    fn bumpy(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<f64>) {
+    /// A bumpy sphere (graded cotangent weights) with a deterministic signal; the
+    /// multigrid's tests use it too.
+    pub(in crate::envelope) fn bumpy(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<f64>) {
         let soup = shapes::icosphere(level);
         let positions: Vec<Vec3> = soup
             .positions

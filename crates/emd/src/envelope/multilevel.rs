@@ -811,8 +811,8 @@ mod tests {
     use super::*;
     use crate::envelope::biharmonic::BiharmonicSystem;
     use crate::envelope::iterative::positive_weight_guide;
+    use crate::envelope::iterative::tests::bumpy;
     use crate::options::LaplacianKind;
-    use empiq_mesh::shapes;
 
     /// trace(Pᵀ A P): P vanishes off its pattern, so the pattern's entries suffice.
     fn energy(a: &Csr, p: &Csr) -> f64 {
@@ -825,19 +825,10 @@ mod tests {
 
     #[test]
     fn energy_minimisation_lowers_q_energy_and_keeps_pattern_and_constants() {
-        let soup = shapes::icosphere(4);
-        let positions: Vec<_> = soup
-            .positions
-            .iter()
-            .map(|p| p * (1.0 + 0.2 * (3.0 * p.x).sin() * (2.0 * p.y).cos()))
-            .collect();
-        let system = BiharmonicSystem::new(
-            &positions,
-            &soup.triangles,
-            LaplacianKind::Cotangent,
-            "test",
-        )
-        .unwrap();
+        let (positions, triangles, _) = bumpy(4);
+        let system =
+            BiharmonicSystem::new(&positions, &triangles, LaplacianKind::Cotangent, "test")
+                .unwrap();
         let guide = positive_weight_guide(&system.laplacian);
         let (aggregate, count) = aggregates(&guide);
         let smoothed = smoothed_prolongator(&guide, &aggregate, count, PROLONGATOR_SMOOTHING);
