@@ -10,6 +10,54 @@ use std::str::FromStr;
 
 use crate::error::{EmdError, ParseOptionError};
 
+/// Gives a fieldless option enum `ALL` (every choice, in documentation order),
+/// `name`, `Display` and `FromStr` from one table of names, so that parsing,
+/// printing and the error's list of choices cannot drift apart.
+macro_rules! option_names {
+    ($kind:ident, $what:literal, { $($variant:ident => $name:literal),+ $(,)? }) => {
+        impl $kind {
+            /// Every choice, in documentation order.
+            pub const ALL: [$kind; [$($name),+].len()] = [$(Self::$variant),+];
+
+            /// The name accepted on the command line and written to files.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(Self::$variant => $name),+
+                }
+            }
+        }
+
+        impl fmt::Display for $kind {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.name())
+            }
+        }
+
+        impl FromStr for $kind {
+            type Err = ParseOptionError;
+            fn from_str(s: &str) -> Result<Self, Self::Err> {
+                Self::ALL
+                    .into_iter()
+                    .find(|k| k.name() == s)
+                    .ok_or_else(|| ParseOptionError {
+                        what: $what,
+                        input: s.to_owned(),
+                        detail: expected_one_of(&[$($name),+]),
+                    })
+            }
+        }
+    };
+}
+
+/// "expected a, b or c".
+fn expected_one_of(names: &[&str]) -> String {
+    match names {
+        [] => "expected nothing".to_owned(),
+        [only] => format!("expected {only}"),
+        [init @ .., last] => format!("expected {} or {last}", init.join(", ")),
+    }
+}
+
 /// Which interpolator builds the upper and lower envelopes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum EnvelopeKind {
@@ -21,39 +69,11 @@ pub enum EnvelopeKind {
     Biharmonic,
 }
 
-impl EnvelopeKind {
-    /// Every envelope, in documentation order.
-    pub const ALL: [EnvelopeKind; 3] = [Self::KrigingLinear, Self::RbfCubic, Self::Biharmonic];
-
-    /// The name accepted by `--envelope`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::KrigingLinear => "kriging-linear",
-            Self::RbfCubic => "rbf-cubic",
-            Self::Biharmonic => "biharmonic",
-        }
-    }
-}
-
-impl fmt::Display for EnvelopeKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for EnvelopeKind {
-    type Err = ParseOptionError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|k| k.name() == s)
-            .ok_or_else(|| ParseOptionError {
-                what: "envelope",
-                input: s.to_owned(),
-                detail: "expected kriging-linear, rbf-cubic or biharmonic".to_owned(),
-            })
-    }
-}
+option_names!(EnvelopeKind, "envelope", {
+    KrigingLinear => "kriging-linear",
+    RbfCubic => "rbf-cubic",
+    Biharmonic => "biharmonic",
+});
 
 /// Which mesh the biharmonic envelope takes its Laplacian and mass matrix from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -66,29 +86,10 @@ pub enum Domain {
     Surface,
 }
 
-impl fmt::Display for Domain {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Sphere => "sphere",
-            Self::Surface => "surface",
-        })
-    }
-}
-
-impl FromStr for Domain {
-    type Err = ParseOptionError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "sphere" => Ok(Self::Sphere),
-            "surface" => Ok(Self::Surface),
-            _ => Err(ParseOptionError {
-                what: "domain",
-                input: s.to_owned(),
-                detail: "expected sphere or surface".to_owned(),
-            }),
-        }
-    }
-}
+option_names!(Domain, "domain", {
+    Sphere => "sphere",
+    Surface => "surface",
+});
 
 /// Which discretisation of the Laplace–Beltrami operator the biharmonic envelope's
 /// energy (Lf)ᵀM⁻¹(Lf) uses, on its domain (see docs/EMD.md, "The Laplacian").
@@ -108,29 +109,10 @@ pub enum LaplacianKind {
     Cotangent,
 }
 
-impl fmt::Display for LaplacianKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::IntrinsicDelaunay => "intrinsic-delaunay",
-            Self::Cotangent => "cotangent",
-        })
-    }
-}
-
-impl FromStr for LaplacianKind {
-    type Err = ParseOptionError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "intrinsic-delaunay" => Ok(Self::IntrinsicDelaunay),
-            "cotangent" => Ok(Self::Cotangent),
-            _ => Err(ParseOptionError {
-                what: "laplacian",
-                input: s.to_owned(),
-                detail: "expected intrinsic-delaunay or cotangent".to_owned(),
-            }),
-        }
-    }
-}
+option_names!(LaplacianKind, "laplacian", {
+    IntrinsicDelaunay => "intrinsic-delaunay",
+    Cotangent => "cotangent",
+});
 
 /// How the biharmonic envelope solves its constrained system (both give the same
 /// envelope up to the iterative tolerance; see docs/EMD.md).
@@ -154,31 +136,11 @@ pub enum BiharmonicSolver {
     Iterative,
 }
 
-impl fmt::Display for BiharmonicSolver {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Auto => "auto",
-            Self::Direct => "direct",
-            Self::Iterative => "iterative",
-        })
-    }
-}
-
-impl FromStr for BiharmonicSolver {
-    type Err = ParseOptionError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "auto" => Ok(Self::Auto),
-            "direct" => Ok(Self::Direct),
-            "iterative" => Ok(Self::Iterative),
-            _ => Err(ParseOptionError {
-                what: "solver",
-                input: s.to_owned(),
-                detail: "expected auto, direct or iterative".to_owned(),
-            }),
-        }
-    }
-}
+option_names!(BiharmonicSolver, "solver", {
+    Auto => "auto",
+    Direct => "direct",
+    Iterative => "iterative",
+});
 
 /// Thresholds of Rilling, Flandrin & Gonçalvès (2003) on σ = |mean| / amplitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -461,22 +423,38 @@ mod tests {
             assert_eq!(k.to_string().parse::<EnvelopeKind>().unwrap(), k);
         }
         assert!("kriging".parse::<EnvelopeKind>().is_err());
-        for d in [Domain::Sphere, Domain::Surface] {
+        for d in Domain::ALL {
             assert_eq!(d.to_string().parse::<Domain>().unwrap(), d);
         }
-        for s in [
-            BiharmonicSolver::Auto,
-            BiharmonicSolver::Direct,
-            BiharmonicSolver::Iterative,
-        ] {
+        for s in BiharmonicSolver::ALL {
             assert_eq!(s.to_string().parse::<BiharmonicSolver>().unwrap(), s);
         }
         assert!("cg".parse::<BiharmonicSolver>().is_err());
         assert!("plane".parse::<Domain>().is_err());
-        for l in [LaplacianKind::IntrinsicDelaunay, LaplacianKind::Cotangent] {
+        for l in LaplacianKind::ALL {
             assert_eq!(l.to_string().parse::<LaplacianKind>().unwrap(), l);
         }
         assert!("cot".parse::<LaplacianKind>().is_err());
+    }
+
+    #[test]
+    fn a_wrong_name_lists_every_choice() {
+        let e = "cg".parse::<BiharmonicSolver>().unwrap_err();
+        assert_eq!((e.what, e.input.as_str()), ("solver", "cg"));
+        assert_eq!(e.detail, "expected auto, direct or iterative");
+        let e = "plane".parse::<Domain>().unwrap_err();
+        assert_eq!(
+            (e.what, e.detail.as_str()),
+            ("domain", "expected sphere or surface")
+        );
+        assert_eq!(
+            "x".parse::<EnvelopeKind>().unwrap_err().detail,
+            "expected kriging-linear, rbf-cubic or biharmonic"
+        );
+        assert_eq!(
+            "x".parse::<LaplacianKind>().unwrap_err().detail,
+            "expected intrinsic-delaunay or cotangent"
+        );
     }
 
     #[test]
