@@ -66,8 +66,9 @@ pub const PROLONGATOR_SMOOTHING: usize = 2;
 /// Conjugate-gradient steps that lower each Q prolongator's energy (see the module
 /// doc). Two sifts of noisy meshes as a decomposition does them, seconds for both
 /// (0, 1, 2, 3, 5 steps): lion 4.26, 3.70, 3.09, 3.06, 3.33; igea 9.29, 8.17, 7.75,
-/// 7.34, 8.32; turbineblade ×1 59.5, 49.1, 45.1, 46.0, 51.2. More steps fit the
-/// unconstrained Q ever better and the constrained systems worse.
+/// 7.34, 8.32; turbineblade ×1 59.5, 49.1, 45.1, 46.0, 51.2. More steps hurt,
+/// presumably because they fit the unconstrained Q ever better and the constrained
+/// systems worse.
 pub const ENERGY_STEPS: usize = 2;
 /// Smoothing steps (products with the level's operator) before and after each
 /// coarse correction. Two cost 5 fine-level products per CG iteration, three 7:
