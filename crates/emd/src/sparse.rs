@@ -125,12 +125,15 @@ impl Csr {
         }
     }
 
-    /// The entries of A · B on B's own pattern (A square): entry k is
-    /// (A·B)_{i, cols[k]} for the row i that holds k. The rest of the product is
-    /// never formed, so its cost is that of the full product without its fill.
-    pub(crate) fn multiply_on_pattern(&self, b: &Csr) -> Vec<f64> {
+    /// The entries of A · B on B's pattern (A square), where B has the structure of
+    /// `b` and the entries `values` (`b`'s own values are not read, so one pattern
+    /// serves several matrices): entry k is (A·B)_{i, cols[k]} for the row i that
+    /// holds k. The rest of the product is never formed, so its cost is that of the
+    /// full product without its fill.
+    pub(crate) fn multiply_on_pattern(&self, b: &Csr, values: &[f64]) -> Vec<f64> {
         debug_assert_eq!(self.n_cols, b.n_rows());
         debug_assert_eq!(self.n_rows(), b.n_rows());
+        debug_assert_eq!(values.len(), b.cols.len());
         let n = self.n_rows();
         let blocks: Vec<Vec<f64>> = (0..n.div_ceil(ROWS_PER_TASK))
             .into_par_iter()
@@ -142,14 +145,14 @@ impl Csr {
                 let mut slot = vec![u32::MAX; b.n_cols];
                 for i in rows {
                     let start = b.offsets[i];
-                    let own = b.row(i).0;
+                    let own = &b.cols[start..b.offsets[i + 1]];
                     for (k, &j) in own.iter().enumerate() {
                         slot[j as usize] = k as u32;
                     }
                     let (ks, aik) = self.row(i);
                     for (&k, &a) in ks.iter().zip(aik) {
-                        let (js, bkj) = b.row(k as usize);
-                        for (&j, &bv) in js.iter().zip(bkj) {
+                        let entries = b.offsets[k as usize]..b.offsets[k as usize + 1];
+                        for (&j, &bv) in b.cols[entries.clone()].iter().zip(&values[entries]) {
                             let s = slot[j as usize];
                             if s != u32::MAX {
                                 out[start - base + s as usize] += a * bv;
@@ -289,8 +292,14 @@ mod tests {
         let a = example(6, 6, 3);
         let b = example(6, 4, 4);
         let full = dense(&a.multiply_scaled(None, &b));
-        let on_pattern = a.multiply_on_pattern(&b);
+        let on_pattern = a.multiply_on_pattern(&b, &b.vals);
         assert_eq!(on_pattern.len(), b.nnz());
+        // Only the pattern of its second argument is read.
+        let pattern_only = Csr {
+            vals: Vec::new(),
+            ..b.clone()
+        };
+        assert_eq!(a.multiply_on_pattern(&pattern_only, &b.vals), on_pattern);
         for (i, full_row) in full.iter().enumerate() {
             let entries = b.offsets[i]..b.offsets[i + 1];
             for (&j, &value) in b.cols[entries.clone()].iter().zip(&on_pattern[entries]) {

@@ -14,8 +14,9 @@
 //! [`super::multilevel`] for Q_FF itself, with aggregates and prolongators taken from
 //! the Laplacian without its negative weights ([`positive_weight_guide`]; its kernel,
 //! the constants, Q shares), the prolongators' energy in Q then lowered over their
-//! pattern, and the constraints eliminated in the Galerkin coarse operators. Its hierarchy depends only on the mesh; per fit the constrained rows
-//! update it and each smoothed level's spectrum is re-estimated. Measured against the
+//! pattern, and the constraints eliminated in the Galerkin coarse operators. Its
+//! hierarchy depends only on the mesh; per fit the constrained rows update it and
+//! each smoothed level's spectrum is re-estimated. Measured against the
 //! alternative B = (−L_FF)⁻¹ M_F (−L_FF)⁻¹ (two Laplacian V-cycles, exact on
 //! Q_FF's first term): 10–40% fewer iterations on icospheres and on lion's
 //! conformal sphere (docs/EMD.md).

@@ -302,7 +302,9 @@ fn energy_minimised(a: &Csr, mut p: Csr, steps: usize) -> Csr {
         .iter()
         .map(|&d| if d > 0.0 { 1.0 / d } else { 0.0 })
         .collect();
-    let offsets = p.offsets.clone();
+    // P's values change below; its pattern, shared by every iterate, does not.
+    let mut values = std::mem::take(&mut p.vals);
+    let offsets = &p.offsets;
     let zero_row_sums = |x: &mut [f64]| {
         for row in offsets.windows(2) {
             let row = &mut x[row[0]..row[1]];
@@ -320,23 +322,24 @@ fn energy_minimised(a: &Csr, mut p: Csr, steps: usize) -> Csr {
         z
     };
     // r = −(A P) projected: the descent direction of ½ trace(Pᵀ A P).
-    let mut r: Vec<f64> = a.multiply_on_pattern(&p).iter().map(|v| -v).collect();
+    let mut r: Vec<f64> = a
+        .multiply_on_pattern(&p, &values)
+        .iter()
+        .map(|v| -v)
+        .collect();
     zero_row_sums(&mut r);
     let mut z = precondition(&r);
     let mut rz = dot(&r, &z);
-    let mut direction = Csr {
-        vals: z.clone(),
-        ..p.clone()
-    };
+    let mut direction = z.clone();
     for _ in 0..steps {
-        let mut w = a.multiply_on_pattern(&direction);
+        let mut w = a.multiply_on_pattern(&p, &direction);
         zero_row_sums(&mut w);
-        let curvature = dot(&direction.vals, &w);
+        let curvature = dot(&direction, &w);
         if !(curvature > 0.0 && rz > 0.0) {
             break;
         }
         let alpha = rz / curvature;
-        for (pv, dv) in p.vals.iter_mut().zip(&direction.vals) {
+        for (pv, dv) in values.iter_mut().zip(&direction) {
             *pv += alpha * dv;
         }
         for (rv, wv) in r.iter_mut().zip(&w) {
@@ -346,10 +349,11 @@ fn energy_minimised(a: &Csr, mut p: Csr, steps: usize) -> Csr {
         let rz_next = dot(&r, &z);
         let beta = rz_next / rz;
         rz = rz_next;
-        for (dv, zv) in direction.vals.iter_mut().zip(&z) {
+        for (dv, zv) in direction.iter_mut().zip(&z) {
             *dv = zv + beta * *dv;
         }
     }
+    p.vals = values;
     p
 }
 
@@ -817,7 +821,7 @@ mod tests {
 
     /// trace(Pᵀ A P): P vanishes off its pattern, so the pattern's entries suffice.
     fn energy(a: &Csr, p: &Csr) -> f64 {
-        dot(&p.vals, &a.multiply_on_pattern(p))
+        dot(&p.vals, &a.multiply_on_pattern(p, &p.vals))
     }
 
     fn row_sums(p: &Csr) -> Vec<f64> {
