@@ -5,9 +5,16 @@
 //! [`StopRule`], capped by `max_sifts`, or when h runs out of extrema (fewer than two
 //! maxima or minima); h is then an IMF and is subtracted from the remainder. IMFs are
 //! extracted until `max_imfs`, or until the remainder has fewer than two maxima or
-//! fewer than two minima, or until a sifted IMF is at the signal's rounding level
-//! (max|c| ≤ 64ε·max|x|, e.g. a constant remainder, whose envelopes reproduce it):
-//! that remainder is the residual.
+//! fewer than two minima, or has at least as many extrema (maxima + minima) as the
+//! remainder the last IMF came from, or until a sifted IMF is at the signal's
+//! rounding level (max|c| ≤ 64ε·max|x|, e.g. a constant remainder, whose envelopes
+//! reproduce it): that remainder is the residual.
+//!
+//! Why the extrema rule: each IMF takes the finest oscillation out of its remainder,
+//! so the next remainder (the sum of the mean envelopes) must be coarser. One that is
+//! not shows the envelopes themselves making extrema, and more IMFs would only be
+//! their artefacts: surface envelopes of a few extrema on meshes with protrusions did
+//! this for up to the 64-IMF cap (docs/EMD.md, "Sifting, stopping, IMFs").
 //!
 //! The residual is recomputed at the end as x − Σ_k c_k with a compensated
 //! (Neumaier) sum of the IMFs, so that summing the IMFs in order and then the residual
@@ -503,6 +510,8 @@ impl Decomposer {
         let (mut max_values, mut min_values) = (Vec::new(), Vec::new());
         let mut partials: Vec<SiftStats> = Vec::new();
         let mut sifts_done = 0u64;
+        // Extrema of the remainder the last IMF was sifted from (see the module doc).
+        let mut previous_extrema = usize::MAX;
 
         'imfs: for imf_index in 0..opts.max_imfs as usize {
             h.copy_from_slice(&remainder);
@@ -516,9 +525,11 @@ impl Decomposer {
             self.adjacency
                 .find_extrema_into(&h, &mut flags, &mut maxima, &mut minima);
             times.extrema += t.elapsed().as_secs_f64();
-            if maxima.len() < 2 || minima.len() < 2 {
+            let extrema = maxima.len() + minima.len();
+            if maxima.len() < 2 || minima.len() < 2 || extrema >= previous_extrema {
                 break 'imfs;
             }
+            previous_extrema = extrema;
             let first = ExtremaCount {
                 maxima: maxima.len(),
                 minima: minima.len(),

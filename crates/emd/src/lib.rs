@@ -5,7 +5,8 @@
 //! a [`Signal`] gives channels (radius, xyz or arbitrary values); each channel is
 //! sifted: local [`Extrema`] on the 1-ring graph with an exact (value, index)
 //! tie-break, upper and lower [`Envelope`]s interpolating them, h ← h − mean, until a
-//! [`StopRule`] holds; IMFs are extracted until the remainder has too few extrema.
+//! [`StopRule`] holds; IMFs are extracted until the remainder has too few extrema, or no
+//! fewer than the remainder before it.
 //! The result, a [`Decomposition`], is lossless (Σ IMFs + residual = signal to
 //! ≤ 1e-12·max|x|), deterministic (bit-identical for any rayon pool size) and
 //! invariant under rotations of mesh and sphere.

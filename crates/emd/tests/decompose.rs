@@ -410,6 +410,104 @@ fn a_constant_signal_is_its_own_residual() {
     }
 }
 
+/// An envelope that interpolates like the biharmonic one but adds a fixed vertex
+/// pattern, a tenth of the data's spread, away from the extrema: an engine that makes
+/// extrema of its own, as surface envelopes of a few extrema did on meshes with
+/// protrusions.
+struct ExtremaMaking {
+    inner: Biharmonic,
+    pattern: Vec<f64>,
+}
+
+impl Envelope for ExtremaMaking {
+    fn name(&self) -> &'static str {
+        "extrema-making"
+    }
+
+    fn fit(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<empiq_emd::EnvelopeFit, EmdError> {
+        let fit = self.inner.fit(vertices, values, out)?;
+        let (lo, hi) = values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &z| {
+                (l.min(z), h.max(z))
+            });
+        let amplitude = 0.1 * (hi - lo);
+        let mut constrained = vec![false; out.len()];
+        for &v in vertices {
+            constrained[v as usize] = true;
+        }
+        for ((o, p), c) in out.iter_mut().zip(&self.pattern).zip(constrained) {
+            if !c {
+                *o += amplitude * p;
+            }
+        }
+        Ok(fit)
+    }
+}
+
+/// IMF extraction stops when the remainder is no coarser than the one the last IMF
+/// came from, instead of running to the IMF cap on envelope artefacts; the rule does
+/// not cut a decomposition whose remainders do get coarser.
+#[test]
+fn extraction_stops_when_the_remainder_is_no_coarser() {
+    use empiq_emd::Decomposer;
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let n = mesh.vertex_count();
+    let x = smooth_random_field(&sphere, 5, 0.05);
+    let o = EmdOptions {
+        max_imfs: 12,
+        ..Default::default()
+    };
+    let op = std::sync::Arc::new(sphere_operator(&mesh, &sphere));
+    let engine = |seed| {
+        Box::new(ExtremaMaking {
+            inner: Biharmonic::new(op.clone(), 2),
+            pattern: noise(seed, n),
+        }) as Box<dyn Envelope>
+    };
+    let mut decomposer = Decomposer::with_envelopes(&mesh, &o, engine(7), engine(8)).unwrap();
+    let d = decomposer.decompose(&x, &mut quiet()).unwrap();
+    let remainder_extrema: Vec<usize> = d
+        .diagnostics
+        .iter()
+        .map(|g| g.first_sift.maxima + g.first_sift.minima)
+        .collect();
+    assert!(
+        (1..12).contains(&d.imf_count()),
+        "{} IMFs, remainders' extrema {remainder_extrema:?}",
+        d.imf_count()
+    );
+    assert!(
+        remainder_extrema.windows(2).all(|w| w[1] < w[0]),
+        "{remainder_extrema:?}"
+    );
+    let last = find_extrema(&mesh, &d.residual).unwrap();
+    let residual_extrema = last.maxima.len() + last.minima.len();
+    assert!(
+        residual_extrema >= *remainder_extrema.last().unwrap()
+            && last.maxima.len() >= 2
+            && last.minima.len() >= 2,
+        "residual {residual_extrema} extrema after {remainder_extrema:?}"
+    );
+    let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(lossless_error(&d, &x) <= 1e-12 * max_abs);
+
+    // The same signal with the plain engine: every remainder is coarser than the last,
+    // and extraction ends because the residual runs out of extrema.
+    let d = run(&mesh, &sphere, &x, &o);
+    let last = find_extrema(&mesh, &d.residual).unwrap();
+    assert!(
+        last.maxima.len() < 2 || last.minima.len() < 2,
+        "{:?}",
+        d.diagnostics
+    );
+}
+
 #[test]
 fn bad_input_is_rejected_with_the_offending_index() {
     let mesh = icosphere(2);
@@ -494,10 +592,15 @@ fn stopping_rules_and_caps_are_reported() {
             "{stop}: {:?}",
             d.diagnostics
         );
-        // The last remainder has too few extrema to continue (or the IMF cap was hit).
+        // The last remainder has too few extrema to continue, or is no coarser than
+        // the last IMF's (or the IMF cap was hit).
         let last = find_extrema(&mesh, &d.residual).unwrap();
+        let first = d.diagnostics.last().unwrap().first_sift;
         assert!(
-            last.maxima.len() < 2 || last.minima.len() < 2 || d.imf_count() == o.max_imfs as usize,
+            last.maxima.len() < 2
+                || last.minima.len() < 2
+                || last.maxima.len() + last.minima.len() >= first.maxima + first.minima
+                || d.imf_count() == o.max_imfs as usize,
             "{stop}"
         );
         assert!(d.orthogonality_index.is_finite());
