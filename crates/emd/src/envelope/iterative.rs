@@ -21,6 +21,10 @@
 //! Q_FF's first term): 10–40% fewer iterations on icospheres and on lion's
 //! conformal sphere (docs/EMD.md).
 //!
+//! Numbering: the operator renumbers its unknowns by reverse Cuthill–McKee
+//! ([`super::renumber`]) for the locality of its products and the shape of its
+//! aggregates; fits map the constraints in and the envelope out.
+//!
 //! Iteration: conjugate gradients on Q_FF, warm-started from the sifting loop's
 //! guess ([`Envelope::warm_start_hint`]: after a sift ±(U − L)/2, since the next
 //! sift interpolates h − (U + L)/2 at nearly the same extrema; at a new IMF the
@@ -55,6 +59,7 @@ use rayon::prelude::*;
 use super::biharmonic::{BiharmonicSystem, require_constraints};
 use super::green::{self, GreenCache, column_limit};
 use super::multilevel::{ConstrainedCycle, ENERGY_STEPS, Hierarchy, PROLONGATOR_SMOOTHING};
+use super::renumber::Renumbering;
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, chunk_partials, dot};
@@ -84,6 +89,8 @@ const LAPLACE_PROLONGATOR_SMOOTHING: usize = 1;
 /// The mesh-dependent part of the iterative engine: the multigrid hierarchy of Q, and
 /// what the Green's-function path needs.
 pub struct IterativeOperator {
+    /// The internal numbering of every vector and matrix below ([`super::renumber`]).
+    order: Renumbering,
     hierarchy: Hierarchy,
     /// L (libigl sign), until the Laplacian solver is built from it.
     laplacian: Mutex<Option<Csr>>,
@@ -127,13 +134,22 @@ impl IterativeOperator {
         )?)
     }
 
-    /// The multigrid hierarchy of an assembled system.
+    /// The multigrid hierarchy of an assembled system, renumbered.
     pub(crate) fn from_system(system: BiharmonicSystem) -> Result<Self, EmdError> {
-        let guide = positive_weight_guide(&system.laplacian);
+        let order = Renumbering::reverse_cuthill_mckee(&system.laplacian);
+        let BiharmonicSystem { laplacian, mass, q } = system;
+        let laplacian = order.matrix(&laplacian);
+        let q = order.matrix(&q);
+        let mut internal_mass = vec![0.0; mass.len()];
+        order.to_internal(&mass, &mut internal_mass);
+        let guide = positive_weight_guide(&laplacian);
+        let hierarchy = Hierarchy::new(q, &guide, PROLONGATOR_SMOOTHING, ENERGY_STEPS)
+            .map_err(|e| in_caller_numbering(&order, e))?;
         Ok(Self {
-            hierarchy: Hierarchy::new(system.q, &guide, PROLONGATOR_SMOOTHING, ENERGY_STEPS)?,
-            laplacian: Mutex::new(Some(system.laplacian)),
-            mass: system.mass,
+            order,
+            hierarchy,
+            laplacian: Mutex::new(Some(laplacian)),
+            mass: internal_mass,
             laplace: OnceLock::new(),
         })
     }
@@ -165,9 +181,26 @@ impl IterativeOperator {
                 let mut negated = laplacian;
                 negated.vals.iter_mut().for_each(|w| *w = -*w);
                 Hierarchy::new(negated, &guide, LAPLACE_PROLONGATOR_SMOOTHING, 0)
+                    .map_err(|e| in_caller_numbering(&self.order, e))
             })
             .as_ref()
             .map_err(Clone::clone)
+    }
+}
+
+/// `error` with its vertex index (an internal id) in the caller's numbering.
+fn in_caller_numbering(order: &Renumbering, error: EmdError) -> EmdError {
+    match error {
+        EmdError::DegenerateOperator {
+            domain,
+            index,
+            detail,
+        } => EmdError::DegenerateOperator {
+            domain,
+            index: order.external(index),
+            detail,
+        },
+        other => other,
     }
 }
 
@@ -464,6 +497,10 @@ fn mass_gram(columns: &[f64], mass: &[f64], k: usize) -> Vec<f64> {
 /// Iterative biharmonic envelope engine: shares an operator, owns its work space.
 pub struct BiharmonicCg {
     op: Arc<IterativeOperator>,
+    /// The fit's constraints and envelope in the operator's internal numbering.
+    vertices: Vec<u32>,
+    values: Vec<f64>,
+    envelope: Vec<f64>,
     /// Conjugate gradients on Q_FF; its cycle holds the current constraints.
     pcg: ConstrainedPcg,
     /// The previous envelope (valid when `warm` is true).
@@ -485,6 +522,9 @@ impl BiharmonicCg {
         let n = op.vertex_count();
         Self {
             pcg: ConstrainedPcg::new(&op.hierarchy),
+            vertices: Vec::new(),
+            values: Vec::new(),
+            envelope: vec![0.0; n],
             previous: vec![0.0; n],
             warm: false,
             scratch: vec![0.0; n],
@@ -647,7 +687,10 @@ impl BiharmonicCg {
             self.warm = false;
             return Err(EmdError::SolverFailed {
                 envelope: "biharmonic",
-                detail: format!("conjugate gradients produced a non-finite value at vertex {i}"),
+                detail: format!(
+                    "conjugate gradients produced a non-finite value at vertex {}",
+                    self.op.order.external(i)
+                ),
             });
         }
         Ok(CgReport {
@@ -673,25 +716,38 @@ impl Envelope for BiharmonicCg {
     ) -> Result<EnvelopeFit, EmdError> {
         debug_assert_eq!(out.len(), self.op.vertex_count());
         require_constraints(vertices)?;
+        let (mut ids, mut zs, mut envelope) = (
+            std::mem::take(&mut self.vertices),
+            std::mem::take(&mut self.values),
+            std::mem::take(&mut self.envelope),
+        );
+        self.op
+            .order
+            .constraints(vertices, values, &mut ids, &mut zs);
         // The choice depends on the data only, so it stays deterministic.
-        let few = if vertices.len() <= self.few_limit {
-            self.fit_few(vertices, values, out).ok()
+        let few = if ids.len() <= self.few_limit {
+            self.fit_few(&ids, &zs, &mut envelope).ok()
         } else {
             None
         };
-        self.last = match few {
-            Some(report) => report,
-            None => self.fit_constrained(vertices, values, out)?,
+        let report = match few {
+            Some(report) => Ok(report),
+            None => self.fit_constrained(&ids, &zs, &mut envelope),
         };
-        self.previous.copy_from_slice(out);
-        self.warm = true;
+        if report.is_ok() {
+            self.op.order.to_external(&envelope, out);
+            std::mem::swap(&mut self.previous, &mut envelope);
+            self.warm = true;
+        }
+        (self.vertices, self.values, self.envelope) = (ids, zs, envelope);
+        self.last = report?;
         Ok(EnvelopeFit::default())
     }
 
     /// The guess replaces the previous envelope as the next start (still only taken
     /// when its residual beats a zero start's).
     fn warm_start_hint(&mut self, guess: &[f64]) {
-        self.previous.copy_from_slice(guess);
+        self.op.order.to_internal(guess, &mut self.previous);
         self.warm = true;
     }
 }
@@ -911,10 +967,13 @@ pub(super) mod tests {
                 .unwrap(),
         );
         let mut engine = BiharmonicCg::new(op.clone());
+        let (mut internal, mut internal_values) = (Vec::new(), Vec::new());
+        op.order
+            .constraints(&vertices, &values, &mut internal, &mut internal_values);
         engine
             .pcg
             .cycle
-            .constrain(&op.hierarchy, &vertices)
+            .constrain(&op.hierarchy, &internal)
             .unwrap();
         // Smoothers tuned to a spectrum 50 times too narrow amplify its top.
         engine.pcg.cycle.scale_bounds(0.02);

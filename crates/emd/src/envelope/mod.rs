@@ -11,6 +11,7 @@ mod dense;
 mod green;
 mod iterative;
 pub mod multilevel;
+mod renumber;
 
 pub(crate) use biharmonic::BiharmonicSystem;
 pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS};
