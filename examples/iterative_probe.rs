@@ -10,7 +10,8 @@
 //! `PROBE_SURFACE` the envelopes use the surface, not the sphere, and with
 //! `PROBE_NO_DIRECT` the direct solve (and its comparison) is skipped, and with
 //! `PROBE_LAPLACIAN=cotangent` the envelopes use the mesh's own cotangent Laplacian
-//! instead of the default intrinsic Delaunay one. `MESH` may also be `icosphere:N`.
+//! instead of the default intrinsic Delaunay one, and with `PROBE_SHUFFLE=SEED` the
+//! vertices are put in a pseudo-random order first. `MESH` may also be `icosphere:N`.
 //! With `PROBE_SIFTS=N` it then sifts the radius N times as a decomposition does
 //! (upper and lower fits side by side, each warm-started with ±(U − L)/2 of the
 //! previous sift) and prints the extrema, iterations and time of every sift.
@@ -55,6 +56,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             None => seed.parse()?,
         };
         soup = empiquency::mesh::shapes::with_radial_noise(soup, amplitude.parse()?, seed);
+    }
+    if let Ok(seed) = std::env::var("PROBE_SHUFFLE") {
+        soup = shuffled(soup, seed.parse()?);
     }
     let mesh = SphereMesh::from_soup(soup)?;
     let sphere = if std::env::var_os("PROBE_SURFACE").is_some() {
@@ -187,4 +191,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         engines[1].warm_start_hint(&lower);
     }
     Ok(())
+}
+
+/// The soup with its vertices in a pseudo-random order (Fisher–Yates driven by a
+/// 64-bit linear congruential generator from `seed`), for timing the engines on a
+/// file in no useful order.
+fn shuffled(mut soup: empiquency::mesh::TriangleSoup, seed: u64) -> empiquency::mesh::TriangleSoup {
+    let n = soup.positions.len();
+    let mut state = seed;
+    let mut order: Vec<usize> = (0..n).collect();
+    for i in (1..n).rev() {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        order.swap(i, (state >> 33) as usize % (i + 1));
+    }
+    let mut new_id = vec![0u32; n];
+    for (k, &v) in order.iter().enumerate() {
+        new_id[v] = k as u32;
+    }
+    soup.positions = order.iter().map(|&v| soup.positions[v]).collect();
+    for corner in soup.triangles.iter_mut().flatten() {
+        *corner = new_id[*corner as usize];
+    }
+    soup
 }
