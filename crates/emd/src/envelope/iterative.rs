@@ -138,8 +138,8 @@ impl IterativeOperator {
     pub(crate) fn from_system(system: BiharmonicSystem) -> Result<Self, EmdError> {
         let order = Renumbering::reverse_cuthill_mckee(&system.laplacian);
         let BiharmonicSystem { laplacian, mass, q } = system;
-        let laplacian = order.matrix(&laplacian);
-        let q = order.matrix(&q);
+        let laplacian = order.matrix(laplacian);
+        let q = order.matrix(q);
         let mut internal_mass = vec![0.0; mass.len()];
         order.to_internal(&mass, &mut internal_mass);
         let guide = positive_weight_guide(&laplacian);

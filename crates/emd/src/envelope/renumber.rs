@@ -97,29 +97,26 @@ impl Renumbering {
     }
 
     /// P A Pᵀ: `a` (square, caller numbering) in internal numbering, columns sorted.
-    pub(crate) fn matrix(&self, a: &Csr) -> Csr {
-        let rows: Vec<(Vec<u32>, Vec<f64>)> = self
-            .external_of
-            .par_iter()
-            .with_min_len(CHUNK)
-            .map(|&v| {
-                let (cs, vs) = a.row(v as usize);
-                let mut entries: Vec<(u32, f64)> = cs
-                    .iter()
-                    .zip(vs)
-                    .map(|(&c, &x)| (self.internal_of[c as usize], x))
-                    .collect();
-                entries.sort_unstable_by_key(|e| e.0);
-                entries.into_iter().unzip()
-            })
-            .collect();
-        let mut offsets = Vec::with_capacity(rows.len() + 1);
+    /// Takes `a` so that only one copy of the entries lives beside the result.
+    pub(crate) fn matrix(&self, a: Csr) -> Csr {
+        let mut offsets = Vec::with_capacity(a.n_rows() + 1);
         let mut cols = Vec::with_capacity(a.nnz());
         let mut vals = Vec::with_capacity(a.nnz());
+        let mut entries: Vec<(u32, f64)> = Vec::new();
         offsets.push(0);
-        for (cs, vs) in rows {
-            cols.extend_from_slice(&cs);
-            vals.extend_from_slice(&vs);
+        for &v in &self.external_of {
+            let (cs, vs) = a.row(v as usize);
+            entries.clear();
+            entries.extend(
+                cs.iter()
+                    .zip(vs)
+                    .map(|(&c, &x)| (self.internal_of[c as usize], x)),
+            );
+            entries.sort_unstable_by_key(|e| e.0);
+            for &(c, x) in &entries {
+                cols.push(c);
+                vals.push(x);
+            }
             offsets.push(cols.len());
         }
         Csr {
@@ -251,7 +248,7 @@ mod tests {
         let n = 50;
         let a = scrambled_path(n);
         let order = Renumbering::reverse_cuthill_mckee(&a);
-        let b = order.matrix(&a);
+        let b = order.matrix(a.clone());
         // Bandwidth 1: every entry is on the diagonal or next to it.
         for i in 0..n {
             for &j in b.row(i).0 {
