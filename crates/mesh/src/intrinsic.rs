@@ -66,6 +66,16 @@ impl IntrinsicDelaunay {
     /// Panics if a triangle names a vertex beyond `positions` (as
     /// [`crate::cotangent_laplacian`] does); validated meshes never do.
     pub fn new(positions: &[Vec3], triangles: &[[u32; 3]]) -> Self {
+        let edge_count = (triangles.len() * 3 / 2).max(1);
+        Self::with_flip_cap(
+            positions,
+            triangles,
+            MAX_FLIPS_PER_EDGE.saturating_mul(edge_count),
+        )
+    }
+
+    /// [`Self::new`] with the flips capped at `cap` instead.
+    fn with_flip_cap(positions: &[Vec3], triangles: &[[u32; 3]], cap: usize) -> Self {
         let corner_count = triangles.len() * 3;
         let tail: Vec<u32> = triangles.iter().flatten().copied().collect();
         let next: Vec<u32> = (0..corner_count as u32)
@@ -85,7 +95,7 @@ impl IntrinsicDelaunay {
             flips: 0,
             fully_delaunay: true,
         };
-        triangulation.flip_to_delaunay();
+        triangulation.flip_to_delaunay(cap);
         triangulation
     }
 
@@ -174,10 +184,10 @@ impl IntrinsicDelaunay {
         side(h) + side(self.twin[h] as usize)
     }
 
-    fn flip_to_delaunay(&mut self) {
+    /// Flips non-Delaunay edges until none is left or `cap` flips were made.
+    fn flip_to_delaunay(&mut self, cap: usize) {
         let corner_count = self.tail.len();
         let edge_count = corner_count / 2;
-        let cap = MAX_FLIPS_PER_EDGE.saturating_mul(edge_count.max(1));
         // One stack entry per edge, named by its smaller half-edge.
         let representative = |twin: &[u32], h: usize| {
             let t = twin[h];
@@ -311,10 +321,15 @@ mod tests {
         min
     }
 
-    /// What every flipped triangulation must keep: no negative weight, L · 1 = 0,
+    /// What a fully Delaunay triangulation must keep: no negative weight, L · 1 = 0,
     /// and the area of the mesh.
     fn assert_sound_after_flips(soup: &TriangleSoup, idt: &IntrinsicDelaunay, l: &CsMat<f64>) {
         assert!(off_diagonal_min(l) >= -1e-12, "{}", off_diagonal_min(l));
+        assert_consistent(soup, idt, l);
+    }
+
+    /// What any flipped triangulation keeps, Delaunay or not: L · 1 = 0 and the area.
+    fn assert_consistent(soup: &TriangleSoup, idt: &IntrinsicDelaunay, l: &CsMat<f64>) {
         for row in l.outer_iterator() {
             let sum: f64 = row.iter().map(|(_, v)| v).sum();
             assert!(sum.abs() < 1e-9, "{sum}");
@@ -371,6 +386,27 @@ mod tests {
             e
         };
         assert!(energy(&l) <= energy(&cot) * (1.0 + 1e-12));
+    }
+
+    /// A flip count at the cap stops the flips: the triangulation is reported as not
+    /// fully Delaunay, keeps the area and L · 1 = 0, and is finite.
+    #[test]
+    fn the_flip_cap_stops_the_flips_and_leaves_a_sound_triangulation() {
+        let mut soup = shapes::icosphere(3);
+        for p in &mut soup.positions {
+            p.x *= 6.0;
+        }
+        let full = IntrinsicDelaunay::new(&soup.positions, &soup.triangles);
+        assert!(full.flips() >= 4 && full.fully_delaunay());
+        let cap = full.flips() / 2;
+        let capped = IntrinsicDelaunay::with_flip_cap(&soup.positions, &soup.triangles, cap);
+        assert_eq!(capped.flips(), cap);
+        assert!(!capped.fully_delaunay());
+        let l = capped.laplacian();
+        assert!(l.data().iter().all(|v| v.is_finite()));
+        assert_consistent(&soup, &capped, &l);
+        // Negative weights are left, which the full flips remove.
+        assert!(off_diagonal_min(&l) < -1e-12);
     }
 
     /// A triangle flattened to a segment (a vertex moved onto its opposite edge) has
