@@ -24,23 +24,39 @@ impl Csr {
     /// Converts an sprs matrix (either storage), sorting the columns of each row.
     pub(crate) fn from_sprs(m: &sprs::CsMat<f64>) -> Self {
         let m = if m.is_csr() { m.clone() } else { m.to_csr() };
-        let mut offsets = Vec::with_capacity(m.rows() + 1);
-        let mut cols = Vec::with_capacity(m.nnz());
-        let mut vals = Vec::with_capacity(m.nnz());
+        let mut rows = m.outer_iterator();
+        Self::from_rows(m.rows(), m.cols(), m.nnz(), |_, entries| {
+            let row = rows.next().expect("one sprs row per row");
+            entries.extend(row.iter().map(|(c, v)| (c as u32, *v)));
+        })
+    }
+
+    /// Builds a matrix row by row: `fill(i, entries)` appends row i's entries, each
+    /// column once, in any order (`entries` arrives empty); they are stored sorted by
+    /// column. `nnz` is the expected number of entries, for the allocations.
+    pub(crate) fn from_rows(
+        n_rows: usize,
+        n_cols: usize,
+        nnz: usize,
+        mut fill: impl FnMut(usize, &mut Vec<(u32, f64)>),
+    ) -> Self {
+        let mut offsets = Vec::with_capacity(n_rows + 1);
+        let mut cols = Vec::with_capacity(nnz);
+        let mut vals = Vec::with_capacity(nnz);
         offsets.push(0);
-        let mut entries: Vec<(usize, f64)> = Vec::new();
-        for row in m.outer_iterator() {
+        let mut entries: Vec<(u32, f64)> = Vec::new();
+        for i in 0..n_rows {
             entries.clear();
-            entries.extend(row.iter().map(|(c, v)| (c, *v)));
+            fill(i, &mut entries);
             entries.sort_unstable_by_key(|e| e.0);
             for &(c, v) in &entries {
-                cols.push(c as u32);
+                cols.push(c);
                 vals.push(v);
             }
             offsets.push(cols.len());
         }
         Self {
-            n_cols: m.cols(),
+            n_cols,
             offsets,
             cols,
             vals,

@@ -99,32 +99,14 @@ impl Renumbering {
     /// P A Pᵀ: `a` (square, caller numbering) in internal numbering, columns sorted.
     /// Takes `a` so that only one copy of the entries lives beside the result.
     pub(crate) fn matrix(&self, a: Csr) -> Csr {
-        let mut offsets = Vec::with_capacity(a.n_rows() + 1);
-        let mut cols = Vec::with_capacity(a.nnz());
-        let mut vals = Vec::with_capacity(a.nnz());
-        let mut entries: Vec<(u32, f64)> = Vec::new();
-        offsets.push(0);
-        for &v in &self.external_of {
-            let (cs, vs) = a.row(v as usize);
-            entries.clear();
+        Csr::from_rows(a.n_rows(), a.n_cols, a.nnz(), |k, entries| {
+            let (cs, vs) = a.row(self.external_of[k] as usize);
             entries.extend(
                 cs.iter()
                     .zip(vs)
                     .map(|(&c, &x)| (self.internal_of[c as usize], x)),
             );
-            entries.sort_unstable_by_key(|e| e.0);
-            for &(c, x) in &entries {
-                cols.push(c);
-                vals.push(x);
-            }
-            offsets.push(cols.len());
-        }
-        Csr {
-            n_cols: a.n_cols,
-            offsets,
-            cols,
-            vals,
-        }
+        })
     }
 
     /// `internal[k] = external[caller vertex of k]`.
@@ -225,22 +207,9 @@ mod tests {
                 rows[label(i + 1) as usize].push((label(i), -1.0));
             }
         }
-        let mut offsets = vec![0];
-        let (mut cols, mut vals) = (Vec::new(), Vec::new());
-        for mut row in rows {
-            row.sort_unstable_by_key(|e| e.0);
-            for (c, v) in row {
-                cols.push(c);
-                vals.push(v);
-            }
-            offsets.push(cols.len());
-        }
-        Csr {
-            n_cols: n,
-            offsets,
-            cols,
-            vals,
-        }
+        Csr::from_rows(n, n, 3 * n, |i, entries| {
+            entries.extend_from_slice(&rows[i])
+        })
     }
 
     #[test]
