@@ -111,20 +111,12 @@ impl Renumbering {
 
     /// `internal[k] = external[caller vertex of k]`.
     pub(crate) fn to_internal(&self, external: &[f64], internal: &mut [f64]) {
-        internal
-            .par_iter_mut()
-            .zip(self.external_of.par_iter())
-            .with_min_len(CHUNK)
-            .for_each(|(x, &v)| *x = external[v as usize]);
+        gather(&self.external_of, external, internal);
     }
 
     /// `external[v] = internal[internal id of v]`.
     pub(crate) fn to_external(&self, internal: &[f64], external: &mut [f64]) {
-        external
-            .par_iter_mut()
-            .zip(self.internal_of.par_iter())
-            .with_min_len(CHUNK)
-            .for_each(|(x, &k)| *x = internal[k as usize]);
+        gather(&self.internal_of, internal, external);
     }
 
     /// Constraints in internal numbering, ascending, with their values.
@@ -148,6 +140,14 @@ impl Renumbering {
             internal_values.push(z);
         }
     }
+}
+
+/// `to[i] = from[index[i]]`, in parallel.
+fn gather(index: &[u32], from: &[f64], to: &mut [f64]) {
+    to.par_iter_mut()
+        .zip(index.par_iter())
+        .with_min_len(CHUNK)
+        .for_each(|(x, &i)| *x = from[i as usize]);
 }
 
 /// A vertex of (nearly) largest eccentricity in `seed`'s component: breadth-first
