@@ -251,36 +251,61 @@ impl BiharmonicOperator {
         let result = self.pinned.get_or_init(|| {
             let mut values = self.entry_q.clone();
             values[self.pin_entry] += self.epsilon;
-            let pattern = SymbolicSparseColMatRef::new_checked(
-                self.n,
-                self.n,
-                &self.col_ptr,
-                None,
-                &self.row_idx,
-            );
-            let mut factor = vec![0.0; self.symbolic.len_val()];
-            let mut mem = MemBuffer::new(
-                self.symbolic
-                    .factorize_numeric_llt_scratch::<f64>(par, Default::default()),
-            );
-            self.symbolic
-                .factorize_numeric_llt(
-                    &mut factor,
-                    SparseColMatRef::new(pattern, &values),
-                    Side::Lower,
-                    LltRegularization::default(),
-                    par,
-                    MemStack::new(&mut mem),
-                    Default::default(),
-                )
-                .map(|_| ())
-                .map_err(|e| format!("{e:?}"))?;
-            Ok(factor)
+            self.numeric_factor(&values, par)
         });
         result.as_deref().map_err(|e| EmdError::SolverFailed {
             envelope: "biharmonic",
             detail: format!("Cholesky of the pinned operator: {e} (is the mesh connected?)"),
         })
+    }
+
+    /// The Cholesky factor of the lower pattern with the given entry values.
+    fn numeric_factor(&self, values: &[f64], par: Par) -> Result<Vec<f64>, String> {
+        let pattern = SymbolicSparseColMatRef::new_checked(
+            self.n,
+            self.n,
+            &self.col_ptr,
+            None,
+            &self.row_idx,
+        );
+        let mut factor = vec![0.0; self.symbolic.len_val()];
+        let mut mem = MemBuffer::new(
+            self.symbolic
+                .factorize_numeric_llt_scratch::<f64>(par, Default::default()),
+        );
+        self.symbolic
+            .factorize_numeric_llt(
+                &mut factor,
+                SparseColMatRef::new(pattern, values),
+                Side::Lower,
+                LltRegularization::default(),
+                par,
+                MemStack::new(&mut mem),
+                Default::default(),
+            )
+            .map_err(|e| format!("{e:?}"))?;
+        Ok(factor)
+    }
+
+    /// Solves Q x = b in place, sequentially, for a Q that is itself positive
+    /// definite: a system whose constraints the caller has already eliminated.
+    pub(crate) fn solve_definite(&self, b: &mut [f64]) -> Result<(), EmdError> {
+        let par = Par::Seq;
+        let factor =
+            self.numeric_factor(&self.entry_q, par)
+                .map_err(|e| EmdError::SolverFailed {
+                    envelope: "biharmonic",
+                    detail: format!("Cholesky of the reduced operator: {e}"),
+                })?;
+        let llt = faer::sparse::linalg::cholesky::LltRef::new(&self.symbolic, &factor);
+        let mut mem = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, par));
+        llt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(b, self.n, 1),
+            par,
+            MemStack::new(&mut mem),
+        );
+        Ok(())
     }
 
     /// Row i of the full symmetric Q.

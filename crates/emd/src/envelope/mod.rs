@@ -7,6 +7,7 @@
 //! and lets engines keep state between sifts (factorisations, scratch buffers).
 
 mod biharmonic;
+mod coarse;
 mod dense;
 mod green;
 mod iterative;
@@ -15,6 +16,7 @@ mod renumber;
 
 pub(crate) use biharmonic::BiharmonicSystem;
 pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS};
+pub use coarse::{BACKGROUND, CoarseBiharmonic, CoarseDomain};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
 };

@@ -1,0 +1,773 @@
+//! The coarse-domain biharmonic envelope (`--solver coarse`): the biharmonic energy
+//! discretised on the spherical Delaunay triangulation of the extrema and a fixed
+//! background subset of the vertices, then interpolated to every other vertex.
+//!
+//! Why: on a million vertices every exact solve of Q_FF costs hundreds of multigrid
+//! products (docs/EMD.md, "Scaling"), yet an envelope varies only on the scale of
+//! the spacing of its extrema and of the mesh. Its unknowns can be the extrema and
+//! a spread of vertices between them; the rest follow by interpolation. Approximate
+//! by design: the envelope still equals the values at the extrema exactly (they are
+//! in every subset), and elsewhere it is a coarser discretisation of the same energy
+//! (relative L2 difference from the exact envelope about 1e-3 to 1e-4 on the
+//! corpus; docs/EMD.md has the measurements).
+//!
+//! Method:
+//! - **Background** (once per operator): vertices at least d mesh edges apart,
+//!   greedily in vertex order, with d set for about [`BACKGROUND`] of them. Spread
+//!   over the mesh, not the sphere, so that it is dense where the parametrisation
+//!   squeezes many vertices into little area (lion's relative L2 difference from
+//!   the exact envelope: 1.1e-3 with 12.7k such vertices, 1.4e-2 with 22.6k spread
+//!   evenly over the sphere).
+//! - **Triangulation** (per fit): the Delaunay triangulation of points on a sphere
+//!   is their convex hull. Stereographic projection from one of the points maps the
+//!   circles through it to lines and the others to circles, so the triangulation is
+//!   the planar Delaunay triangulation of the others (`spade`, exact predicates)
+//!   plus a fan from the pole to their planar hull.
+//! - **Solve**: Q = L M⁻¹ L of that triangulation (the options' Laplacian kind),
+//!   and Q_FF f_F = −Q_FC z over its free vertices only, by sparse Cholesky: about
+//!   the background's size whatever the number of extrema.
+//! - **Interpolation**: each vertex outside the subset is located by a visibility
+//!   walk from a triangle of its nearest background vertex (breadth-first on the
+//!   mesh, once per operator) and takes Σ λ_i (f_i + ½ g_i·(p − p_i)), with λ its
+//!   barycentric weights in the central projection onto the triangle's plane and g_i
+//!   the area-weighted gradients at the corners. The half-gradient terms make it
+//!   exact for quadratics (plain linear interpolation leaves a kink at every edge,
+//!   which sifting turns into new extrema) and vanish at the corners.
+//!
+//! Everything is a function of the data alone (vertex order, sequential Cholesky),
+//! so the result is the same bits for any thread count.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use empiq_mesh::Vec3;
+use rayon::prelude::*;
+use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
+
+use super::biharmonic::require_constraints;
+use super::{BiharmonicOperator, BiharmonicSystem, Envelope, EnvelopeFit, check_range};
+use crate::error::EmdError;
+use crate::numeric::CHUNK;
+use crate::options::LaplacianKind;
+use crate::sparse::Csr;
+
+/// Target size of the background subset. Per fit the solve costs about 0.4 s at this
+/// size; at 14k vertices igea's envelopes were 7.7e-4 from the exact ones (relative
+/// L2), at 36k 3.7e-4 (docs/EMD.md).
+pub const BACKGROUND: usize = 50_000;
+
+/// A point of the projected plane that remembers its subset index.
+#[derive(Clone, Copy)]
+struct Site {
+    position: Point2<f64>,
+    index: u32,
+}
+
+impl HasPosition for Site {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.position
+    }
+}
+
+/// Triangles (counter-clockwise seen from outside) of the Delaunay triangulation
+/// of distinct unit vectors, at least four, not all on one great circle.
+pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<Vec<[u32; 3]>, String> {
+    let n = points.len();
+    if n < 4 {
+        return Err(format!("{n} points cannot span a sphere"));
+    }
+    let pole = points[0];
+    let helper = if pole.x.abs() < 0.9 {
+        Vec3::x()
+    } else {
+        Vec3::y()
+    };
+    let e1 = pole.cross(&helper).normalize();
+    let e2 = pole.cross(&e1);
+    let sites: Vec<Site> = points[1..]
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let scale = 1.0 / (1.0 - p.dot(&pole));
+            Site {
+                position: Point2::new(p.dot(&e1) * scale, p.dot(&e2) * scale),
+                index: i as u32 + 1,
+            }
+        })
+        .collect();
+    if sites
+        .iter()
+        .any(|s| !(s.position.x.is_finite() && s.position.y.is_finite()))
+    {
+        return Err("a point coincides with the projection pole".into());
+    }
+    let planar: DelaunayTriangulation<Site> =
+        DelaunayTriangulation::bulk_load(sites).map_err(|e| format!("{e:?}"))?;
+    if planar.num_vertices() != n - 1 {
+        return Err(format!(
+            "{} of {} points coincide",
+            n - 1 - planar.num_vertices(),
+            n - 1
+        ));
+    }
+    let oriented = |t: [u32; 3]| {
+        let [a, b, c] = t.map(|i| points[i as usize]);
+        if a.dot(&b.cross(&c)) >= 0.0 {
+            t
+        } else {
+            [t[0], t[2], t[1]]
+        }
+    };
+    let mut triangles: Vec<[u32; 3]> = planar
+        .inner_faces()
+        .map(|f| oriented(f.vertices().map(|v| v.data().index)))
+        .collect();
+    triangles.extend(
+        planar
+            .convex_hull()
+            .map(|e| oriented([0, e.from().data().index, e.to().data().index])),
+    );
+    if triangles.len() != 2 * n - 4 {
+        return Err(format!(
+            "{} triangles for {n} points (expected {}): points on one great circle?",
+            triangles.len(),
+            2 * n - 4
+        ));
+    }
+    Ok(triangles)
+}
+
+/// The per-operator part: sphere positions, background subset and location hints.
+pub struct CoarseDomain {
+    sphere: Vec<Vec3>,
+    background: Vec<u32>,
+    /// Per vertex: a nearby background vertex (breadth-first on the mesh).
+    nearest: Vec<u32>,
+    laplacian: LaplacianKind,
+}
+
+impl std::fmt::Debug for CoarseDomain {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CoarseDomain")
+            .field("vertices", &self.sphere.len())
+            .field("background", &self.background.len())
+            .finish()
+    }
+}
+
+impl CoarseDomain {
+    /// The domain of unit-sphere positions `sphere` with the mesh's `triangles`,
+    /// with about `background` background vertices.
+    pub fn new(
+        sphere: &[Vec3],
+        triangles: &[[u32; 3]],
+        laplacian: LaplacianKind,
+        background: usize,
+    ) -> Self {
+        let n = sphere.len();
+        let adjacency = VertexAdjacency::new(n, triangles);
+        let chosen = spread_subset(&adjacency, background);
+        let nearest = nearest_in(&adjacency, &chosen);
+        Self {
+            sphere: sphere.to_vec(),
+            background: chosen,
+            nearest,
+            laplacian,
+        }
+    }
+
+    /// Number of background vertices.
+    pub fn background_len(&self) -> usize {
+        self.background.len()
+    }
+}
+
+/// Vertices at least `d` mesh edges apart, greedily in vertex order, with d chosen
+/// for about `target` of them (a packing of d-balls holds about V / (0.87 d²)).
+fn spread_subset(adjacency: &VertexAdjacency, target: usize) -> Vec<u32> {
+    let n = adjacency.len();
+    let d = ((n as f64 / (0.87 * target.max(1) as f64)).sqrt().round() as usize).max(1);
+    let mut taken = vec![false; n];
+    let mut chosen = Vec::new();
+    let mut frontier = Vec::new();
+    let mut next = Vec::new();
+    let mut stamp = vec![u32::MAX; n];
+    for v in 0..n {
+        if taken[v] {
+            continue;
+        }
+        chosen.push(v as u32);
+        // Mark the ball of radius d − 1 around v.
+        taken[v] = true;
+        stamp[v] = v as u32;
+        frontier.clear();
+        frontier.push(v as u32);
+        for _ in 1..d {
+            next.clear();
+            for &u in &frontier {
+                for &w in adjacency.neighbours(u as usize) {
+                    if stamp[w as usize] != v as u32 {
+                        stamp[w as usize] = v as u32;
+                        taken[w as usize] = true;
+                        next.push(w);
+                    }
+                }
+            }
+            std::mem::swap(&mut frontier, &mut next);
+        }
+    }
+    chosen
+}
+
+/// The vertex neighbours of a triangle mesh in compressed rows (each listed once
+/// per incident triangle edge, so most twice; the searches here do not mind).
+struct VertexAdjacency {
+    offsets: Vec<usize>,
+    neighbours: Vec<u32>,
+}
+
+impl VertexAdjacency {
+    fn new(n: usize, triangles: &[[u32; 3]]) -> Self {
+        let mut offsets = vec![0usize; n + 1];
+        for t in triangles {
+            for &v in t {
+                offsets[v as usize + 1] += 2;
+            }
+        }
+        for i in 0..n {
+            offsets[i + 1] += offsets[i];
+        }
+        let mut fill = offsets.clone();
+        let mut neighbours = vec![0u32; offsets[n]];
+        for t in triangles {
+            for k in 0..3 {
+                let a = t[k] as usize;
+                for w in [t[(k + 1) % 3], t[(k + 2) % 3]] {
+                    neighbours[fill[a]] = w;
+                    fill[a] += 1;
+                }
+            }
+        }
+        Self {
+            offsets,
+            neighbours,
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    fn neighbours(&self, v: usize) -> &[u32] {
+        &self.neighbours[self.offsets[v]..self.offsets[v + 1]]
+    }
+}
+
+/// For every vertex, a vertex of `sources` fewest mesh edges away (ties: the first
+/// reached in breadth-first order from the sources in ascending order).
+fn nearest_in(adjacency: &VertexAdjacency, sources: &[u32]) -> Vec<u32> {
+    let mut nearest = vec![u32::MAX; adjacency.len()];
+    let mut queue = std::collections::VecDeque::new();
+    for &s in sources {
+        nearest[s as usize] = s;
+        queue.push_back(s);
+    }
+    while let Some(v) = queue.pop_front() {
+        for &w in adjacency.neighbours(v as usize) {
+            if nearest[w as usize] == u32::MAX {
+                nearest[w as usize] = nearest[v as usize];
+                queue.push_back(w);
+            }
+        }
+    }
+    nearest
+}
+
+/// The coarse-domain engine (see the module doc).
+pub struct CoarseBiharmonic {
+    domain: Arc<CoarseDomain>,
+    /// Per vertex: its index in the current subset, or u32::MAX.
+    local: Vec<u32>,
+}
+
+impl CoarseBiharmonic {
+    /// An engine over a shared domain.
+    pub fn new(domain: Arc<CoarseDomain>) -> Self {
+        let n = domain.sphere.len();
+        Self {
+            domain,
+            local: vec![u32::MAX; n],
+        }
+    }
+}
+
+/// The biharmonic minimiser on the subset's triangulation with `values` at the
+/// subset indices `constraints` (ascending): Q_FF f_F = −Q_FC z, factored directly
+/// (F, the free subset vertices, are about the background's size whatever the
+/// number of constraints).
+fn solve_on_subset(
+    points: &[Vec3],
+    triangles: &[[u32; 3]],
+    laplacian: LaplacianKind,
+    constraints: &[u32],
+    values: &[f64],
+) -> Result<Vec<f64>, EmdError> {
+    let m = points.len();
+    let q = BiharmonicSystem::new(points, triangles, laplacian, "coarse sphere")?.q;
+    let mut field = vec![0.0; m];
+    let mut free_index = vec![0u32; m];
+    for (&c, &z) in constraints.iter().zip(values) {
+        field[c as usize] = z;
+        free_index[c as usize] = u32::MAX;
+    }
+    let free: Vec<u32> = (0..m as u32)
+        .filter(|&i| free_index[i as usize] != u32::MAX)
+        .collect();
+    if free.is_empty() {
+        return Ok(field);
+    }
+    for (k, &i) in free.iter().enumerate() {
+        free_index[i as usize] = k as u32;
+    }
+    let mut rhs = vec![0.0; free.len()];
+    let reduced = Csr::from_rows(free.len(), free.len(), 30 * free.len(), |k, entries| {
+        let (cols, vals) = q.row(free[k] as usize);
+        for (&j, &v) in cols.iter().zip(vals) {
+            match free_index[j as usize] {
+                u32::MAX => rhs[k] -= v * field[j as usize],
+                f => entries.push((f, v)),
+            }
+        }
+    });
+    BiharmonicOperator::from_matrix(reduced, "coarse sphere")?.solve_definite(&mut rhs)?;
+    for (&i, &f) in free.iter().zip(&rhs) {
+        field[i as usize] = f;
+    }
+    check_range(&field, values)?;
+    Ok(field)
+}
+
+/// Per vertex: the area-weighted mean of its triangles' gradients of the linear
+/// interpolant of `values`, in the vertex's tangent plane.
+fn vertex_gradients(points: &[Vec3], triangles: &[[u32; 3]], values: &[f64]) -> Vec<Vec3> {
+    let mut sum = vec![Vec3::zeros(); points.len()];
+    let mut weight = vec![0.0; points.len()];
+    for tri in triangles {
+        let [a, b, c] = tri.map(|i| points[i as usize]);
+        let normal = (b - a).cross(&(c - a));
+        let area2 = normal.norm();
+        if area2 == 0.0 {
+            continue;
+        }
+        let n = normal / area2;
+        // ∇ of the linear interpolant: Σ u_i (n × e_i) / (2A), e_i the edge opposite i.
+        let g = (n.cross(&(c - b)) * values[tri[0] as usize]
+            + n.cross(&(a - c)) * values[tri[1] as usize]
+            + n.cross(&(b - a)) * values[tri[2] as usize])
+            / area2;
+        for &v in tri {
+            sum[v as usize] += g * area2;
+            weight[v as usize] += area2;
+        }
+    }
+    sum.iter()
+        .zip(&weight)
+        .zip(points)
+        .map(|((g, w), p)| {
+            let g = if *w > 0.0 { g / *w } else { Vec3::zeros() };
+            g - p * g.dot(p)
+        })
+        .collect()
+}
+
+impl Envelope for CoarseBiharmonic {
+    fn name(&self) -> &'static str {
+        "biharmonic"
+    }
+
+    fn fit(
+        &mut self,
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<EnvelopeFit, EmdError> {
+        require_constraints(vertices)?;
+        let domain = &*self.domain;
+        let subset = union_of_ascending(&domain.background, vertices);
+        for (k, &v) in subset.iter().enumerate() {
+            self.local[v as usize] = k as u32;
+        }
+        let result = self.fit_on(&subset, vertices, values, out);
+        for &v in &subset {
+            self.local[v as usize] = u32::MAX;
+        }
+        result?;
+        check_range(out, values)?;
+        Ok(EnvelopeFit::default())
+    }
+}
+
+impl CoarseBiharmonic {
+    /// The fit on `subset` (ascending, containing `vertices`), whose vertices
+    /// `self.local` numbers.
+    fn fit_on(
+        &self,
+        subset: &[u32],
+        vertices: &[u32],
+        values: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EmdError> {
+        let domain = &*self.domain;
+        let local = &self.local;
+        let failed = |detail: String| EmdError::SolverFailed {
+            envelope: "biharmonic",
+            detail: format!("coarse domain: {detail}"),
+        };
+        let points: Vec<Vec3> = subset.iter().map(|&v| domain.sphere[v as usize]).collect();
+        let triangles = spherical_delaunay(&points).map_err(failed)?;
+        let constraints: Vec<u32> = vertices.iter().map(|&v| local[v as usize]).collect();
+        let coarse = solve_on_subset(&points, &triangles, domain.laplacian, &constraints, values)?;
+        let gradient = vertex_gradients(&points, &triangles, &coarse);
+        let walk = Walk::new(&points, &triangles).map_err(failed)?;
+        let lost = AtomicUsize::new(usize::MAX);
+        out.par_iter_mut()
+            .enumerate()
+            .with_min_len(CHUNK)
+            .for_each(|(v, out)| {
+                let own = local[v];
+                if own != u32::MAX {
+                    *out = coarse[own as usize];
+                    return;
+                }
+                let p = domain.sphere[v];
+                let start = walk.incident[local[domain.nearest[v] as usize] as usize];
+                let Some((t, weights)) = walk.locate(p, start) else {
+                    lost.fetch_min(v, Ordering::Relaxed);
+                    return;
+                };
+                let corners = triangles[t as usize].map(|c| c as usize);
+                *out = hermite_blend(
+                    p,
+                    weights,
+                    corners.map(|c| (points[c], coarse[c], gradient[c])),
+                );
+            });
+        match lost.into_inner() {
+            usize::MAX => Ok(()),
+            v => Err(failed(format!(
+                "vertex {v} was not located in the triangulation of {} points",
+                points.len()
+            ))),
+        }
+    }
+}
+
+/// Σ λ_i (f_i + ½ g_i·(p − p_i)) over a triangle's corners (p_i, f_i, g_i): linear
+/// interpolation plus half of each corner's first-order term, which is exact for
+/// quadratics on a plane (with exact gradients) and equals f_i at corner i.
+fn hermite_blend(p: Vec3, weights: [f64; 3], corners: [(Vec3, f64, Vec3); 3]) -> f64 {
+    corners
+        .iter()
+        .zip(weights)
+        .map(|((q, f, g), w)| w * (f + 0.5 * g.dot(&(p - q))))
+        .sum()
+}
+
+/// The sorted union of two ascending id lists.
+fn union_of_ascending(a: &[u32], b: &[u32]) -> Vec<u32> {
+    let mut union = Vec::with_capacity(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        let (x, y) = (a[i], b[j]);
+        union.push(x.min(y));
+        i += usize::from(x <= y);
+        j += usize::from(y <= x);
+    }
+    union.extend_from_slice(&a[i..]);
+    union.extend_from_slice(&b[j..]);
+    union
+}
+
+/// Point location in a spherical triangulation by visibility walks.
+struct Walk<'a> {
+    points: &'a [Vec3],
+    triangles: &'a [[u32; 3]],
+    /// Per triangle, the neighbour across edge k (corners k and k + 1).
+    across: Vec<[u32; 3]>,
+    /// Per point, a triangle that has it as a corner.
+    incident: Vec<u32>,
+}
+
+/// Steps after which a walk gives up (it takes a handful from a nearby start).
+const WALK_STEPS: usize = 10_000;
+
+impl<'a> Walk<'a> {
+    /// Adjacency of a closed triangulation: every edge in exactly two triangles.
+    fn new(points: &'a [Vec3], triangles: &'a [[u32; 3]]) -> Result<Self, String> {
+        let mut edges: Vec<(u64, u32)> = Vec::with_capacity(3 * triangles.len());
+        for (t, tri) in triangles.iter().enumerate() {
+            for k in 0..3 {
+                let (a, b) = (u64::from(tri[k]), u64::from(tri[(k + 1) % 3]));
+                edges.push((a.min(b) << 32 | a.max(b), (3 * t + k) as u32));
+            }
+        }
+        // Distinct (edge, half-edge) pairs: the order is the same for any sort.
+        edges.par_sort_unstable();
+        let mut across = vec![[u32::MAX; 3]; triangles.len()];
+        for pair in edges.chunks(2) {
+            match pair {
+                [(a, x), (b, y)] if a == b => {
+                    across[(x / 3) as usize][(x % 3) as usize] = y / 3;
+                    across[(y / 3) as usize][(y % 3) as usize] = x / 3;
+                }
+                _ => {
+                    return Err(format!(
+                        "edge {:#x} is not shared by two triangles",
+                        pair[0].0
+                    ));
+                }
+            }
+        }
+        let mut incident = vec![u32::MAX; points.len()];
+        for (t, tri) in triangles.iter().enumerate() {
+            for &v in tri {
+                incident[v as usize] = t as u32;
+            }
+        }
+        Ok(Self {
+            points,
+            triangles,
+            across,
+            incident,
+        })
+    }
+
+    /// The triangle whose cone from the centre holds the unit vector `p`, and p's
+    /// barycentric weights in the central projection onto its plane (they sum to 1;
+    /// each ≥ −1e-12 of their scale, so a point on an edge does not walk in circles).
+    fn locate(&self, p: Vec3, start: u32) -> Option<(u32, [f64; 3])> {
+        let mut t = start;
+        for _ in 0..WALK_STEPS {
+            let [a, b, c] = self.triangles[t as usize].map(|i| self.points[i as usize]);
+            let l = [
+                p.dot(&b.cross(&c)),
+                p.dot(&c.cross(&a)),
+                p.dot(&a.cross(&b)),
+            ];
+            let (worst, min) = (0..3).fold((0, f64::INFINITY), |(k, m), i| {
+                if l[i] < m { (i, l[i]) } else { (k, m) }
+            });
+            let scale = l[0].abs() + l[1].abs() + l[2].abs();
+            if min >= -1e-12 * scale {
+                let sum = l[0] + l[1] + l[2];
+                return Some((t, l.map(|x| x / sum)));
+            }
+            // Corner `worst` is on the far side of p: cross the edge opposite it.
+            t = self.across[t as usize][(worst + 1) % 3];
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::envelope::Biharmonic;
+    use crate::envelope::iterative::tests::bumpy;
+    use crate::envelope::relative_l2_difference;
+    use empiq_mesh::shapes;
+
+    /// Deterministic pseudo-random unit vectors.
+    fn scattered(count: usize, mut state: u64) -> Vec<Vec3> {
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut points = Vec::new();
+        while points.len() < count {
+            let p = Vec3::new(next(), next(), next());
+            if p.norm() > 0.1 && p.norm() <= 1.0 {
+                points.push(p.normalize());
+            }
+        }
+        points
+    }
+
+    fn assert_convex_hull(points: &[Vec3], triangles: &[[u32; 3]]) {
+        assert_eq!(triangles.len(), 2 * points.len() - 4);
+        // Every edge in exactly two triangles (the walk's adjacency checks it).
+        Walk::new(points, triangles).unwrap();
+        for t in triangles {
+            let [a, b, c] = t.map(|i| points[i as usize]);
+            let normal = (b - a).cross(&(c - a));
+            assert!(normal.dot(&a) > 0.0, "{t:?} faces inwards");
+            // Empty circumcircle on the sphere: no point beyond the triangle's plane.
+            let beyond = points
+                .iter()
+                .map(|p| (p - a).dot(&normal) / normal.norm())
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert!(
+                beyond <= 1e-12,
+                "{t:?}: a point {beyond:e} beyond its plane"
+            );
+        }
+    }
+
+    #[test]
+    fn the_spherical_delaunay_triangulation_is_the_convex_hull() {
+        let points = scattered(400, 7);
+        assert_convex_hull(&points, &spherical_delaunay(&points).unwrap());
+        // An icosphere's own vertices: the pole fan and the cocircular layout.
+        let ico = shapes::icosphere(2).positions;
+        assert_convex_hull(&ico, &spherical_delaunay(&ico).unwrap());
+    }
+
+    #[test]
+    fn too_few_or_coincident_points_are_errors() {
+        let points = scattered(10, 3);
+        assert!(
+            spherical_delaunay(&points[..3])
+                .unwrap_err()
+                .contains("3 points")
+        );
+        let mut twice = points.clone();
+        twice.push(points[4]);
+        assert!(spherical_delaunay(&twice).unwrap_err().contains("coincide"));
+        twice[10] = points[0];
+        assert!(spherical_delaunay(&twice).unwrap_err().contains("pole"));
+    }
+
+    #[test]
+    fn the_blend_is_exact_for_quadratics_on_a_plane() {
+        let f =
+            |p: Vec3| 1.0 + 2.0 * p.x - p.y + 0.7 * p.x * p.x - 1.3 * p.x * p.y + 0.4 * p.y * p.y;
+        let grad = |p: Vec3| {
+            Vec3::new(
+                2.0 + 1.4 * p.x - 1.3 * p.y,
+                -1.0 - 1.3 * p.x + 0.8 * p.y,
+                0.0,
+            )
+        };
+        let corners = [
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.2, 0.0),
+            Vec3::new(0.3, 0.9, 0.0),
+        ];
+        let data = corners.map(|q| (q, f(q), grad(q)));
+        for weights in [[0.2, 0.3, 0.5], [1.0, 0.0, 0.0], [0.0, 0.5, 0.5]] {
+            let p = corners[0] * weights[0] + corners[1] * weights[1] + corners[2] * weights[2];
+            let blended = hermite_blend(p, weights, data);
+            assert!(
+                (blended - f(p)).abs() <= 1e-14,
+                "{blended} against {}",
+                f(p)
+            );
+            let linear: f64 = data.iter().zip(weights).map(|((_, v, _), w)| w * v).sum();
+            if weights[0] != 1.0 {
+                assert!((linear - f(p)).abs() > 1e-3, "the test needs curvature");
+            }
+        }
+    }
+
+    /// The unit-sphere positions, triangles and signal of the bumpy icosphere, with the
+    /// signal's maxima and their values.
+    fn problem(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<u32>, Vec<f64>) {
+        let (positions, triangles, signal) = bumpy(level);
+        let sphere: Vec<Vec3> = positions.iter().map(|p| p.normalize()).collect();
+        let mesh = empiq_mesh::SphereMesh::from_soup(empiq_mesh::TriangleSoup {
+            positions: sphere.clone(),
+            triangles: triangles.clone(),
+        })
+        .unwrap();
+        let maxima = crate::find_extrema(&mesh, &signal).unwrap().maxima;
+        let values = maxima.iter().map(|&v| signal[v as usize]).collect();
+        (sphere, triangles, maxima, values)
+    }
+
+    fn exact(
+        sphere: &[Vec3],
+        triangles: &[[u32; 3]],
+        vertices: &[u32],
+        values: &[f64],
+    ) -> Vec<f64> {
+        let op =
+            BiharmonicOperator::new(sphere, triangles, LaplacianKind::default(), "sphere").unwrap();
+        let mut e = vec![0.0; sphere.len()];
+        Biharmonic::new(Arc::new(op), 1)
+            .fit(vertices, values, &mut e)
+            .unwrap();
+        e
+    }
+
+    fn coarse_fit(
+        sphere: &[Vec3],
+        triangles: &[[u32; 3]],
+        background: usize,
+        vertices: &[u32],
+        values: &[f64],
+    ) -> (Vec<f64>, usize) {
+        let domain = Arc::new(CoarseDomain::new(
+            sphere,
+            triangles,
+            LaplacianKind::default(),
+            background,
+        ));
+        let kept = domain.background_len();
+        let mut f = vec![0.0; sphere.len()];
+        CoarseBiharmonic::new(domain)
+            .fit(vertices, values, &mut f)
+            .unwrap();
+        (f, kept)
+    }
+
+    #[test]
+    fn with_every_vertex_in_the_subset_it_is_the_exact_solve() {
+        // An icosphere is Delaunay on the sphere: its hull is its own triangulation.
+        let (sphere, triangles, maxima, values) = problem(3);
+        let (f, kept) = coarse_fit(&sphere, &triangles, sphere.len(), &maxima, &values);
+        assert_eq!(kept, sphere.len());
+        let difference = relative_l2_difference(&f, &exact(&sphere, &triangles, &maxima, &values));
+        assert!(difference <= 1e-10, "{difference:e}");
+    }
+
+    #[test]
+    fn interpolates_the_extrema_exactly_and_stays_near_the_exact_envelope() {
+        let (sphere, triangles, maxima, values) = problem(5);
+        let (f, kept) = coarse_fit(&sphere, &triangles, 1_000, &maxima, &values);
+        assert!((500..2_000).contains(&kept), "{kept} background vertices");
+        for (&v, &z) in maxima.iter().zip(&values) {
+            assert_eq!(f[v as usize].to_bits(), z.to_bits());
+        }
+        let e = exact(&sphere, &triangles, &maxima, &values);
+        let difference = relative_l2_difference(&f, &e);
+        assert!(difference <= BOUND_IN_TEST, "{difference:e}");
+        assert!(difference > 0.0, "a subset this small cannot be exact");
+    }
+
+    /// What `interpolates_the_extrema_exactly_and_stays_near_the_exact_envelope`
+    /// allows: it measured 3.9e-3 (14 maxima, 642 of 10,242 vertices in the
+    /// background), where the exact envelopes of 134k-vertex igea are 1e-3 to 1e-4
+    /// away with the default background.
+    const BOUND_IN_TEST: f64 = 1e-2;
+
+    #[test]
+    fn the_same_bits_for_any_thread_count() {
+        let (sphere, triangles, maxima, values) = problem(4);
+        let fit = |threads| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| coarse_fit(&sphere, &triangles, 600, &maxima, &values).0)
+        };
+        let (one, two) = (fit(1), fit(2));
+        assert!(
+            one.iter()
+                .zip(&two)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        );
+    }
+}
