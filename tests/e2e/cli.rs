@@ -258,11 +258,11 @@ fn the_envelope_laplacian_is_chosen_and_recorded() {
 }
 
 #[test]
-fn the_iterative_solver_matches_the_direct_one_and_is_recorded() {
+fn the_iterative_and_coarse_solvers_run_and_are_recorded() {
     let dir = temp_dir("solver");
     let input = data("planet-small.obj");
     let mut summaries = Vec::new();
-    for solver in ["direct", "iterative"] {
+    for solver in ["direct", "iterative", "coarse"] {
         let emq = dir.join(format!("{solver}.emq"));
         let out = empiq(&[
             "decompose",
@@ -282,10 +282,15 @@ fn the_iterative_solver_matches_the_direct_one_and_is_recorded() {
     }
     let (direct, iterative) = (&summaries[0]["channels"][0], &summaries[1]["channels"][0]);
     assert_eq!(direct["imf_count"], iterative["imf_count"]);
+    // On 642 vertices the coarse solver keeps them all: a neighbouring discretisation.
+    assert_eq!(
+        direct["imf_count"],
+        summaries[2]["channels"][0]["imf_count"]
+    );
     let out = empiq(&["decompose", &input, "-o", "x.emq", "--solver", "cg"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr(&out).contains("auto, direct or iterative"),
+        stderr(&out).contains("auto, direct, iterative or coarse"),
         "{}",
         stderr(&out)
     );
@@ -369,7 +374,7 @@ fn a_corrupted_emq_exits_2_and_a_missing_one_exits_1() {
 }
 
 #[test]
-fn the_memory_limit_picks_the_iterative_solver_and_refuses_a_direct_one() {
+fn the_memory_limit_picks_the_coarse_solver_and_refuses_a_direct_one() {
     let dir = temp_dir("memory-limit");
     let input = data("planet-small.obj");
     let emq = dir.join("auto.emq");
@@ -386,7 +391,7 @@ fn the_memory_limit_picks_the_iterative_solver_and_refuses_a_direct_one() {
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(summary["options"]["solver"], "iterative", "{summary}");
+    assert_eq!(summary["options"]["solver"], "coarse", "{summary}");
     let refused = dir.join("direct.emq");
     let out = empiq(&[
         "decompose",
@@ -401,7 +406,7 @@ fn the_memory_limit_picks_the_iterative_solver_and_refuses_a_direct_one() {
     assert_eq!(out.status.code(), Some(2));
     let message = stderr(&out);
     assert!(
-        message.contains("over the limit") && message.contains("iterative solver"),
+        message.contains("over the limit") && message.contains("coarse or iterative solver"),
         "{message}"
     );
     assert!(!refused.exists());

@@ -131,7 +131,12 @@ impl Pipeline<'_> {
                     self.emd.solver,
                     human_bytes(self.emd.max_solver_memory)
                 ),
-                format!("the iterative solver needs about {}", iterative_memory(v)),
+                format!(
+                    "beyond it the coarse solver needs about {} on the sphere, the iterative one \
+                     about {}",
+                    solver_memory(BiharmonicSolver::Coarse, v),
+                    solver_memory(BiharmonicSolver::Iterative, v)
+                ),
             ),
             other => {
                 let n = signal
@@ -186,9 +191,19 @@ impl PipelineResult {
 /// its work vectors and the columns: 0.19 KB per vertex on igea).
 const ITERATIVE_BYTES_PER_VERTEX: u64 = 2_200;
 
-/// The iterative solver's expected memory on `vertices`, for people.
-fn iterative_memory(vertices: usize) -> String {
-    human_bytes(ITERATIVE_BYTES_PER_VERTEX * vertices as u64)
+/// Memory of the coarse solver per vertex, from its data structures: about 40 bytes
+/// per vertex kept (sphere positions, location hints, subset numbering), and per fit
+/// about 1 KB per subset vertex (its triangulation, Q and factor), the subset being
+/// up to a quarter of the mesh in the noisiest sifts.
+const COARSE_BYTES_PER_VERTEX: u64 = 400;
+
+/// The expected memory of a solver that is not direct on `vertices`, for people.
+fn solver_memory(solver: BiharmonicSolver, vertices: usize) -> String {
+    let per_vertex = match solver {
+        BiharmonicSolver::Coarse => COARSE_BYTES_PER_VERTEX,
+        _ => ITERATIVE_BYTES_PER_VERTEX,
+    };
+    human_bytes(per_vertex * vertices as u64)
 }
 
 /// What the biharmonic envelopes will use, once the solver is chosen.
@@ -199,16 +214,26 @@ fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
             "envelopes: direct solver, about {bytes} (limit {})",
             human_bytes(choice.limit)
         ),
-        (_, Some(bytes)) => format!(
-            "envelopes: iterative solver, about {} (the direct solver would need {bytes}, over \
+        (solver, Some(bytes)) => format!(
+            "envelopes: {solver} solver{}, about {} (the direct solver would need {bytes}, over \
              the limit of {}; raise --max-memory to use it)",
-            iterative_memory(vertices),
+            approximate(solver),
+            solver_memory(solver, vertices),
             human_bytes(choice.limit)
         ),
         (solver, None) => format!(
-            "envelopes: {solver} solver, about {}",
-            iterative_memory(vertices)
+            "envelopes: {solver} solver{}, about {}",
+            approximate(solver),
+            solver_memory(solver, vertices)
         ),
+    }
+}
+
+/// Says so when the solver is approximate by design.
+fn approximate(solver: BiharmonicSolver) -> &'static str {
+    match solver {
+        BiharmonicSolver::Coarse => " (approximate: about 1e-3 from the exact envelopes)",
+        _ => "",
     }
 }
 

@@ -32,8 +32,8 @@ use empiq_mesh::{SphereMesh, Vec3};
 use rayon::prelude::*;
 
 use crate::envelope::{
-    Biharmonic, BiharmonicCg, BiharmonicOperator, BiharmonicSystem, CubicChordKernel,
-    DenseEnvelope, Envelope, GreatCircleKernel, IterativeOperator,
+    BACKGROUND, Biharmonic, BiharmonicCg, BiharmonicOperator, BiharmonicSystem, CoarseBiharmonic,
+    CoarseDomain, CubicChordKernel, DenseEnvelope, Envelope, GreatCircleKernel, IterativeOperator,
 };
 use crate::error::EmdError;
 use crate::extrema::{Adjacency, ExtremaCount};
@@ -291,14 +291,21 @@ fn biharmonic_pair(
     options: &EmdOptions,
 ) -> Result<(EnvelopePair, SolverChoice), EmdError> {
     let limit = options.max_solver_memory;
+    // The coarse engine triangulates the unit sphere, so only the sphere has it.
+    let on_sphere = domain == "sphere";
     let analyse = match options.solver {
-        BiharmonicSolver::Iterative => false,
+        BiharmonicSolver::Iterative | BiharmonicSolver::Coarse => false,
         BiharmonicSolver::Direct => true,
         BiharmonicSolver::Auto => {
             positions.len() < PRESCREEN_VERTICES
                 || positions.len() as u64 * MIN_DIRECT_BYTES_PER_VERTEX <= limit
         }
     };
+    // Where the direct solver is not an option, the coarse engine needs no Q.
+    let coarse = on_sphere && options.solver != BiharmonicSolver::Iterative;
+    if coarse && !analyse {
+        return Ok(coarse_pair(positions, triangles, options, None));
+    }
     let BiharmonicSystem {
         laplacian,
         mass,
@@ -328,10 +335,13 @@ fn biharmonic_pair(
                 what: "the direct biharmonic solver",
                 predicted: bytes,
                 limit,
-                suggestion: "use the iterative solver or raise max_solver_memory",
+                suggestion: "use the coarse or iterative solver or raise max_solver_memory",
             });
         }
         q = op.into_matrix();
+    }
+    if coarse {
+        return Ok(coarse_pair(positions, triangles, options, direct_bytes));
     }
     let op = Arc::new(IterativeOperator::from_system(BiharmonicSystem {
         laplacian,
@@ -348,6 +358,31 @@ fn biharmonic_pair(
         limit,
     };
     Ok((pair, choice))
+}
+
+/// The coarse-domain engines over unit-sphere `positions` (see [`biharmonic_pair`]).
+fn coarse_pair(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    options: &EmdOptions,
+    direct_bytes: Option<u64>,
+) -> (EnvelopePair, SolverChoice) {
+    let domain = Arc::new(CoarseDomain::new(
+        positions,
+        triangles,
+        options.laplacian,
+        BACKGROUND,
+    ));
+    let pair: EnvelopePair = (
+        Box::new(CoarseBiharmonic::new(domain.clone())),
+        Box::new(CoarseBiharmonic::new(domain)),
+    );
+    let choice = SolverChoice {
+        solver: BiharmonicSolver::Coarse,
+        direct_bytes,
+        limit: options.max_solver_memory,
+    };
+    (pair, choice)
 }
 
 /// IMFs with max|c| ≤ ROUNDING_LEVEL · max|x| are rounding noise and end the extraction.

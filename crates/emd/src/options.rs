@@ -118,13 +118,16 @@ option_names!(LaplacianKind, "laplacian", {
 /// envelope up to the iterative tolerance; see docs/EMD.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BiharmonicSolver {
-    /// Direct where its predicted peak memory fits [`EmdOptions::max_solver_memory`],
-    /// iterative elsewhere: the direct solve is faster wherever its factors fit (per
-    /// sift on igea with noise, 3.6 s against 5.7 s at 134k vertices and 30 s against
-    /// 35 s at 537k), but each factor grows as V^1.2 (igea: 0.26 GB at 134k vertices,
-    /// 1.35 GB at 537k, 7.1 GB at 2.15M) and a decomposition holds three; the
-    /// iterative solver needs 1.07 GB at 537k and 3.69 GB at 2.15M. The prediction
-    /// comes from the symbolic analysis, before any numeric work.
+    /// Direct where its predicted peak memory fits [`EmdOptions::max_solver_memory`];
+    /// elsewhere coarse on the sphere domain and iterative on the surface. The
+    /// direct solve is exact and fast wherever its factors fit (per sift on igea
+    /// with noise, 3.6 s at 134k vertices and 30 s at 537k), but each factor grows
+    /// as V^1.2 (igea: 0.26 GB at 134k vertices, 1.35 GB at 537k, 7.1 GB at 2.15M)
+    /// and a decomposition holds three. Beyond that the exact iterative solve takes
+    /// minutes per sift, so the default gives up exactness for the coarse solver
+    /// (a full decomposition of 1.59M vertices in 35 s instead of more than 15
+    /// minutes). The prediction comes from the symbolic analysis, before any
+    /// numeric work.
     #[default]
     Auto,
     /// Sparse Cholesky of the constrained system, refactored when the extrema change:
@@ -134,12 +137,19 @@ pub enum BiharmonicSolver {
     /// Conjugate gradients preconditioned by multigrid, warm-started across sifts:
     /// O(V) memory and time per iteration.
     Iterative,
+    /// Approximate by design: the same energy on the spherical Delaunay triangulation
+    /// of the extrema and a fixed background subset of about
+    /// [`crate::envelope::BACKGROUND`] vertices, interpolated linearly to the others
+    /// (sphere domain only). Exact at the extrema; elsewhere within about 1e-3 of the
+    /// exact envelope, relative L2 (docs/EMD.md).
+    Coarse,
 }
 
 option_names!(BiharmonicSolver, "solver", {
     Auto => "auto",
     Direct => "direct",
     Iterative => "iterative",
+    Coarse => "coarse",
 });
 
 /// Thresholds of Rilling, Flandrin & Gonçalvès (2003) on σ = |mean| / amplitude.
@@ -367,6 +377,13 @@ impl EmdOptions {
         positive("solver_tasks", self.solver_tasks as u64)?;
         positive("max_dense_extrema", self.max_dense_extrema as u64)?;
         positive("max_solver_memory", self.max_solver_memory)?;
+        if self.solver == BiharmonicSolver::Coarse && self.domain != Domain::Sphere {
+            return Err(EmdError::InvalidOption {
+                name: "solver",
+                detail: "coarse triangulates the parameter sphere: it needs domain sphere"
+                    .to_owned(),
+            });
+        }
         Ok(())
     }
 }
@@ -441,7 +458,7 @@ mod tests {
     fn a_wrong_name_lists_every_choice() {
         let e = "cg".parse::<BiharmonicSolver>().unwrap_err();
         assert_eq!((e.what, e.input.as_str()), ("solver", "cg"));
-        assert_eq!(e.detail, "expected auto, direct or iterative");
+        assert_eq!(e.detail, "expected auto, direct, iterative or coarse");
         let e = "plane".parse::<Domain>().unwrap_err();
         assert_eq!(
             (e.what, e.detail.as_str()),

@@ -666,6 +666,62 @@ fn iterative_and_direct_solvers_agree() {
     );
 }
 
+/// The coarse solver decomposes losslessly, near the direct one (the same IMF count
+/// on this smooth field, IMFs within a few percent of its largest), records itself,
+/// and repeats bit for bit.
+#[test]
+fn the_coarse_solver_is_lossless_and_near_the_direct_one() {
+    let (mesh, sphere) = bumpy_sphere(5, 0.05);
+    let x = smooth_random_field(&sphere, 11, 0.05);
+    let options = |solver| EmdOptions {
+        solver,
+        stop: StopRule::Fixed(3),
+        max_imfs: 3,
+        ..EmdOptions::default()
+    };
+    let direct = run(
+        &mesh,
+        &sphere,
+        &x,
+        &options(empiq_emd::BiharmonicSolver::Direct),
+    );
+    let coarse = run(
+        &mesh,
+        &sphere,
+        &x,
+        &options(empiq_emd::BiharmonicSolver::Coarse),
+    );
+    assert_eq!(coarse.options.solver, empiq_emd::BiharmonicSolver::Coarse);
+    assert_eq!(direct.imf_count(), coarse.imf_count());
+    let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(lossless_error(&coarse, &x) <= 1e-12 * max_abs);
+    let worst = direct
+        .imfs
+        .iter()
+        .zip(&coarse.imfs)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let largest = direct.imfs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(worst > 0.0, "the coarse solver is approximate");
+    assert!(
+        worst <= 0.05 * largest,
+        "IMFs differ by {worst:e} (largest {largest:e})"
+    );
+    let again = run(
+        &mesh,
+        &sphere,
+        &x,
+        &options(empiq_emd::BiharmonicSolver::Coarse),
+    );
+    assert!(
+        again
+            .imfs
+            .iter()
+            .zip(&coarse.imfs)
+            .all(|(a, b)| a.to_bits() == b.to_bits())
+    );
+}
+
 /// `Auto` takes the direct solver only where its predicted peak fits the memory
 /// limit, `Direct` is refused above it, and the prediction is what the analysis says.
 #[test]
@@ -692,15 +748,36 @@ fn the_solver_choice_follows_the_memory_limit() {
     );
 
     let tight = choose(BiharmonicSolver::Auto, predicted - 1).unwrap();
-    assert_eq!(tight.solver, BiharmonicSolver::Iterative);
+    assert_eq!(tight.solver, BiharmonicSolver::Coarse);
     assert_eq!(tight.direct_bytes, Some(predicted));
+    // The coarse solver triangulates the sphere; on the surface `Auto` falls back to
+    // the iterative one, and asking for coarse there is refused.
+    let on_surface = |solver, max_solver_memory| {
+        let options = EmdOptions {
+            solver,
+            max_solver_memory,
+            domain: empiq_emd::Domain::Surface,
+            ..EmdOptions::default()
+        };
+        Decomposer::new(&mesh, &sphere, &options).map(|d| d.solver_choice().unwrap())
+    };
+    assert_eq!(
+        on_surface(BiharmonicSolver::Auto, 1).unwrap().solver,
+        BiharmonicSolver::Iterative
+    );
+    match on_surface(BiharmonicSolver::Coarse, 1 << 30) {
+        Err(e @ EmdError::InvalidOption { name: "solver", .. }) => {
+            assert!(e.to_string().contains("domain sphere"), "{e}")
+        }
+        other => panic!("expected InvalidOption, got {other:?}"),
+    }
     assert_eq!(
         choose(BiharmonicSolver::Direct, predicted).unwrap().solver,
         BiharmonicSolver::Direct
     );
     match choose(BiharmonicSolver::Direct, predicted - 1) {
         Err(e @ EmdError::OverMemoryLimit { .. }) => {
-            assert!(e.to_string().contains("iterative solver"), "{e}")
+            assert!(e.to_string().contains("coarse or iterative solver"), "{e}")
         }
         other => panic!("expected OverMemoryLimit, got {other:?}"),
     }

@@ -55,7 +55,7 @@ pub struct EmdArgs {
     /// biharmonic: the Laplacian of the energy, intrinsic-delaunay (default: the domain mesh's intrinsic Delaunay triangulation, no negative weights) or cotangent (the mesh's own, with negative weights at obtuse angles).
     #[arg(long = "envelope-laplacian")]
     pub laplacian: Option<LaplacianKind>,
-    /// biharmonic: auto (default: direct where its predicted peak fits --max-memory, else iterative), direct (sparse Cholesky) or iterative (multigrid-preconditioned conjugate gradients, O(V) memory).
+    /// biharmonic: auto (default: direct where its predicted peak fits --max-memory, else coarse on the sphere and iterative on the surface), direct (sparse Cholesky, exact), iterative (multigrid-preconditioned conjugate gradients, exact, O(V) memory) or coarse (approximate: solved on the extrema and a spread of about 50k vertices, interpolated to the rest; sphere domain only).
     #[arg(long)]
     pub solver: Option<BiharmonicSolver>,
     /// Stopping rule: rms:T, rms-rel:T, cauchy:T, snumber:S, rilling[:t1,t2,a], fixed:N.
