@@ -14,7 +14,12 @@
 //! vertices are put in a pseudo-random order first. `MESH` may also be `icosphere:N`.
 //! With `PROBE_SIFTS=N` it then sifts the radius N times as a decomposition does
 //! (upper and lower fits side by side, each warm-started with ±(U − L)/2 of the
-//! previous sift) and prints the extrema, iterations and time of every sift.
+//! previous sift) and prints the extrema and time of every sift. With
+//! `PROBE_COARSE=N` it also fits each constraint set with the coarse solver (a
+//! background of about N vertices) and compares it with the direct solve, and the
+//! sifts use it instead of the iterative solver. With `PROBE_DECOMPOSE=SOLVER` it
+//! only runs a full default decomposition with that solver and prints every sift's
+//! extrema and every IMF's diagnostics.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -72,6 +77,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Err(_) => LaplacianKind::default(),
     };
     let n = mesh.vertex_count();
+    if let Ok(solver) = std::env::var("PROBE_DECOMPOSE") {
+        let options = empiquency::emd::EmdOptions {
+            solver: solver.parse()?,
+            laplacian,
+            ..Default::default()
+        };
+        let t = Instant::now();
+        let d = empiquency::emd::decompose(&mesh, &sphere, &x, &options, &mut |p| {
+            println!("  IMF {} sift {}: {}/{}", p.imf, p.sift, p.maxima, p.minima);
+        })?;
+        println!(
+            "{solver}: {:.2} s, {} IMFs",
+            t.elapsed().as_secs_f64(),
+            d.imf_count()
+        );
+        for (k, g) in d.diagnostics.iter().enumerate() {
+            println!(
+                "  IMF {}: {} sifts {:?}, first {:?}, last {:?}, rms {:.4e}",
+                k + 1,
+                g.sifts,
+                g.stop,
+                g.first_sift,
+                g.last_sift,
+                g.rms
+            );
+        }
+        return Ok(());
+    }
     if laplacian == LaplacianKind::IntrinsicDelaunay {
         let start = Instant::now();
         let flipped =
@@ -108,6 +141,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "sphere",
         )?)),
     };
+    let coarse: Option<usize> = std::env::var("PROBE_COARSE")
+        .ok()
+        .map(|s| s.parse())
+        .transpose()?;
+    let coarse_domain = coarse.map(|b| {
+        let t = Instant::now();
+        let d = Arc::new(empiquency::emd::envelope::CoarseDomain::new(
+            &sphere,
+            mesh.triangles(),
+            laplacian,
+            b,
+        ));
+        println!(
+            "coarse domain: {} background vertices in {:.2} s",
+            d.background_len(),
+            t.elapsed().as_secs_f64()
+        );
+        d
+    });
     let extrema = find_extrema(&mesh, &x)?;
     let mut sets = vec![("maxima".to_owned(), extrema.maxima.clone())];
     for &stride in &strides {
@@ -139,6 +191,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             engine.last_report().iterations,
             difference(&f)
         );
+        if let Some(d) = &coarse_domain {
+            let t = Instant::now();
+            empiquency::emd::envelope::CoarseBiharmonic::new(d.clone())
+                .fit(&vertices, &values, &mut f)?;
+            println!(
+                "  coarse: {:.2} s, relative L2 {}",
+                t.elapsed().as_secs_f64(),
+                difference(&f)
+            );
+        }
         if vertices.len() <= ITERATIVE_FEW_CONSTRAINTS {
             let t = Instant::now();
             let mut engine = BiharmonicCg::new(fast_op.clone());
@@ -158,7 +220,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Err(_) => 0,
     };
     let mut h = x;
-    let mut engines = [0, 1].map(|_| BiharmonicCg::new(fast_op.clone()));
+    let mut engines: [Box<dyn Envelope + Send>; 2] = [0, 1].map(|_| -> Box<dyn Envelope + Send> {
+        match &coarse_domain {
+            Some(d) => Box::new(empiquency::emd::envelope::CoarseBiharmonic::new(d.clone())),
+            None => Box::new(BiharmonicCg::new(fast_op.clone())),
+        }
+    });
     let (mut upper, mut lower) = (vec![0.0; n], vec![0.0; n]);
     for sift in 1..=sifts {
         let extrema = find_extrema(&mesh, &h)?;
@@ -175,11 +242,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         a?;
         b?;
         println!(
-            "sift {sift}: {} maxima, {} minima, {} + {} iterations, {:.2} s",
+            "sift {sift}: {} maxima, {} minima, {:.2} s",
             extrema.maxima.len(),
             extrema.minima.len(),
-            engines[0].last_report().iterations,
-            engines[1].last_report().iterations,
             t.elapsed().as_secs_f64()
         );
         for ((h, u), l) in h.iter_mut().zip(&mut upper).zip(&mut lower) {
