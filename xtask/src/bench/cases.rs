@@ -11,7 +11,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail, ensure};
 use empiquency::emd::envelope::{
-    Biharmonic, BiharmonicCg, BiharmonicOperator, IterativeOperator, relative_l2_difference,
+    BACKGROUND, Biharmonic, BiharmonicCg, BiharmonicOperator, CoarseBiharmonic, CoarseDomain,
+    IterativeOperator, relative_l2_difference,
 };
 use empiquency::emd::{
     BiharmonicSolver, Decomposition, EmdOptions, Envelope, EnvelopeKind, ExtremaCount,
@@ -243,39 +244,72 @@ pub fn all() -> Vec<Case> {
         case(
             "scale-sift-134k",
             8,
-            "time per sift, igea + noise (134,345 V), iterative biharmonic, 2 sifts of IMF 1",
+            "time per sift, igea + noise (134,345 V), coarse biharmonic (the default beyond the direct solver), 2 sifts of IMF 1",
             None,
             None,
             "",
             1,
             scale_sift_134k,
         ),
+        case(
+            "scale-sift-537k",
+            8,
+            "time per sift, igea ×1 subdivided + noise (≈537k V), coarse biharmonic, 2 sifts of IMF 1",
+            None,
+            None,
+            "",
+            1,
+            scale_sift_537k,
+        ),
         Case {
             memory_cap_bytes: 10 * GB,
-            time_limit_seconds: 600,
             ..case(
-                "scale-sift-537k",
+                "scale-sift-2.1m",
                 8,
-                "time per sift, igea ×1 subdivided + noise (≈537k V), iterative biharmonic, 2 sifts of IMF 1",
+                "time per sift, igea ×2 subdivided + noise (≈2.15M V), coarse biharmonic, 2 sifts of IMF 1",
                 None,
                 None,
                 "",
                 1,
-                scale_sift_537k,
+                scale_sift_2m,
+            )
+        },
+        case(
+            "scale-iterative-sift-134k",
+            8,
+            "time per sift, igea + noise (134,345 V), iterative biharmonic (exact), 2 sifts of IMF 1",
+            None,
+            None,
+            "no target: the exact solver's record",
+            1,
+            scale_iterative_sift_134k,
+        ),
+        Case {
+            memory_cap_bytes: 10 * GB,
+            time_limit_seconds: 600,
+            ..case(
+                "scale-iterative-sift-537k",
+                8,
+                "time per sift, igea ×1 subdivided + noise (≈537k V), iterative biharmonic (exact), 2 sifts of IMF 1",
+                None,
+                None,
+                "no target: the exact solver's record",
+                1,
+                scale_iterative_sift_537k,
             )
         },
         Case {
             memory_cap_bytes: 12 * GB,
             time_limit_seconds: 900,
             ..case(
-                "scale-sift-2.1m",
+                "scale-iterative-sift-2.1m",
                 8,
-                "time per sift, igea ×2 subdivided + noise (≈2.15M V), iterative biharmonic, 2 sifts of IMF 1",
+                "time per sift, igea ×2 subdivided + noise (≈2.15M V), iterative biharmonic (exact), 2 sifts of IMF 1",
                 None,
                 None,
-                "",
+                "no target: the exact solver's record",
                 1,
-                scale_sift_2m,
+                scale_iterative_sift_2m,
             )
         },
         case(
@@ -287,6 +321,16 @@ pub fn all() -> Vec<Case> {
             "relative L2 difference ≤ 1e-6 per envelope",
             1,
             scale_accuracy_134k,
+        ),
+        case(
+            "scale-accuracy-coarse-134k",
+            8,
+            "coarse (approximate by design) against direct biharmonic envelopes, igea + noise (134,345 V): upper and lower of sifts 1 and 2",
+            None,
+            None,
+            "relative L2 difference ≤ 2e-3 per envelope (the documented bound)",
+            1,
+            scale_accuracy_coarse_134k,
         ),
     ]
 }
@@ -718,17 +762,16 @@ fn scale_1m(runs: usize) -> Result<Sample> {
     Ok(s)
 }
 
-/// Seconds per sift with the iterative biharmonic solver (the one that scales;
-/// the direct solve is the default below a million vertices), set-up excluded:
-/// two sifts of the first IMF (`fixed:2`, one IMF), since the cost of a sift does
-/// not depend on the stopping rule and the first IMF has the most extrema.
-fn sift_rate(subdivisions: u32) -> Result<Sample> {
+/// Seconds per sift with `solver`, set-up excluded: two sifts of the first IMF
+/// (`fixed:2`, one IMF), since the cost of a sift does not depend on the stopping
+/// rule and the first IMF has the most extrema.
+fn sift_rate(subdivisions: u32, solver: BiharmonicSolver) -> Result<Sample> {
     let mesh = validated(with_noise(subdivided(corpus_soup(IGEA)?, subdivisions)))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
     let options = EmdOptions {
         stop: StopRule::Fixed(2),
         max_imfs: 1,
-        solver: BiharmonicSolver::Iterative,
+        solver,
         ..EmdOptions::default()
     };
     let (seconds, d) = timed(1, || {
@@ -769,48 +812,56 @@ fn sift_rate(subdivisions: u32) -> Result<Sample> {
 }
 
 fn scale_sift_134k(_runs: usize) -> Result<Sample> {
-    sift_rate(0)
+    sift_rate(0, BiharmonicSolver::Coarse)
 }
 
 fn scale_sift_537k(_runs: usize) -> Result<Sample> {
-    sift_rate(1)
+    sift_rate(1, BiharmonicSolver::Coarse)
 }
 
 fn scale_sift_2m(_runs: usize) -> Result<Sample> {
-    sift_rate(2)
+    sift_rate(2, BiharmonicSolver::Coarse)
 }
 
-/// The iterative envelope against the exact (direct) solution of the same system:
-/// upper and lower envelopes of the first sift of IMF 1, and of the second sift
-/// (whose h is computed from the exact envelopes, so both solvers see the same
-/// extrema; the iterative engines are warm-started as in a decomposition).
-fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
-    let mesh = validated(with_noise(corpus_soup(IGEA)?))?;
-    let (mesh, sphere, x) = decomposition_input(mesh)?;
+fn scale_iterative_sift_134k(_runs: usize) -> Result<Sample> {
+    sift_rate(0, BiharmonicSolver::Iterative)
+}
+
+fn scale_iterative_sift_537k(_runs: usize) -> Result<Sample> {
+    sift_rate(1, BiharmonicSolver::Iterative)
+}
+
+fn scale_iterative_sift_2m(_runs: usize) -> Result<Sample> {
+    sift_rate(2, BiharmonicSolver::Iterative)
+}
+
+/// A fast engine's envelopes against the exact (direct) solution of the same
+/// problem: upper and lower envelopes of the first sift of IMF 1, and of the second
+/// sift (whose h is computed from the exact envelopes, so both see the same extrema;
+/// the fast engines are warm-started as in a decomposition). `after_fit` reads
+/// what the engine reports of a fit. Returns the worst relative L2 difference and
+/// the fast and direct fits' seconds.
+fn accuracy_against_direct<E: Envelope>(
+    mesh: &SphereMesh,
+    sphere: &[Vec3],
+    x: &[f64],
+    mut fast: [E; 2],
+    mut after_fit: impl FnMut(&E),
+) -> Result<(f64, f64, f64)> {
     let n = mesh.vertex_count();
-    let laplacian = EmdOptions::default().laplacian;
     let exact_op = std::sync::Arc::new(BiharmonicOperator::new(
-        &sphere,
+        sphere,
         mesh.triangles(),
-        laplacian,
-        "sphere",
-    )?);
-    let fast_op = std::sync::Arc::new(IterativeOperator::new(
-        &sphere,
-        mesh.triangles(),
-        laplacian,
+        EmdOptions::default().laplacian,
         "sphere",
     )?);
     let mut exact: Vec<Biharmonic> = (0..2)
         .map(|_| Biharmonic::new(exact_op.clone(), 2))
         .collect();
-    let mut fast: Vec<BiharmonicCg> = (0..2).map(|_| BiharmonicCg::new(fast_op.clone())).collect();
-    let mut h = x.clone();
-    let (mut worst, mut iterations, mut fast_seconds, mut exact_seconds) =
-        (0.0_f64, Vec::new(), 0.0, 0.0);
-    let start = Instant::now();
+    let mut h = x.to_vec();
+    let (mut worst, mut fast_seconds, mut exact_seconds) = (0.0_f64, 0.0, 0.0);
     for _sift in 0..2 {
-        let extrema = find_extrema(&mesh, &h)?;
+        let extrema = find_extrema(mesh, &h)?;
         let mut exact_envelopes = Vec::new();
         for (side, vertices) in [&extrema.maxima, &extrema.minima].into_iter().enumerate() {
             let values: Vec<f64> = vertices.iter().map(|&v| h[v as usize]).collect();
@@ -821,7 +872,7 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
             let t = Instant::now();
             fast[side].fit(vertices, &values, &mut f)?;
             fast_seconds += t.elapsed().as_secs_f64();
-            iterations.push(fast[side].last_report().iterations);
+            after_fit(&fast[side]);
             worst = worst.max(relative_l2_difference(&f, &e));
             exact_envelopes.push(e);
         }
@@ -829,8 +880,19 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
             *v -= 0.5 * (exact_envelopes[0][i] + exact_envelopes[1][i]);
         }
     }
+    Ok((worst, fast_seconds, exact_seconds))
+}
+
+/// The accuracy sample of `accuracy_against_direct`, missed above `bound`.
+fn accuracy_sample(
+    n: usize,
+    seconds: f64,
+    (worst, fast_seconds, exact_seconds): (f64, f64, f64),
+    fast_name: &str,
+    bound: f64,
+) -> Sample {
     let mut s = Sample {
-        seconds: vec![start.elapsed().as_secs_f64()],
+        seconds: vec![seconds],
         ..Sample::default()
     };
     s.figure("vertices", n, format!("{n} V"));
@@ -840,20 +902,69 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
         format!("worst relative L2 {worst:.1e}"),
     );
     s.figure(
+        "fit_seconds",
+        json!({fast_name: fast_seconds, "direct": exact_seconds}),
+        format!("fits: {fast_name} {fast_seconds:.2} s, direct {exact_seconds:.1} s"),
+    );
+    if worst > bound {
+        s.misses
+            .push(format!("relative L2 difference {worst:.2e} > {bound:e}"));
+    }
+    s
+}
+
+fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
+    let mesh = validated(with_noise(corpus_soup(IGEA)?))?;
+    let (mesh, sphere, x) = decomposition_input(mesh)?;
+    let start = Instant::now();
+    let fast_op = std::sync::Arc::new(IterativeOperator::new(
+        &sphere,
+        mesh.triangles(),
+        EmdOptions::default().laplacian,
+        "sphere",
+    )?);
+    let engines = [0, 1].map(|_| BiharmonicCg::new(fast_op.clone()));
+    let mut iterations = Vec::new();
+    let result = accuracy_against_direct(&mesh, &sphere, &x, engines, |e| {
+        iterations.push(e.last_report().iterations)
+    })?;
+    let mut s = accuracy_sample(
+        mesh.vertex_count(),
+        start.elapsed().as_secs_f64(),
+        result,
+        "iterative",
+        1e-6,
+    );
+    s.figure(
         "iterations",
         json!(iterations),
         format!("CG iterations {iterations:?}"),
     );
-    s.figure(
-        "fit_seconds",
-        json!({"iterative": fast_seconds, "direct": exact_seconds}),
-        format!("fits: iterative {fast_seconds:.1} s, direct {exact_seconds:.1} s"),
-    );
-    if worst > 1e-6 {
-        s.misses
-            .push(format!("relative L2 difference {worst:.2e} > 1e-6"));
-    }
     Ok(s)
+}
+
+/// The documented bound of the coarse solver's envelopes (docs/EMD.md).
+const COARSE_BOUND: f64 = 2e-3;
+
+fn scale_accuracy_coarse_134k(_runs: usize) -> Result<Sample> {
+    let mesh = validated(with_noise(corpus_soup(IGEA)?))?;
+    let (mesh, sphere, x) = decomposition_input(mesh)?;
+    let start = Instant::now();
+    let domain = std::sync::Arc::new(CoarseDomain::new(
+        &sphere,
+        mesh.triangles(),
+        EmdOptions::default().laplacian,
+        BACKGROUND,
+    ));
+    let engines = [0, 1].map(|_| CoarseBiharmonic::new(domain.clone()));
+    let result = accuracy_against_direct(&mesh, &sphere, &x, engines, |_| {})?;
+    Ok(accuracy_sample(
+        mesh.vertex_count(),
+        start.elapsed().as_secs_f64(),
+        result,
+        "coarse",
+        COARSE_BOUND,
+    ))
 }
 
 #[cfg(test)]
