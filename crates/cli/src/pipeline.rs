@@ -232,7 +232,7 @@ fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
 /// Says so when the solver is approximate by design.
 fn approximate(solver: BiharmonicSolver) -> &'static str {
     match solver {
-        BiharmonicSolver::Coarse => " (approximate: about 1e-3 from the exact envelopes)",
+        BiharmonicSolver::Coarse => " (approximate: within 3e-2 of the exact envelopes)",
         _ => "",
     }
 }
@@ -308,6 +308,27 @@ pub fn human_bytes(bytes: u64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_solver_line_says_which_solver_is_approximate() {
+        let choice = |solver, direct_bytes| SolverChoice {
+            solver,
+            direct_bytes,
+            limit: 1 << 30,
+        };
+        let coarse = solver_line(&choice(BiharmonicSolver::Coarse, Some(3 << 30)), 1_000_000);
+        assert!(
+            coarse.starts_with("envelopes: coarse solver (approximate")
+                && coarse.contains("over the limit"),
+            "{coarse}"
+        );
+        let iterative = solver_line(&choice(BiharmonicSolver::Iterative, None), 1_000_000);
+        assert!(
+            iterative.starts_with("envelopes: iterative solver, about")
+                && !iterative.contains("approximate"),
+            "{iterative}"
+        );
+    }
 
     #[test]
     fn sizes_parse_with_suffixes() {

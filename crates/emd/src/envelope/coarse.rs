@@ -8,8 +8,9 @@
 //! a spread of vertices between them; the rest follow by interpolation. Approximate
 //! by design: the envelope still equals the values at the extrema exactly (they are
 //! in every subset), and elsewhere it is a coarser discretisation of the same energy
-//! (relative L2 difference from the exact envelope about 1e-3 to 1e-4 on the
-//! corpus; docs/EMD.md has the measurements).
+//! (relative L2 difference from the exact envelope: 3e-4 to 1e-3 for smooth
+//! signals, 1–2e-2 for the noise-scale remainders of a noisy scan; docs/EMD.md has
+//! the measurements).
 //!
 //! Method:
 //! - **Background** (once per operator): vertices at least d mesh edges apart,
@@ -749,8 +750,8 @@ mod tests {
 
     /// What `interpolates_the_extrema_exactly_and_stays_near_the_exact_envelope`
     /// allows: it measured 3.9e-3 (14 maxima, 642 of 10,242 vertices in the
-    /// background), where the exact envelopes of 134k-vertex igea are 1e-3 to 1e-4
-    /// away with the default background.
+    /// background), where igea's radius envelopes (134k vertices, default
+    /// background) are 3e-4 to 8e-4 away.
     const BOUND_IN_TEST: f64 = 1e-2;
 
     #[test]
