@@ -148,10 +148,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let coarse_domain = coarse.map(|b| {
         let t = Instant::now();
         let d = Arc::new(empiquency::emd::envelope::CoarseDomain::new(
-            &sphere,
-            mesh.triangles(),
-            laplacian,
-            b,
+            &mesh, &sphere, laplacian, b,
         ));
         println!(
             "coarse domain: {} background vertices in {:.2} s",

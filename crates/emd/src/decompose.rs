@@ -271,9 +271,11 @@ fn planned_envelope_pair(
         )),
         EnvelopeKind::Biharmonic => {
             let (pair, choice) = match options.domain {
-                Domain::Sphere => biharmonic_pair(&unit, mesh.triangles(), "sphere", options)?,
+                Domain::Sphere => {
+                    biharmonic_pair(&unit, mesh.triangles(), Some(mesh), "sphere", options)?
+                }
                 Domain::Surface => {
-                    biharmonic_pair(mesh.positions(), mesh.triangles(), "surface", options)?
+                    biharmonic_pair(mesh.positions(), mesh.triangles(), None, "surface", options)?
                 }
             };
             (pair, Some(choice))
@@ -283,16 +285,18 @@ fn planned_envelope_pair(
 
 /// The biharmonic engines over one geometry with the solver `options.solver`
 /// selects on it (`Auto`: direct when its predicted peak fits
-/// `options.max_solver_memory`); `domain` names the geometry in errors.
+/// `options.max_solver_memory`, else coarse where it is available); `domain` names
+/// the geometry in errors. `sphere_of` is the mesh when `positions` are its unit
+/// sphere: the coarse engine triangulates the sphere and walks the mesh's 1-rings,
+/// so only then is it available.
 fn biharmonic_pair(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
+    sphere_of: Option<&SphereMesh>,
     domain: &'static str,
     options: &EmdOptions,
 ) -> Result<(EnvelopePair, SolverChoice), EmdError> {
     let limit = options.max_solver_memory;
-    // The coarse engine triangulates the unit sphere, so only the sphere has it.
-    let on_sphere = domain == "sphere";
     let analyse = match options.solver {
         BiharmonicSolver::Iterative | BiharmonicSolver::Coarse => false,
         BiharmonicSolver::Direct => true,
@@ -302,9 +306,11 @@ fn biharmonic_pair(
         }
     };
     // Where the direct solver is not an option, the coarse engine needs no Q.
-    let coarse = on_sphere && options.solver != BiharmonicSolver::Iterative;
-    if coarse && !analyse {
-        return Ok(coarse_pair(positions, triangles, options, None));
+    let coarse = sphere_of.filter(|_| options.solver != BiharmonicSolver::Iterative);
+    if let Some(mesh) = coarse
+        && !analyse
+    {
+        return Ok(coarse_pair(mesh, positions, options, None));
     }
     let BiharmonicSystem {
         laplacian,
@@ -340,8 +346,8 @@ fn biharmonic_pair(
         }
         q = op.into_matrix();
     }
-    if coarse {
-        return Ok(coarse_pair(positions, triangles, options, direct_bytes));
+    if let Some(mesh) = coarse {
+        return Ok(coarse_pair(mesh, positions, options, direct_bytes));
     }
     let op = Arc::new(IterativeOperator::from_system(BiharmonicSystem {
         laplacian,
@@ -360,16 +366,16 @@ fn biharmonic_pair(
     Ok((pair, choice))
 }
 
-/// The coarse-domain engines over unit-sphere `positions` (see [`biharmonic_pair`]).
+/// The coarse-domain engines of `mesh` on its unit sphere (see [`biharmonic_pair`]).
 fn coarse_pair(
-    positions: &[Vec3],
-    triangles: &[[u32; 3]],
+    mesh: &SphereMesh,
+    sphere: &[Vec3],
     options: &EmdOptions,
     direct_bytes: Option<u64>,
 ) -> (EnvelopePair, SolverChoice) {
     let domain = Arc::new(CoarseDomain::new(
-        positions,
-        triangles,
+        mesh,
+        sphere,
         options.laplacian,
         BACKGROUND,
     ));
@@ -506,7 +512,7 @@ impl Decomposer {
                 };
                 let choice;
                 ((self.upper, self.lower), choice) =
-                    biharmonic_pair(&positions, &triangles, "surface", &options)?;
+                    biharmonic_pair(&positions, &triangles, None, "surface", &options)?;
                 self.solver_choice = Some(choice);
                 self.domain_used = Domain::Surface;
                 self.setup_seconds += start.elapsed().as_secs_f64();

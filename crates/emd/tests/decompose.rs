@@ -609,11 +609,14 @@ fn stopping_rules_and_caps_are_reported() {
     }
 }
 
-/// The iterative solver decomposes like the direct one (same problem, solved to a
-/// 1e-10 relative residual), records which solver ran, and is deterministic.
-#[test]
-fn iterative_and_direct_solvers_agree() {
-    let (mesh, sphere) = bumpy_sphere(4, 0.05);
+/// Decompositions of a smooth field on a bumpy sphere (`level`) with the direct
+/// solver and with `solver`, checked lossless, recorded and repeatable; returns
+/// both, max |x| and the largest difference between their IMFs.
+fn against_direct(
+    level: u32,
+    solver: empiq_emd::BiharmonicSolver,
+) -> (Decomposition, Decomposition, f64, f64) {
+    let (mesh, sphere) = bumpy_sphere(level, 0.05);
     let x = smooth_random_field(&sphere, 11, 0.05);
     let options = |solver| EmdOptions {
         solver,
@@ -627,42 +630,37 @@ fn iterative_and_direct_solvers_agree() {
         &x,
         &options(empiq_emd::BiharmonicSolver::Direct),
     );
-    let iterative = run(
-        &mesh,
-        &sphere,
-        &x,
-        &options(empiq_emd::BiharmonicSolver::Iterative),
-    );
-    assert_eq!(
-        iterative.options.solver,
-        empiq_emd::BiharmonicSolver::Iterative
-    );
+    let other = run(&mesh, &sphere, &x, &options(solver));
     assert_eq!(direct.options.solver, empiq_emd::BiharmonicSolver::Direct);
-    assert_eq!(direct.imf_count(), iterative.imf_count());
+    assert_eq!(other.options.solver, solver);
+    assert_eq!(direct.imf_count(), other.imf_count());
     let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let worst = direct
-        .imfs
-        .iter()
-        .zip(&iterative.imfs)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
-    assert!(
-        worst <= 1e-6 * max_abs,
-        "IMFs differ by {worst:e} (max |x| {max_abs})"
-    );
-    assert!(lossless_error(&iterative, &x) <= 1e-12 * max_abs);
-    let again = run(
-        &mesh,
-        &sphere,
-        &x,
-        &options(empiq_emd::BiharmonicSolver::Iterative),
-    );
+    assert!(lossless_error(&other, &x) <= 1e-12 * max_abs);
+    let again = run(&mesh, &sphere, &x, &options(solver));
     assert!(
         again
             .imfs
             .iter()
-            .zip(&iterative.imfs)
+            .zip(&other.imfs)
             .all(|(a, b)| a.to_bits() == b.to_bits())
+    );
+    let worst = direct
+        .imfs
+        .iter()
+        .zip(&other.imfs)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    (direct, other, max_abs, worst)
+}
+
+/// The iterative solver decomposes like the direct one (same problem, solved to a
+/// 1e-10 relative residual), records which solver ran, and is deterministic.
+#[test]
+fn iterative_and_direct_solvers_agree() {
+    let (_, _, max_abs, worst) = against_direct(4, empiq_emd::BiharmonicSolver::Iterative);
+    assert!(
+        worst <= 1e-6 * max_abs,
+        "IMFs differ by {worst:e} (max |x| {max_abs})"
     );
 }
 
@@ -671,54 +669,12 @@ fn iterative_and_direct_solvers_agree() {
 /// and repeats bit for bit.
 #[test]
 fn the_coarse_solver_is_lossless_and_near_the_direct_one() {
-    let (mesh, sphere) = bumpy_sphere(5, 0.05);
-    let x = smooth_random_field(&sphere, 11, 0.05);
-    let options = |solver| EmdOptions {
-        solver,
-        stop: StopRule::Fixed(3),
-        max_imfs: 3,
-        ..EmdOptions::default()
-    };
-    let direct = run(
-        &mesh,
-        &sphere,
-        &x,
-        &options(empiq_emd::BiharmonicSolver::Direct),
-    );
-    let coarse = run(
-        &mesh,
-        &sphere,
-        &x,
-        &options(empiq_emd::BiharmonicSolver::Coarse),
-    );
-    assert_eq!(coarse.options.solver, empiq_emd::BiharmonicSolver::Coarse);
-    assert_eq!(direct.imf_count(), coarse.imf_count());
-    let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    assert!(lossless_error(&coarse, &x) <= 1e-12 * max_abs);
-    let worst = direct
-        .imfs
-        .iter()
-        .zip(&coarse.imfs)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let (direct, _, _, worst) = against_direct(5, empiq_emd::BiharmonicSolver::Coarse);
     let largest = direct.imfs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(worst > 0.0, "the coarse solver is approximate");
     assert!(
         worst <= 0.05 * largest,
         "IMFs differ by {worst:e} (largest {largest:e})"
-    );
-    let again = run(
-        &mesh,
-        &sphere,
-        &x,
-        &options(empiq_emd::BiharmonicSolver::Coarse),
-    );
-    assert!(
-        again
-            .imfs
-            .iter()
-            .zip(&coarse.imfs)
-            .all(|(a, b)| a.to_bits() == b.to_bits())
     );
 }
 

@@ -968,8 +968,8 @@ fn scale_accuracy_coarse_134k(_runs: usize) -> Result<Sample> {
     let (mesh, sphere, x) = decomposition_input(mesh)?;
     let start = Instant::now();
     let domain = std::sync::Arc::new(CoarseDomain::new(
+        &mesh,
         &sphere,
-        mesh.triangles(),
         EmdOptions::default().laplacian,
         BACKGROUND,
     ));

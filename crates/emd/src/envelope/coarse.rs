@@ -41,7 +41,7 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use empiq_mesh::Vec3;
+use empiq_mesh::{SphereMesh, Vec3};
 use rayon::prelude::*;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
@@ -158,18 +158,16 @@ impl std::fmt::Debug for CoarseDomain {
 }
 
 impl CoarseDomain {
-    /// The domain of unit-sphere positions `sphere` with the mesh's `triangles`,
-    /// with about `background` background vertices.
+    /// The domain of `mesh` on its unit-sphere positions `sphere`, with about
+    /// `background` background vertices.
     pub fn new(
+        mesh: &SphereMesh,
         sphere: &[Vec3],
-        triangles: &[[u32; 3]],
         laplacian: LaplacianKind,
         background: usize,
     ) -> Self {
-        let n = sphere.len();
-        let adjacency = VertexAdjacency::new(n, triangles);
-        let chosen = spread_subset(&adjacency, background);
-        let nearest = nearest_in(&adjacency, &chosen);
+        let chosen = spread_subset(mesh, background);
+        let nearest = nearest_in(mesh, &chosen);
         Self {
             sphere: sphere.to_vec(),
             background: chosen,
@@ -186,8 +184,8 @@ impl CoarseDomain {
 
 /// Vertices at least `d` mesh edges apart, greedily in vertex order, with d chosen
 /// for about `target` of them (a packing of d-balls holds about V / (0.87 d²)).
-fn spread_subset(adjacency: &VertexAdjacency, target: usize) -> Vec<u32> {
-    let n = adjacency.len();
+fn spread_subset(mesh: &SphereMesh, target: usize) -> Vec<u32> {
+    let n = mesh.vertex_count();
     let d = ((n as f64 / (0.87 * target.max(1) as f64)).sqrt().round() as usize).max(1);
     let mut taken = vec![false; n];
     let mut chosen = Vec::new();
@@ -207,7 +205,7 @@ fn spread_subset(adjacency: &VertexAdjacency, target: usize) -> Vec<u32> {
         for _ in 1..d {
             next.clear();
             for &u in &frontier {
-                for &w in adjacency.neighbours(u as usize) {
+                for &w in mesh.neighbours(u) {
                     if stamp[w as usize] != v as u32 {
                         stamp[w as usize] = v as u32;
                         taken[w as usize] = true;
@@ -221,61 +219,17 @@ fn spread_subset(adjacency: &VertexAdjacency, target: usize) -> Vec<u32> {
     chosen
 }
 
-/// The vertex neighbours of a triangle mesh in compressed rows (each listed once
-/// per incident triangle edge, so most twice; the searches here do not mind).
-struct VertexAdjacency {
-    offsets: Vec<usize>,
-    neighbours: Vec<u32>,
-}
-
-impl VertexAdjacency {
-    fn new(n: usize, triangles: &[[u32; 3]]) -> Self {
-        let mut offsets = vec![0usize; n + 1];
-        for t in triangles {
-            for &v in t {
-                offsets[v as usize + 1] += 2;
-            }
-        }
-        for i in 0..n {
-            offsets[i + 1] += offsets[i];
-        }
-        let mut fill = offsets.clone();
-        let mut neighbours = vec![0u32; offsets[n]];
-        for t in triangles {
-            for k in 0..3 {
-                let a = t[k] as usize;
-                for w in [t[(k + 1) % 3], t[(k + 2) % 3]] {
-                    neighbours[fill[a]] = w;
-                    fill[a] += 1;
-                }
-            }
-        }
-        Self {
-            offsets,
-            neighbours,
-        }
-    }
-
-    fn len(&self) -> usize {
-        self.offsets.len() - 1
-    }
-
-    fn neighbours(&self, v: usize) -> &[u32] {
-        &self.neighbours[self.offsets[v]..self.offsets[v + 1]]
-    }
-}
-
 /// For every vertex, a vertex of `sources` fewest mesh edges away (ties: the first
 /// reached in breadth-first order from the sources in ascending order).
-fn nearest_in(adjacency: &VertexAdjacency, sources: &[u32]) -> Vec<u32> {
-    let mut nearest = vec![u32::MAX; adjacency.len()];
+fn nearest_in(mesh: &SphereMesh, sources: &[u32]) -> Vec<u32> {
+    let mut nearest = vec![u32::MAX; mesh.vertex_count()];
     let mut queue = std::collections::VecDeque::new();
     for &s in sources {
         nearest[s as usize] = s;
         queue.push_back(s);
     }
     while let Some(v) = queue.pop_front() {
-        for &w in adjacency.neighbours(v as usize) {
+        for &w in mesh.neighbours(v) {
             if nearest[w as usize] == u32::MAX {
                 nearest[w as usize] = nearest[v as usize];
                 queue.push_back(w);
@@ -673,27 +627,22 @@ mod tests {
         }
     }
 
-    /// The unit-sphere positions, triangles and signal of the bumpy icosphere, with the
-    /// signal's maxima and their values.
-    fn problem(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<u32>, Vec<f64>) {
+    /// The bumpy icosphere's mesh (on the unit sphere) and its signal's maxima with
+    /// their values.
+    fn problem(level: u32) -> (SphereMesh, Vec<u32>, Vec<f64>) {
         let (positions, triangles, signal) = bumpy(level);
-        let sphere: Vec<Vec3> = positions.iter().map(|p| p.normalize()).collect();
-        let mesh = empiq_mesh::SphereMesh::from_soup(empiq_mesh::TriangleSoup {
-            positions: sphere.clone(),
-            triangles: triangles.clone(),
+        let mesh = SphereMesh::from_soup(empiq_mesh::TriangleSoup {
+            positions: positions.iter().map(|p| p.normalize()).collect(),
+            triangles,
         })
         .unwrap();
         let maxima = crate::find_extrema(&mesh, &signal).unwrap().maxima;
         let values = maxima.iter().map(|&v| signal[v as usize]).collect();
-        (sphere, triangles, maxima, values)
+        (mesh, maxima, values)
     }
 
-    fn exact(
-        sphere: &[Vec3],
-        triangles: &[[u32; 3]],
-        vertices: &[u32],
-        values: &[f64],
-    ) -> Vec<f64> {
+    fn exact(mesh: &SphereMesh, vertices: &[u32], values: &[f64]) -> Vec<f64> {
+        let (sphere, triangles) = (mesh.positions(), mesh.triangles());
         let op =
             BiharmonicOperator::new(sphere, triangles, LaplacianKind::default(), "sphere").unwrap();
         let mut e = vec![0.0; sphere.len()];
@@ -704,20 +653,19 @@ mod tests {
     }
 
     fn coarse_fit(
-        sphere: &[Vec3],
-        triangles: &[[u32; 3]],
+        mesh: &SphereMesh,
         background: usize,
         vertices: &[u32],
         values: &[f64],
     ) -> (Vec<f64>, usize) {
         let domain = Arc::new(CoarseDomain::new(
-            sphere,
-            triangles,
+            mesh,
+            mesh.positions(),
             LaplacianKind::default(),
             background,
         ));
         let kept = domain.background_len();
-        let mut f = vec![0.0; sphere.len()];
+        let mut f = vec![0.0; mesh.vertex_count()];
         CoarseBiharmonic::new(domain)
             .fit(vertices, values, &mut f)
             .unwrap();
@@ -727,22 +675,23 @@ mod tests {
     #[test]
     fn with_every_vertex_in_the_subset_it_is_the_exact_solve() {
         // An icosphere is Delaunay on the sphere: its hull is its own triangulation.
-        let (sphere, triangles, maxima, values) = problem(3);
-        let (f, kept) = coarse_fit(&sphere, &triangles, sphere.len(), &maxima, &values);
-        assert_eq!(kept, sphere.len());
-        let difference = relative_l2_difference(&f, &exact(&sphere, &triangles, &maxima, &values));
+        let (mesh, maxima, values) = problem(3);
+        let n = mesh.vertex_count();
+        let (f, kept) = coarse_fit(&mesh, n, &maxima, &values);
+        assert_eq!(kept, n);
+        let difference = relative_l2_difference(&f, &exact(&mesh, &maxima, &values));
         assert!(difference <= 1e-10, "{difference:e}");
     }
 
     #[test]
     fn interpolates_the_extrema_exactly_and_stays_near_the_exact_envelope() {
-        let (sphere, triangles, maxima, values) = problem(5);
-        let (f, kept) = coarse_fit(&sphere, &triangles, 1_000, &maxima, &values);
+        let (mesh, maxima, values) = problem(5);
+        let (f, kept) = coarse_fit(&mesh, 1_000, &maxima, &values);
         assert!((500..2_000).contains(&kept), "{kept} background vertices");
         for (&v, &z) in maxima.iter().zip(&values) {
             assert_eq!(f[v as usize].to_bits(), z.to_bits());
         }
-        let e = exact(&sphere, &triangles, &maxima, &values);
+        let e = exact(&mesh, &maxima, &values);
         let difference = relative_l2_difference(&f, &e);
         assert!(difference <= BOUND_IN_TEST, "{difference:e}");
         assert!(difference > 0.0, "a subset this small cannot be exact");
@@ -756,13 +705,13 @@ mod tests {
 
     #[test]
     fn the_same_bits_for_any_thread_count() {
-        let (sphere, triangles, maxima, values) = problem(4);
+        let (mesh, maxima, values) = problem(4);
         let fit = |threads| {
             rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()
                 .unwrap()
-                .install(|| coarse_fit(&sphere, &triangles, 600, &maxima, &values).0)
+                .install(|| coarse_fit(&mesh, 600, &maxima, &values).0)
         };
         let (one, two) = (fit(1), fit(2));
         assert!(
