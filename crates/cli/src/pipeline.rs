@@ -206,8 +206,32 @@ fn solver_memory(solver: BiharmonicSolver, vertices: usize) -> String {
     human_bytes(per_vertex * vertices as u64)
 }
 
+/// Seconds per sift of `solver` on `vertices`, from the `scale-sift` benches (noisy
+/// igea, first IMF, 2 cores; docs/PERFORMANCE.md): coarse 0.38 s at 134k vertices,
+/// 0.47 s at 537k and 1.26 s at 2.15M (a line through them); iterative 3.23 s at
+/// 134k growing as V^1.29; direct 3.6 s at 134k growing as V^1.52. Sifts with few
+/// extrema take the iterative solver several times longer.
+fn seconds_per_sift(solver: BiharmonicSolver, vertices: usize) -> f64 {
+    let v = vertices as f64;
+    let relative = v / 134_345.0;
+    match solver {
+        BiharmonicSolver::Coarse => 0.326 + 0.433e-6 * v,
+        BiharmonicSolver::Iterative => 3.23 * relative.powf(1.29),
+        BiharmonicSolver::Direct | BiharmonicSolver::Auto => 3.6 * relative.powf(1.52),
+    }
+}
+
 /// What the biharmonic envelopes will use, once the solver is chosen.
 fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
+    format!(
+        "{}; a sift takes about {:.1} s on 2 cores",
+        memory_part(choice, vertices),
+        seconds_per_sift(choice.solver, vertices)
+    )
+}
+
+/// The solver and its expected memory.
+fn memory_part(choice: &SolverChoice, vertices: usize) -> String {
     let direct = choice.direct_bytes.map(human_bytes);
     match (choice.solver, direct) {
         (BiharmonicSolver::Direct, Some(bytes)) => format!(
@@ -328,6 +352,16 @@ mod tests {
                 && !iterative.contains("approximate"),
             "{iterative}"
         );
+        // The time per sift follows the benches: the coarse solver at 2.15M vertices
+        // within 10% of its measured 1.26 s, the iterative one at 537k of its 18.1 s.
+        let coarse_2m = seconds_per_sift(BiharmonicSolver::Coarse, 2_149_490);
+        assert!((coarse_2m / 1.26 - 1.0).abs() < 0.1, "{coarse_2m}");
+        let iterative_537k = seconds_per_sift(BiharmonicSolver::Iterative, 537_374);
+        assert!(
+            (iterative_537k / 18.1 - 1.0).abs() < 0.1,
+            "{iterative_537k}"
+        );
+        assert!(coarse.ends_with("s on 2 cores"), "{coarse}");
     }
 
     #[test]
