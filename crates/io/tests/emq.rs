@@ -560,8 +560,9 @@ fn round_trips_are_bit_exact_in_memory_and_on_disk() {
 fn the_layout_matches_the_spec() {
     let bytes = encode_emq(&golden_content()).unwrap();
     let (major, minor, sections) = spec::split(&bytes);
-    assert_eq!((major, minor), (FORMAT_MAJOR, FORMAT_MINOR));
-    assert_eq!((major, minor), (1, 1));
+    // The lowest minor that holds the contents: 1.1 unless the coarse solver ran.
+    assert_eq!((major, minor), (FORMAT_MAJOR, 1));
+    assert_eq!(FORMAT_MINOR, 2);
     let kinds: Vec<(u32, u32, u32, u32, u64)> = sections
         .iter()
         .map(|s| (s.kind, s.channel, s.dtype, s.columns, s.rows))
@@ -996,6 +997,19 @@ fn a_newer_minor_with_unknown_fields_and_sections_is_readable() {
     // Newer minors may also lengthen table entries.
     let newer = spec::assemble(1, 7, 56, &sections);
     let back = decode_emq(&newer, "newer-minor.emq").unwrap();
+    assert_bit_identical(&file, &back);
+}
+
+#[test]
+fn a_coarse_decomposition_is_written_as_1_2_and_reads_back() {
+    let mut file = golden_content();
+    file.options.solver = empiq_emd::BiharmonicSolver::Coarse;
+    file.options.domain = empiq_emd::Domain::Sphere;
+    let bytes = encode_emq(&file).unwrap();
+    let (major, minor, _) = spec::split(&bytes);
+    assert_eq!((major, minor), (1, 2));
+    let back = decode_emq(&bytes, "coarse.emq").unwrap();
+    assert_eq!(back.options.solver, empiq_emd::BiharmonicSolver::Coarse);
     assert_bit_identical(&file, &back);
 }
 

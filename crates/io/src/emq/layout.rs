@@ -15,8 +15,18 @@ pub const MAGIC: [u8; 8] = [0x89, b'E', b'M', b'Q', b'\r', b'\n', 0x1a, b'\n'];
 
 /// The major format version this build writes and reads.
 pub const FORMAT_MAJOR: u16 = 1;
-/// The minor format version this build writes (it reads every 1.x).
-pub const FORMAT_MINOR: u16 = 1;
+/// The highest minor format version this build writes (it reads every 1.x). It
+/// writes the lowest minor that holds a file's contents ([`minor_for`]).
+pub const FORMAT_MINOR: u16 = 2;
+
+/// The lowest minor version that holds a decomposition made with `solver`: 1.2
+/// added `coarse`, whose envelopes are approximate by design (`docs/emq-format.md`).
+pub fn minor_for(solver: empiq_emd::BiharmonicSolver) -> u16 {
+    match solver {
+        empiq_emd::BiharmonicSolver::Coarse => 2,
+        _ => 1,
+    }
+}
 
 /// Size of the fixed header.
 pub const HEADER_LEN: usize = 64;
@@ -244,11 +254,16 @@ pub fn align_up(x: u64) -> u64 {
 
 /// The fixed header of a file this version writes, CRC fields zero (the
 /// writer fills them once the payload is known).
-pub fn header_bytes(file_length: u64, section_count: u32, payload_crc: u32) -> [u8; HEADER_LEN] {
+pub fn header_bytes(
+    minor: u16,
+    file_length: u64,
+    section_count: u32,
+    payload_crc: u32,
+) -> [u8; HEADER_LEN] {
     let mut h = [0u8; HEADER_LEN];
     h[0..8].copy_from_slice(&MAGIC);
     h[field::MAJOR..field::MAJOR + 2].copy_from_slice(&FORMAT_MAJOR.to_le_bytes());
-    h[field::MINOR..field::MINOR + 2].copy_from_slice(&FORMAT_MINOR.to_le_bytes());
+    h[field::MINOR..field::MINOR + 2].copy_from_slice(&minor.to_le_bytes());
     // No flag is defined in 1.0.
     h[field::FLAGS..field::FLAGS + 4].copy_from_slice(&0u32.to_le_bytes());
     h[field::FILE_LENGTH..field::FILE_LENGTH + 8].copy_from_slice(&file_length.to_le_bytes());
@@ -289,7 +304,7 @@ mod tests {
 
     #[test]
     fn header_fields_sit_where_the_spec_says() {
-        let h = header_bytes(1000, 3, 0x0102_0304);
+        let h = header_bytes(FORMAT_MINOR, 1000, 3, 0x0102_0304);
         assert_eq!(&h[0..8], &MAGIC);
         assert_eq!(u16_at(&h, field::MAJOR), FORMAT_MAJOR);
         assert_eq!(u16_at(&h, field::MINOR), FORMAT_MINOR);
