@@ -187,28 +187,25 @@ impl CoarseDomain {
 fn spread_subset(mesh: &SphereMesh, target: usize) -> Vec<u32> {
     let n = mesh.vertex_count();
     let d = ((n as f64 / (0.87 * target.max(1) as f64)).sqrt().round() as usize).max(1);
-    let mut taken = vec![false; n];
+    // Per vertex: the chosen vertex whose ball of radius d − 1 took it, if any.
+    let mut taken_by = vec![u32::MAX; n];
     let mut chosen = Vec::new();
     let mut frontier = Vec::new();
     let mut next = Vec::new();
-    let mut stamp = vec![u32::MAX; n];
     for v in 0..n {
-        if taken[v] {
+        if taken_by[v] != u32::MAX {
             continue;
         }
         chosen.push(v as u32);
-        // Mark the ball of radius d − 1 around v.
-        taken[v] = true;
-        stamp[v] = v as u32;
+        taken_by[v] = v as u32;
         frontier.clear();
         frontier.push(v as u32);
         for _ in 1..d {
             next.clear();
             for &u in &frontier {
                 for &w in mesh.neighbours(u) {
-                    if stamp[w as usize] != v as u32 {
-                        stamp[w as usize] = v as u32;
-                        taken[w as usize] = true;
+                    if taken_by[w as usize] != v as u32 {
+                        taken_by[w as usize] = v as u32;
                         next.push(w);
                     }
                 }
