@@ -84,6 +84,10 @@ pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<Vec<[u32; 3]>, Strin
     } else {
         Vec3::y()
     };
+    // A copy of the pole need not project to infinity: p·p can round below 1.
+    if points[1..].contains(&pole) {
+        return Err("a point coincides with the projection pole".into());
+    }
     let e1 = pole.cross(&helper).normalize();
     let e2 = pole.cross(&e1);
     let sites: Vec<Site> = points[1..]
@@ -101,7 +105,7 @@ pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<Vec<[u32; 3]>, Strin
         .iter()
         .any(|s| !(s.position.x.is_finite() && s.position.y.is_finite()))
     {
-        return Err("a point coincides with the projection pole".into());
+        return Err("a point lies within rounding of the projection pole".into());
     }
     let planar: DelaunayTriangulation<Site> =
         DelaunayTriangulation::bulk_load(sites).map_err(|e| format!("{e:?}"))?;
@@ -531,21 +535,9 @@ mod tests {
     use empiq_mesh::shapes;
 
     /// Deterministic pseudo-random unit vectors.
-    fn scattered(count: usize, mut state: u64) -> Vec<Vec3> {
-        let mut next = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
-        let mut points = Vec::new();
-        while points.len() < count {
-            let p = Vec3::new(next(), next(), next());
-            if p.norm() > 0.1 && p.norm() <= 1.0 {
-                points.push(p.normalize());
-            }
-        }
-        points
+    fn scattered(count: usize, seed: u64) -> Vec<Vec3> {
+        let mut random = shapes::SplitMix64::new(seed);
+        (0..count).map(|_| random.unit_vector()).collect()
     }
 
     fn assert_convex_hull(points: &[Vec3], triangles: &[[u32; 3]]) {
