@@ -232,24 +232,23 @@ fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
 
 /// The solver and its expected memory.
 fn memory_part(choice: &SolverChoice, vertices: usize) -> String {
+    let limit = human_bytes(choice.limit);
     let direct = choice.direct_bytes.map(human_bytes);
-    match (choice.solver, direct) {
-        (BiharmonicSolver::Direct, Some(bytes)) => format!(
-            "envelopes: direct solver, about {bytes} (limit {})",
-            human_bytes(choice.limit)
+    let solver = choice.solver;
+    if let (BiharmonicSolver::Direct, Some(bytes)) = (solver, &direct) {
+        return format!("envelopes: direct solver, about {bytes} (limit {limit})");
+    }
+    let line = format!(
+        "envelopes: {solver} solver{}, about {}",
+        approximate(solver),
+        solver_memory(solver, vertices)
+    );
+    match direct {
+        Some(bytes) => format!(
+            "{line} (the direct solver would need {bytes}, over the limit of {limit}; raise \
+             --max-memory to use it)"
         ),
-        (solver, Some(bytes)) => format!(
-            "envelopes: {solver} solver{}, about {} (the direct solver would need {bytes}, over \
-             the limit of {}; raise --max-memory to use it)",
-            approximate(solver),
-            solver_memory(solver, vertices),
-            human_bytes(choice.limit)
-        ),
-        (solver, None) => format!(
-            "envelopes: {solver} solver{}, about {}",
-            approximate(solver),
-            solver_memory(solver, vertices)
-        ),
+        None => line,
     }
 }
 
