@@ -858,7 +858,12 @@ fn accuracy_against_direct<E: Envelope>(
         .map(|_| Biharmonic::new(exact_op.clone(), 2))
         .collect();
     let mut h = x.to_vec();
-    let mut accuracy = Accuracy::default();
+    let mut accuracy = Accuracy {
+        vertices: n,
+        ..Accuracy::default()
+    };
+    // Timed from here: both solvers' operators are set up.
+    let start = Instant::now();
     for _sift in 0..2 {
         let extrema = find_extrema(mesh, &h)?;
         let mut exact_envelopes = Vec::new();
@@ -879,12 +884,16 @@ fn accuracy_against_direct<E: Envelope>(
             *v -= 0.5 * (exact_envelopes[0][i] + exact_envelopes[1][i]);
         }
     }
+    accuracy.seconds = start.elapsed().as_secs_f64();
     Ok(accuracy)
 }
 
 /// What `accuracy_against_direct` measured.
 #[derive(Default)]
 struct Accuracy {
+    vertices: usize,
+    /// The two sifts' wall time, operators' set-up excluded.
+    seconds: f64,
     /// Per envelope (upper and lower of sift 1, then of sift 2).
     relative_l2: Vec<f64>,
     fast_seconds: f64,
@@ -892,14 +901,10 @@ struct Accuracy {
 }
 
 /// The accuracy sample of `accuracy_against_direct`, missed above `bound`.
-fn accuracy_sample(
-    n: usize,
-    seconds: f64,
-    accuracy: Accuracy,
-    fast_name: &str,
-    bound: f64,
-) -> Sample {
+fn accuracy_sample(accuracy: Accuracy, fast_name: &str, bound: f64) -> Sample {
     let Accuracy {
+        vertices: n,
+        seconds,
         relative_l2,
         fast_seconds,
         exact_seconds,
@@ -931,7 +936,6 @@ fn accuracy_sample(
 fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
     let mesh = validated(with_noise(corpus_soup(IGEA)?))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
-    let start = Instant::now();
     let fast_op = std::sync::Arc::new(IterativeOperator::new(
         &sphere,
         mesh.triangles(),
@@ -943,13 +947,7 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
     let result = accuracy_against_direct(&mesh, &sphere, &x, engines, |e| {
         iterations.push(e.last_report().iterations)
     })?;
-    let mut s = accuracy_sample(
-        mesh.vertex_count(),
-        start.elapsed().as_secs_f64(),
-        result,
-        "iterative",
-        1e-6,
-    );
+    let mut s = accuracy_sample(result, "iterative", 1e-6);
     s.figure(
         "iterations",
         json!(iterations),
@@ -966,7 +964,6 @@ const COARSE_BOUND: f64 = 3e-2;
 fn scale_accuracy_coarse_134k(_runs: usize) -> Result<Sample> {
     let mesh = validated(with_noise(corpus_soup(IGEA)?))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
-    let start = Instant::now();
     let domain = std::sync::Arc::new(CoarseDomain::new(
         &mesh,
         &sphere,
@@ -975,13 +972,7 @@ fn scale_accuracy_coarse_134k(_runs: usize) -> Result<Sample> {
     ));
     let engines = [0, 1].map(|_| CoarseBiharmonic::new(domain.clone()));
     let result = accuracy_against_direct(&mesh, &sphere, &x, engines, |_| {})?;
-    Ok(accuracy_sample(
-        mesh.vertex_count(),
-        start.elapsed().as_secs_f64(),
-        result,
-        "coarse",
-        COARSE_BOUND,
-    ))
+    Ok(accuracy_sample(result, "coarse", COARSE_BOUND))
 }
 
 #[cfg(test)]
