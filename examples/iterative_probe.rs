@@ -14,10 +14,10 @@
 //! vertices are put in a pseudo-random order first. `MESH` may also be `icosphere:N`.
 //! With `PROBE_SIFTS=N` it then sifts the radius N times as a decomposition does
 //! (upper and lower fits side by side, each warm-started with ±(U − L)/2 of the
-//! previous sift) and prints the extrema and time of every sift. With
+//! previous sift) and prints the extrema, iterations and time of every sift. With
 //! `PROBE_COARSE=N` it also fits each constraint set with the coarse solver (a
 //! background of about N vertices) and compares it with the direct solve, and the
-//! sifts use it instead of the iterative solver. With `PROBE_DECOMPOSE=SOLVER` it
+//! sifts use it instead of the iterative solver (and print no iterations). With `PROBE_DECOMPOSE=SOLVER` it
 //! only runs a full default decomposition with that solver and prints every sift's
 //! extrema and every IMF's diagnostics.
 
@@ -25,8 +25,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use empiquency::emd::envelope::{
-    Biharmonic, BiharmonicCg, BiharmonicOperator, ITERATIVE_FEW_CONSTRAINTS, IterativeOperator,
-    relative_l2_difference,
+    Biharmonic, BiharmonicCg, BiharmonicOperator, CoarseBiharmonic, CoarseDomain,
+    ITERATIVE_FEW_CONSTRAINTS, IterativeOperator, relative_l2_difference,
 };
 use empiquency::emd::{Envelope, LaplacianKind, Signal, find_extrema};
 use empiquency::mesh::SphereMesh;
@@ -147,9 +147,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .transpose()?;
     let coarse_domain = coarse.map(|b| {
         let t = Instant::now();
-        let d = Arc::new(empiquency::emd::envelope::CoarseDomain::new(
-            &mesh, &sphere, laplacian, b,
-        ));
+        let d = Arc::new(CoarseDomain::new(&mesh, &sphere, laplacian, b));
         println!(
             "coarse domain: {} background vertices in {:.2} s",
             d.background_len(),
@@ -190,8 +188,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
         if let Some(d) = &coarse_domain {
             let t = Instant::now();
-            empiquency::emd::envelope::CoarseBiharmonic::new(d.clone())
-                .fit(&vertices, &values, &mut f)?;
+            CoarseBiharmonic::new(d.clone()).fit(&vertices, &values, &mut f)?;
             println!(
                 "  coarse: {:.2} s, relative L2 {}",
                 t.elapsed().as_secs_f64(),
@@ -217,11 +214,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Err(_) => 0,
     };
     let mut h = x;
-    let mut engines: [Box<dyn Envelope + Send>; 2] = [0, 1].map(|_| -> Box<dyn Envelope + Send> {
-        match &coarse_domain {
-            Some(d) => Box::new(empiquency::emd::envelope::CoarseBiharmonic::new(d.clone())),
-            None => Box::new(BiharmonicCg::new(fast_op.clone())),
-        }
+    let mut engines = [0, 1].map(|_| match &coarse_domain {
+        Some(d) => SiftEngine::Coarse(CoarseBiharmonic::new(d.clone())),
+        None => SiftEngine::Iterative(Box::new(BiharmonicCg::new(fast_op.clone()))),
     });
     let (mut upper, mut lower) = (vec![0.0; n], vec![0.0; n]);
     for sift in 1..=sifts {
@@ -232,14 +227,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let t = Instant::now();
         let [up, lo] = &mut engines;
         let (a, b) = std::thread::scope(|scope| {
-            let a = scope.spawn(|| up.fit(&extrema.maxima, &max_values, &mut upper));
-            let b = lo.fit(&extrema.minima, &min_values, &mut lower);
+            let a = scope.spawn(|| up.envelope().fit(&extrema.maxima, &max_values, &mut upper));
+            let b = lo.envelope().fit(&extrema.minima, &min_values, &mut lower);
             (a.join().expect("the upper fit does not panic"), b)
         });
         a?;
         b?;
+        let iterations = match &engines {
+            [SiftEngine::Iterative(up), SiftEngine::Iterative(lo)] => format!(
+                ", {} + {} iterations",
+                up.last_report().iterations,
+                lo.last_report().iterations
+            ),
+            _ => String::new(),
+        };
         println!(
-            "sift {sift}: {} maxima, {} minima, {:.2} s",
+            "sift {sift}: {} maxima, {} minima{iterations}, {:.2} s",
             extrema.maxima.len(),
             extrema.minima.len(),
             t.elapsed().as_secs_f64()
@@ -249,10 +252,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             *h -= (*u + *l) / 2.0;
             (*u, *l) = (half_range, -half_range);
         }
-        engines[0].warm_start_hint(&upper);
-        engines[1].warm_start_hint(&lower);
+        engines[0].envelope().warm_start_hint(&upper);
+        engines[1].envelope().warm_start_hint(&lower);
     }
     Ok(())
+}
+
+/// The engines the sift loop runs: the iterative one reports its iterations.
+enum SiftEngine {
+    Iterative(Box<BiharmonicCg>),
+    Coarse(CoarseBiharmonic),
+}
+
+impl SiftEngine {
+    fn envelope(&mut self) -> &mut dyn Envelope {
+        match self {
+            Self::Iterative(e) => e.as_mut(),
+            Self::Coarse(e) => e,
+        }
+    }
 }
 
 /// The soup with its vertices in a pseudo-random order (Fisher–Yates driven by a
