@@ -17,9 +17,9 @@
 //! previous sift) and prints the extrema, iterations and time of every sift. With
 //! `PROBE_COARSE=N` it also fits each constraint set with the coarse solver (a
 //! background of about N vertices) and compares it with the direct solve, and the
-//! sifts use it instead of the iterative solver (and print no iterations). With `PROBE_DECOMPOSE=SOLVER` it
-//! only runs a full default decomposition with that solver and prints every sift's
-//! extrema and every IMF's diagnostics.
+//! sifts use it instead of the iterative solver (and print no iterations). With
+//! `PROBE_DECOMPOSE=SOLVER` it only runs a full default decomposition with that
+//! solver and prints every sift's extrema and every IMF's diagnostics.
 
 use std::sync::Arc;
 use std::time::Instant;
