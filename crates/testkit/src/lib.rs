@@ -1,0 +1,208 @@
+//! Procedural fixtures shared by empiquency's tests and benchmarks: icosphere
+//! meshes, perturbed spheres, real spherical harmonics, the band-separation signal
+//! and its score, and seeded pseudo-random sequences.
+//!
+//! Why a crate: every test and bench that scores a decomposition must use the same
+//! definitions, and none of them needs files, so they live here, below the crates
+//! that read files and outside the crates users depend on (`publish = false`).
+//!
+//! ```
+//! let mesh = empiq_testkit::icosphere(3);
+//! let fine = empiq_testkit::normalised_band(mesh.positions(), |p| {
+//!     empiq_testkit::real_harmonic(8, 3, p)
+//! });
+//! assert!((empiq_testkit::rms(&fine) - 1.0).abs() < 1e-12);
+//! ```
+
+use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, shapes};
+
+/// A validated icosphere of the given level (level 5 = 10,242 vertices).
+pub fn icosphere(level: u32) -> SphereMesh {
+    SphereMesh::from_soup(shapes::icosphere(level)).expect("icosphere is a valid sphere mesh")
+}
+
+/// The same connectivity with new positions.
+pub fn with_positions(mesh: &SphereMesh, positions: Vec<Vec3>) -> SphereMesh {
+    SphereMesh::from_soup(TriangleSoup {
+        positions,
+        triangles: mesh.triangles().to_vec(),
+    })
+    .expect("same connectivity stays valid")
+}
+
+/// An icosphere with smooth radial bumps and a small smooth tangential shear, so that
+/// no two vertices are antipodal and the radius is generic (no ties). Returns the bumpy
+/// mesh and its sphere (the normalised positions).
+pub fn bumpy_sphere(level: u32, amplitude: f64) -> (SphereMesh, Vec<Vec3>) {
+    let base = icosphere(level);
+    let positions: Vec<Vec3> = base
+        .positions()
+        .iter()
+        .map(|p| {
+            let shear = Vec3::new(
+                0.05 * (3.0 * p.y).sin(),
+                0.04 * (2.0 * p.z + 0.3).cos(),
+                0.03 * (5.0 * p.x).sin(),
+            );
+            let u = (p + shear).normalize();
+            let r = 1.0
+                + amplitude
+                    * ((7.0 * u.x).sin() * (5.0 * u.y + 0.2).cos() + 0.5 * (11.0 * u.z).sin())
+                + 0.3 * amplitude * (3.0 * u.x + 2.0 * u.y).cos();
+            r * u
+        })
+        .collect();
+    let sphere = positions.iter().map(|p| p.normalize()).collect();
+    (with_positions(&base, positions), sphere)
+}
+
+/// A 10k-class proxy of a scanned head (david: 10,671 vertices, 78 radius maxima at
+/// the first sift): the bumpy sphere of `level` with a finer ripple of relative
+/// amplitude `ripple`, which sets how many extrema the first IMF has.
+pub fn detailed_sphere(level: u32, ripple: f64) -> (SphereMesh, Vec<Vec3>) {
+    let (mesh, sphere) = bumpy_sphere(level, 0.04);
+    let positions = mesh
+        .positions()
+        .iter()
+        .zip(&sphere)
+        .map(|(p, u)| {
+            p * (1.0
+                + ripple
+                    * ((13.0 * u.x + 1.0).sin() * (11.0 * u.y).sin() * (9.0 * u.z + 0.5).cos()))
+        })
+        .collect();
+    (with_positions(&mesh, positions), sphere)
+}
+
+/// Associated Legendre function P_l^m(x) (Condon–Shortley phase) by the stable
+/// three-term recurrence in l, started from P_m^m and P_{m+1}^m.
+pub fn legendre(l: u32, m: u32, x: f64) -> f64 {
+    assert!(m <= l && (-1.0..=1.0).contains(&x));
+    let s = (1.0 - x * x).max(0.0).sqrt();
+    let mut pmm = 1.0;
+    for k in 1..=m {
+        pmm *= -((2 * k - 1) as f64) * s;
+    }
+    if l == m {
+        return pmm;
+    }
+    let mut pm1 = x * (2 * m + 1) as f64 * pmm;
+    let mut pm2 = pmm;
+    for ll in m + 2..=l {
+        let next = ((2 * ll - 1) as f64 * x * pm1 - (ll + m - 1) as f64 * pm2) / (ll - m) as f64;
+        pm2 = pm1;
+        pm1 = next;
+    }
+    pm1
+}
+
+/// Real spherical harmonic of degree l and order m ≥ 0 (cosine type), up to a constant.
+pub fn real_harmonic(l: u32, m: u32, p: &Vec3) -> f64 {
+    let u = p.normalize();
+    let phi = u.y.atan2(u.x);
+    legendre(l, m, u.z.clamp(-1.0, 1.0)) * (m as f64 * phi).cos()
+}
+
+/// `f` on the vertices, scaled to RMS 1.
+pub fn normalised_band(points: &[Vec3], f: impl Fn(&Vec3) -> f64) -> Vec<f64> {
+    let v: Vec<f64> = points.iter().map(f).collect();
+    let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    v.into_iter().map(|x| x / rms).collect()
+}
+
+/// The band test: x = 1 + 0.05·Y24^12 + 0.2·Y5^2 with each band at RMS 1.
+pub struct BandSignal {
+    /// The full signal.
+    pub signal: Vec<f64>,
+    /// Its fine component 0.05·Ŷ24^12.
+    pub fine: Vec<f64>,
+}
+
+/// Builds the band signal on the given sphere points.
+pub fn band_signal(points: &[Vec3]) -> BandSignal {
+    let fine: Vec<f64> = normalised_band(points, |p| real_harmonic(24, 12, p))
+        .iter()
+        .map(|x| 0.05 * x)
+        .collect();
+    let coarse = normalised_band(points, |p| real_harmonic(5, 2, p));
+    let signal = fine
+        .iter()
+        .zip(&coarse)
+        .map(|(f, c)| 1.0 + f + 0.2 * c)
+        .collect();
+    BandSignal { signal, fine }
+}
+
+/// Pearson correlation of two equally long vectors.
+pub fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        ab += (x - ma) * (y - mb);
+        aa += (x - ma) * (x - ma);
+        bb += (y - mb) * (y - mb);
+    }
+    if aa == 0.0 || bb == 0.0 {
+        0.0
+    } else {
+        ab / (aa * bb).sqrt()
+    }
+}
+
+/// RMS of a vector.
+pub fn rms(a: &[f64]) -> f64 {
+    (a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64).sqrt()
+}
+
+/// The band score: (correlation of IMF 1 with the fine band, RMS(IMF 1) / RMS(fine
+/// band)); (0, 0) when there is no IMF 1.
+pub fn band_score(imf1: Option<&[f64]>, fine: &[f64]) -> (f64, f64) {
+    match imf1 {
+        Some(imf) => (correlation(imf, fine), rms(imf) / rms(fine)),
+        None => (0.0, 0.0),
+    }
+}
+
+/// A rotation about a generic axis.
+pub fn rotation() -> nalgebra::Rotation3<f64> {
+    nalgebra::Rotation3::from_axis_angle(
+        &nalgebra::Unit::new_normalize(Vec3::new(0.3, -0.8, 0.52)),
+        1.234,
+    )
+}
+
+/// A deterministic pseudo-random sequence in [−1, 1) (splitmix64), for fixtures.
+pub fn noise(seed: u64, n: usize) -> Vec<f64> {
+    let mut state = seed;
+    (0..n)
+        .map(|_| {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^= z >> 31;
+            (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        })
+        .collect()
+}
+
+/// A smooth random field: a few low-degree harmonics with seeded weights, plus a small
+/// vertex noise.
+pub fn smooth_random_field(points: &[Vec3], seed: u64, noise_level: f64) -> Vec<f64> {
+    let w = noise(seed, 12);
+    let jitter = noise(seed ^ 0xABCD, points.len());
+    points
+        .iter()
+        .zip(jitter)
+        .map(|(p, j)| {
+            let u = p.normalize();
+            w[0] * (3.0 * u.x + w[1]).sin()
+                + w[2] * (4.0 * u.y + w[3]).cos()
+                + w[4] * (5.0 * u.z + w[5]).sin()
+                + w[6] * real_harmonic(6, 3, &u) * 0.1
+                + w[7] * (9.0 * (u.x + u.y) + w[8]).sin() * 0.3
+                + noise_level * j
+        })
+        .collect()
+}
