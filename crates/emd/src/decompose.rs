@@ -38,8 +38,9 @@ use crate::envelope::{
 use crate::error::EmdError;
 use crate::extrema::{Adjacency, ExtremaCount};
 use crate::numeric::{CHUNK, dot, max_abs, rms, sum_squares, two_sum};
-use crate::options::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, StopRule};
+use crate::options::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, ImfStop, StopRule};
 use crate::signal::{Signal, check_signal};
+use crate::solver_plan::{SolverChoice, modelled_bytes, resolve_solver};
 
 /// Why sifting of one IMF stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -129,6 +130,9 @@ pub struct Decomposition {
     pub options: EmdOptions,
     /// Seconds per phase.
     pub timings: PhaseTimes,
+    /// Why the decomposition ran on another domain than the options asked for, when
+    /// it did (the parameter sphere's operator was singular); `None` otherwise.
+    pub fallback: Option<String>,
 }
 
 impl Decomposition {
@@ -190,6 +194,8 @@ pub struct Decomposer {
     /// sphere's operator is numerically singular.
     surface_fallback: Option<(Vec<Vec3>, Vec<[u32; 3]>)>,
     domain_used: Domain,
+    /// Set when the decomposition left the requested domain (see [`Decomposer::run`]).
+    fallback: Option<String>,
     /// The biharmonic solver the engines use and how it was chosen (biharmonic
     /// envelopes built by [`Decomposer::new`]); results record its solver.
     solver_choice: Option<SolverChoice>,
@@ -230,26 +236,6 @@ pub fn envelope_pair(
     Ok(planned_envelope_pair(mesh, sphere, options)?.0)
 }
 
-/// The biharmonic solver a decomposer uses and why (see [`BiharmonicSolver::Auto`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct SolverChoice {
-    /// The solver the engines use: never `Auto`.
-    pub solver: BiharmonicSolver,
-    /// The direct solver's predicted peak bytes, when its symbolic analysis ran.
-    pub direct_bytes: Option<u64>,
-    /// The limit the prediction was held to ([`EmdOptions::max_solver_memory`]).
-    pub limit: u64,
-}
-
-/// From this many vertices `Auto` skips the direct solver's symbolic analysis (3.5 s
-/// at 537k vertices, 19 s at 2.15M) when even [`MIN_DIRECT_BYTES_PER_VERTEX`] would
-/// exceed the limit.
-const PRESCREEN_VERTICES: usize = 500_000;
-
-/// Three factors of 150 entries per vertex: fewer than any large mesh measured has
-/// (igea: 237 at 134k vertices, 313 at 537k, 413 at 2.15M; fill grows with V).
-const MIN_DIRECT_BYTES_PER_VERTEX: u64 = 3 * 8 * 150;
-
 /// [`envelope_pair`] and, for the biharmonic envelope, the solver it chose.
 fn planned_envelope_pair(
     mesh: &SphereMesh,
@@ -284,11 +270,11 @@ fn planned_envelope_pair(
 }
 
 /// The biharmonic engines over one geometry with the solver `options.solver`
-/// selects on it (`Auto`: direct when its predicted peak fits
-/// `options.max_solver_memory`, else coarse where it is available); `domain` names
-/// the geometry in errors. `sphere_of` is the mesh when `positions` are its unit
-/// sphere: the coarse engine triangulates the sphere and walks the mesh's 1-rings,
-/// so only then is it available.
+/// resolves to on it ([`resolve_solver`]); `domain` names the geometry in errors.
+/// `sphere_of` is the mesh when `positions` are its unit sphere: the coarse engine
+/// triangulates the sphere and walks the mesh's 1-rings, so only then is it
+/// available. A solver whose predicted peak exceeds `options.max_solver_memory` is
+/// refused here, before any numeric work.
 fn biharmonic_pair(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
@@ -296,99 +282,69 @@ fn biharmonic_pair(
     domain: &'static str,
     options: &EmdOptions,
 ) -> Result<(EnvelopePair, SolverChoice), EmdError> {
+    let n = positions.len();
+    let on_sphere = sphere_of.is_some();
+    let solver = resolve_solver(options.solver, n, on_sphere);
     let limit = options.max_solver_memory;
-    let analyse = match options.solver {
-        BiharmonicSolver::Iterative | BiharmonicSolver::Coarse => false,
-        BiharmonicSolver::Direct => true,
-        BiharmonicSolver::Auto => {
-            positions.len() < PRESCREEN_VERTICES
-                || positions.len() as u64 * MIN_DIRECT_BYTES_PER_VERTEX <= limit
+    let modelled = |solver| {
+        SolverChoice {
+            solver,
+            predicted_bytes: modelled_bytes(solver, n),
+            limit,
         }
+        .within_limit(n, on_sphere)
     };
-    // Where the direct solver is not an option, the coarse engine needs no Q.
-    let coarse = sphere_of.filter(|_| options.solver != BiharmonicSolver::Iterative);
-    if let Some(mesh) = coarse
-        && !analyse
-    {
-        return Ok(coarse_pair(mesh, positions, options, None));
-    }
-    let BiharmonicSystem {
-        laplacian,
-        mass,
-        mut q,
-    } = BiharmonicSystem::new(positions, triangles, options.laplacian, domain)?;
-    let mut direct_bytes = None;
-    if analyse {
-        let op = BiharmonicOperator::from_matrix(q, domain)?;
-        let bytes = op.predicted_pair_bytes(options.solver_tasks);
-        direct_bytes = Some(bytes);
-        if bytes <= limit {
+    match solver {
+        BiharmonicSolver::Coarse => {
+            let Some(mesh) = sphere_of else {
+                return Err(EmdError::InvalidOption {
+                    name: "solver",
+                    detail: "coarse triangulates the parameter sphere: it needs domain sphere"
+                        .to_owned(),
+                });
+            };
+            let choice = modelled(solver)?;
+            let domain = Arc::new(CoarseDomain::new(
+                mesh,
+                positions,
+                options.laplacian,
+                BACKGROUND,
+            ));
+            let pair: EnvelopePair = (
+                Box::new(CoarseBiharmonic::new(domain.clone())),
+                Box::new(CoarseBiharmonic::new(domain)),
+            );
+            Ok((pair, choice))
+        }
+        BiharmonicSolver::Iterative => {
+            let choice = modelled(solver)?;
+            let system = BiharmonicSystem::new(positions, triangles, options.laplacian, domain)?;
+            let op = Arc::new(IterativeOperator::from_system(system)?);
+            let pair: EnvelopePair = (
+                Box::new(BiharmonicCg::new(op.clone())),
+                Box::new(BiharmonicCg::new(op)),
+            );
+            Ok((pair, choice))
+        }
+        BiharmonicSolver::Direct | BiharmonicSolver::Auto => {
+            let BiharmonicSystem { q, .. } =
+                BiharmonicSystem::new(positions, triangles, options.laplacian, domain)?;
+            let op = BiharmonicOperator::from_matrix(q, domain)?;
+            let choice = SolverChoice {
+                solver: BiharmonicSolver::Direct,
+                predicted_bytes: op.predicted_pair_bytes(options.solver_tasks),
+                limit,
+            }
+            .within_limit(n, on_sphere)?;
             let op = Arc::new(op);
             let tasks = options.solver_tasks;
             let pair: EnvelopePair = (
                 Box::new(Biharmonic::new(op.clone(), tasks)),
                 Box::new(Biharmonic::new(op, tasks)),
             );
-            let choice = SolverChoice {
-                solver: BiharmonicSolver::Direct,
-                direct_bytes,
-                limit,
-            };
-            return Ok((pair, choice));
+            Ok((pair, choice))
         }
-        if options.solver == BiharmonicSolver::Direct {
-            return Err(EmdError::OverMemoryLimit {
-                what: "the direct biharmonic solver",
-                predicted: bytes,
-                limit,
-                suggestion: "use the coarse or iterative solver or raise max_solver_memory",
-            });
-        }
-        q = op.into_matrix();
     }
-    if let Some(mesh) = coarse {
-        return Ok(coarse_pair(mesh, positions, options, direct_bytes));
-    }
-    let op = Arc::new(IterativeOperator::from_system(BiharmonicSystem {
-        laplacian,
-        mass,
-        q,
-    })?);
-    let pair: EnvelopePair = (
-        Box::new(BiharmonicCg::new(op.clone())),
-        Box::new(BiharmonicCg::new(op)),
-    );
-    let choice = SolverChoice {
-        solver: BiharmonicSolver::Iterative,
-        direct_bytes,
-        limit,
-    };
-    Ok((pair, choice))
-}
-
-/// The coarse-domain engines of `mesh` on its unit sphere (see [`biharmonic_pair`]).
-fn coarse_pair(
-    mesh: &SphereMesh,
-    sphere: &[Vec3],
-    options: &EmdOptions,
-    direct_bytes: Option<u64>,
-) -> (EnvelopePair, SolverChoice) {
-    let domain = Arc::new(CoarseDomain::new(
-        mesh,
-        sphere,
-        options.laplacian,
-        BACKGROUND,
-    ));
-    let pair: EnvelopePair = (
-        Box::new(CoarseBiharmonic::new(domain.clone())),
-        Box::new(CoarseBiharmonic::new(domain)),
-    );
-    let choice = SolverChoice {
-        solver: BiharmonicSolver::Coarse,
-        direct_bytes,
-        limit: options.max_solver_memory,
-    };
-    (pair, choice)
 }
 
 /// IMFs with max|c| ≤ ROUNDING_LEVEL · max|x| are rounding noise and end the extraction.
@@ -441,6 +397,7 @@ impl Decomposer {
             setup_seconds: start.elapsed().as_secs_f64(),
             surface_fallback: None,
             domain_used: options.domain,
+            fallback: None,
             solver_choice: None,
         })
     }
@@ -493,7 +450,9 @@ impl Decomposer {
     /// Runs the decomposition; a biharmonic fit that fails on the parameter sphere
     /// (numerically singular operator of a badly graded parametrisation) restarts the
     /// whole decomposition once with the surface operator, which the result's
-    /// `options.domain` then records.
+    /// `options.domain` and `fallback` then record. The solver is chosen again for
+    /// the surface from the requested one; an explicit `coarse`, which cannot run on
+    /// the surface, is an error instead.
     fn run(
         &mut self,
         x: &[f64],
@@ -502,17 +461,28 @@ impl Decomposer {
         match self.run_once(x, progress) {
             Err(EmdError::SolverFailed {
                 envelope: "biharmonic",
-                ..
+                detail,
             }) if self.surface_fallback.is_some() => {
+                if self.options.solver == BiharmonicSolver::Coarse {
+                    return Err(EmdError::SolverFailed {
+                        envelope: "biharmonic",
+                        detail: format!(
+                            "{detail}; the coarse solver needs the parameter sphere, so there is \
+                             no surface fallback: use --solver auto, or --domain surface with \
+                             --solver iterative or direct"
+                        ),
+                    });
+                }
                 let start = Instant::now();
                 let (positions, triangles) = self.surface_fallback.take().expect("checked above");
-                let options = EmdOptions {
-                    solver: self.solver_used(),
-                    ..self.options.clone()
-                };
                 let choice;
                 ((self.upper, self.lower), choice) =
-                    biharmonic_pair(&positions, &triangles, None, "surface", &options)?;
+                    biharmonic_pair(&positions, &triangles, None, "surface", &self.options)?;
+                self.fallback = Some(format!(
+                    "the biharmonic solve on the parameter sphere failed ({detail}); decomposed \
+                     on the surface with the {} solver",
+                    choice.solver
+                ));
                 self.solver_choice = Some(choice);
                 self.domain_used = Domain::Surface;
                 self.setup_seconds += start.elapsed().as_secs_f64();
@@ -520,6 +490,11 @@ impl Decomposer {
             }
             other => other,
         }
+    }
+
+    /// What the decomposer fell back to, if it did (see [`Decomposition::fallback`]).
+    pub fn fallback(&self) -> Option<&str> {
+        self.fallback.as_deref()
     }
 
     fn run_once(
@@ -541,6 +516,11 @@ impl Decomposer {
         };
 
         let signal_scale = max_abs(x);
+        let mean_abs = if matches!(opts.stop, StopRule::RmsMean(_)) {
+            crate::numeric::sum_abs(x) / n as f64
+        } else {
+            0.0
+        };
         let mut remainder = x.to_vec();
         let mut imfs: Vec<f64> = Vec::new();
         let mut diagnostics = Vec::new();
@@ -567,7 +547,8 @@ impl Decomposer {
                 .find_extrema_into(&h, &mut flags, &mut maxima, &mut minima);
             times.extrema += t.elapsed().as_secs_f64();
             let extrema = maxima.len() + minima.len();
-            if maxima.len() < 2 || minima.len() < 2 || extrema >= previous_extrema {
+            let not_coarser = opts.imf_stop == ImfStop::Coarser && extrema >= previous_extrema;
+            if maxima.len() < 2 || minima.len() < 2 || not_coarser {
                 break 'imfs;
             }
             previous_extrema = extrema;
@@ -664,6 +645,7 @@ impl Decomposer {
                 let met = match opts.stop {
                     StopRule::Rms(t) => mean_rms < t,
                     StopRule::RmsRel(t) => mean_rms < t * (stats.h_sq / n as f64).sqrt(),
+                    StopRule::RmsMean(t) => mean_rms < t * mean_abs,
                     StopRule::Cauchy(t) => stats.h_sq == 0.0 || stats.mean_sq / stats.h_sq < t,
                     StopRule::SNumber(s) => streak >= s,
                     StopRule::Rilling(r) => {
@@ -740,6 +722,7 @@ impl Decomposer {
             signal_max_abs: max_abs(x),
             options: opts,
             timings: times,
+            fallback: self.fallback.clone(),
         })
     }
 }

@@ -64,9 +64,9 @@ pub enum EmdError {
     /// A solver's predicted memory exceeds the configured limit (checked before any
     /// numeric work).
     #[error(
-        "{what} would need about {:.2} GB, over the limit of {:.2} GB ({suggestion})",
-        *predicted as f64 / 1e9,
-        *limit as f64 / 1e9
+        "{what} would need about {}, over the limit of {} ({suggestion})",
+        crate::solver_plan::human_bytes(*predicted),
+        crate::solver_plan::human_bytes(*limit)
     )]
     OverMemoryLimit {
         /// What would need the memory.
@@ -76,7 +76,7 @@ pub enum EmdError {
         /// The limit, in bytes.
         limit: u64,
         /// What to do instead.
-        suggestion: &'static str,
+        suggestion: String,
     },
     /// A linear solve failed even after regularisation.
     #[error("the {envelope} envelope solve failed: {detail}")]

@@ -20,11 +20,12 @@ mod extrema;
 mod numeric;
 mod options;
 mod signal;
+mod solver_plan;
 mod sparse;
 
 pub use decompose::{
-    Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, SolverChoice,
-    StopReason, decompose, decompose_signal, envelope_pair, find_extrema,
+    Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, StopReason,
+    decompose, decompose_signal, envelope_pair, find_extrema,
 };
 pub use envelope::{Envelope, EnvelopeFit};
 pub use error::{EmdError, ParseOptionError};
@@ -32,6 +33,7 @@ pub use extrema::{Extrema, ExtremaCount};
 pub use numeric::acos_fast;
 pub use options::{
     BiharmonicSolver, DEFAULT_MAX_SOLVER_MEMORY, DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind,
-    LaplacianKind, RillingThresholds, StopRule,
+    ImfStop, LaplacianKind, RillingThresholds, StopRule,
 };
 pub use signal::{Channel, Signal, SignalGeometry};
+pub use solver_plan::{DIRECT_MAX_VERTICES, SolverChoice, modelled_bytes, resolve_solver};

@@ -68,6 +68,15 @@ pub(crate) fn sum_squares(x: &[f64]) -> f64 {
     partials.iter().sum()
 }
 
+/// Sum of absolute values, deterministic whatever the thread count.
+pub(crate) fn sum_abs(x: &[f64]) -> f64 {
+    let mut partials = Vec::new();
+    chunk_partials(x.len(), &mut partials, |a, b| {
+        x[a..b].iter().map(|v| v.abs()).sum::<f64>()
+    });
+    partials.iter().sum()
+}
+
 /// Dot product, deterministic whatever the thread count.
 pub(crate) fn dot(x: &[f64], y: &[f64]) -> f64 {
     debug_assert_eq!(x.len(), y.len());

@@ -118,21 +118,17 @@ option_names!(LaplacianKind, "laplacian", {
 /// envelope up to the iterative tolerance; see docs/EMD.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BiharmonicSolver {
-    /// Direct where its predicted peak memory fits [`EmdOptions::max_solver_memory`];
-    /// elsewhere coarse on the sphere domain and iterative on the surface. The
-    /// direct solve is exact and fast wherever its factors fit (per sift on igea
-    /// with noise, 3.6 s at 134k vertices and 30 s at 537k), but each factor grows
-    /// as V^1.2 (igea: 0.26 GB at 134k vertices, 1.35 GB at 537k, 7.1 GB at 2.15M)
-    /// and a decomposition holds three. Beyond that the exact iterative solve takes
-    /// minutes per sift, so the default gives up exactness for the coarse solver
-    /// (a full decomposition of 1.59M vertices in 35 s instead of more than 15
-    /// minutes). The prediction comes from the symbolic analysis, before any
-    /// numeric work.
+    /// Direct up to [`crate::solver_plan::DIRECT_MAX_VERTICES`] vertices; beyond,
+    /// coarse on the sphere domain and iterative on the surface. The choice depends
+    /// on the mesh and the options alone, never on the machine; the memory limit
+    /// only refuses ([`EmdOptions::max_solver_memory`]). The direct solve is exact
+    /// and fast up to there; beyond, its time grows as V^1.5 and each of its three
+    /// factors as V^1.2, and the exact iterative solve takes minutes per sift, so
+    /// the default gives up exactness for the coarse solver (docs/EMD.md).
     #[default]
     Auto,
     /// Sparse Cholesky of the constrained system, refactored when the extrema change:
-    /// exact to rounding, O(V^1.5) time and fill. Refused when its predicted peak
-    /// memory exceeds [`EmdOptions::max_solver_memory`].
+    /// exact to rounding, O(V^1.5) time and fill.
     Direct,
     /// Conjugate gradients preconditioned by multigrid, warm-started across sifts:
     /// O(V) memory and time per iteration.
@@ -146,11 +142,47 @@ pub enum BiharmonicSolver {
     Coarse,
 }
 
+impl BiharmonicSolver {
+    /// "the direct biharmonic solver", for messages.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Auto => "the automatically chosen biharmonic solver",
+            Self::Direct => "the direct biharmonic solver",
+            Self::Iterative => "the iterative biharmonic solver",
+            Self::Coarse => "the coarse biharmonic solver",
+        }
+    }
+}
+
 option_names!(BiharmonicSolver, "solver", {
     Auto => "auto",
     Direct => "direct",
     Iterative => "iterative",
     Coarse => "coarse",
+});
+
+/// When IMF extraction ends (besides `max_imfs` and a remainder with fewer than two
+/// maxima or two minima, which end it under both rules).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum ImfStop {
+    /// Also end when the remainder has at least as many extrema (maxima + minima) as
+    /// the remainder the last IMF was sifted from. Each IMF takes the finest
+    /// oscillation out, so a remainder that is not coarser shows the envelopes making
+    /// extrema of their own; further IMFs would be their artefacts. The default:
+    /// without it, biharmonic surface envelopes of few extrema produced IMFs up to
+    /// the cap on meshes with protrusions (docs/EMD.md, "Ending the extraction").
+    #[default]
+    Coarser,
+    /// The classic rule of 1-D EMD and of the paper: extract until the remainder has
+    /// fewer than two maxima or two minima, or `max_imfs` is reached. Kriging's
+    /// cone-shaped envelopes add extrema, so under this rule its IMF count is set
+    /// by `max_imfs` (the paper's 11).
+    Extrema,
+}
+
+option_names!(ImfStop, "IMF stopping rule", {
+    Coarser => "coarser",
+    Extrema => "extrema",
 });
 
 /// Thresholds of Rilling, Flandrin & Gonçalvès (2003) on σ = |mean| / amplitude.
@@ -185,6 +217,11 @@ pub enum StopRule {
     Rms(f64),
     /// `rms-rel:T`: stop when RMS(m) < T · RMS(h).
     RmsRel(f64),
+    /// `rms-mean:T`: the paper's rule made scale-free: stop when
+    /// RMS(m) < T · mean_v |x_v|, with x the signal being decomposed (for the
+    /// radius, its mean radius). A mesh in millimetres and the same mesh in metres
+    /// then take the same sifts, so their IMFs differ only by the scale.
+    RmsMean(f64),
     /// `cauchy:T`: Huang's standard deviation Σ(h − h')² / Σh² < T (MATLAB's default 0.2).
     Cauchy(f64),
     /// `snumber:S`: the counts of maxima, minima and zero-crossing edges each change by
@@ -207,7 +244,9 @@ impl StopRule {
             })
         };
         match *self {
-            Self::Rms(t) | Self::RmsRel(t) | Self::Cauchy(t) if !(t.is_finite() && t > 0.0) => {
+            Self::Rms(t) | Self::RmsRel(t) | Self::RmsMean(t) | Self::Cauchy(t)
+                if !(t.is_finite() && t > 0.0) =>
+            {
                 bad(format!("threshold {t} must be finite and positive"))
             }
             Self::SNumber(0) | Self::Fixed(0) => bad("count must be at least 1".to_owned()),
@@ -233,6 +272,7 @@ impl fmt::Display for StopRule {
         match self {
             Self::Rms(t) => write!(f, "rms:{t}"),
             Self::RmsRel(t) => write!(f, "rms-rel:{t}"),
+            Self::RmsMean(t) => write!(f, "rms-mean:{t}"),
             Self::Cauchy(t) => write!(f, "cauchy:{t}"),
             Self::SNumber(s) => write!(f, "snumber:{s}"),
             Self::Rilling(r) if *r == RillingThresholds::default() => f.write_str("rilling"),
@@ -242,8 +282,8 @@ impl fmt::Display for StopRule {
     }
 }
 
-const STOP_SYNTAX: &str =
-    "expected rms:T, rms-rel:T, cauchy:T, snumber:S, rilling, rilling:θ1,θ2,α or fixed:N";
+const STOP_SYNTAX: &str = "expected rms:T, rms-rel:T, rms-mean:T, cauchy:T, snumber:S, rilling, \
+                           rilling:θ1,θ2,α or fixed:N";
 
 impl FromStr for StopRule {
     type Err = ParseOptionError;
@@ -272,6 +312,7 @@ impl FromStr for StopRule {
         let rule = match name {
             "rms" => Self::Rms(real(arg)?),
             "rms-rel" => Self::RmsRel(real(arg)?),
+            "rms-mean" => Self::RmsMean(real(arg)?),
             "cauchy" => Self::Cauchy(real(arg)?),
             "snumber" => Self::SNumber(count(arg)?),
             "fixed" => Self::Fixed(count(arg)?),
@@ -321,6 +362,8 @@ pub struct EmdOptions {
     /// Cap on the number of IMFs; extraction also stops when the remainder has fewer
     /// than two maxima or fewer than two minima.
     pub max_imfs: u32,
+    /// What else ends IMF extraction.
+    pub imf_stop: ImfStop,
     /// How many tasks faer splits each dense or sparse factorisation into. Part of the
     /// determinism contract: for a fixed value the output is bit-identical whatever the
     /// size of the rayon pool; 1 means sequential factorisations.
@@ -329,14 +372,16 @@ pub struct EmdOptions {
     /// needs 8·(n+4)² bytes. Above it the decomposition fails with
     /// [`EmdError::TooManyExtrema`] instead of exhausting memory.
     pub max_dense_extrema: usize,
-    /// Bytes the direct biharmonic solver may use (its predicted peak, see
-    /// [`BiharmonicSolver::Auto`]). A resource limit, not part of the result: a
-    /// finished decomposition records the solver it chose.
+    /// Bytes the biharmonic solver may use. A resource limit, never part of the
+    /// method: a decomposition whose solver is predicted to need more is refused
+    /// before any numeric work ([`crate::SolverChoice`]), and one that fits gives
+    /// the same bits whatever the limit.
     pub max_solver_memory: u64,
 }
 
 /// The library's default [`EmdOptions::max_solver_memory`]: 4 GiB. The command line
-/// passes its `--max-memory` (default half the RAM) instead.
+/// passes its `--max-memory` (default half the RAM) instead; the limit refuses,
+/// it never changes the result.
 pub const DEFAULT_MAX_SOLVER_MEMORY: u64 = 4 << 30;
 
 /// The default stopping rule, chosen by measurement (see docs/EMD.md).
@@ -352,6 +397,7 @@ impl Default for EmdOptions {
             stop: DEFAULT_STOP,
             max_sifts: 100,
             max_imfs: 64,
+            imf_stop: ImfStop::Coarser,
             solver_tasks: 2,
             max_dense_extrema: 12_000,
             max_solver_memory: DEFAULT_MAX_SOLVER_MEMORY,
@@ -360,6 +406,24 @@ impl Default for EmdOptions {
 }
 
 impl EmdOptions {
+    /// The paper's sifting settings (section V of "Empiquency representation of mesh
+    /// surface based on empirical mode decomposition"): ordinary Kriging with a
+    /// linear variogram in great-circle distance, at most 100 sifts per IMF, the
+    /// first 11 IMFs, extraction until the remainder runs out of extrema, and its
+    /// RMS threshold of 0.01 made scale-free as `rms-mean:0.01` (the paper's
+    /// meshes are not in stated units). The paper also maps with the damped
+    /// relaxation, which is a parametrisation option, not one of these.
+    pub fn paper() -> Self {
+        Self {
+            envelope: EnvelopeKind::KrigingLinear,
+            stop: StopRule::RmsMean(0.01),
+            max_sifts: 100,
+            max_imfs: 11,
+            imf_stop: ImfStop::Extrema,
+            ..Self::default()
+        }
+    }
+
     /// Checks every field; the error names the field.
     pub fn validate(&self) -> Result<(), EmdError> {
         self.stop.validate()?;
@@ -398,6 +462,7 @@ mod tests {
         for text in [
             "rms:0.01",
             "rms-rel:0.05",
+            "rms-mean:0.01",
             "cauchy:0.2",
             "snumber:3",
             "rilling",
@@ -453,6 +518,13 @@ mod tests {
             assert_eq!(l.to_string().parse::<LaplacianKind>().unwrap(), l);
         }
         assert!("cot".parse::<LaplacianKind>().is_err());
+        for r in ImfStop::ALL {
+            assert_eq!(r.to_string().parse::<ImfStop>().unwrap(), r);
+        }
+        assert_eq!(
+            "paper".parse::<ImfStop>().unwrap_err().detail,
+            "expected coarser or extrema"
+        );
     }
 
     #[test]

@@ -8,7 +8,7 @@ mod support;
 use empiq_emd::envelope::{Biharmonic, BiharmonicOperator, KrigingLinear, RbfCubic};
 use empiq_emd::{
     Decomposition, Domain, EmdError, EmdOptions, Envelope, EnvelopeKind, LaplacianKind, Signal,
-    StopReason, StopRule, decompose, find_extrema,
+    SolverChoice, StopReason, StopRule, decompose, find_extrema,
 };
 use empiq_mesh::Vec3;
 use proptest::prelude::*;
@@ -508,6 +508,80 @@ fn extraction_stops_when_the_remainder_is_no_coarser() {
     );
 }
 
+/// Under `--imf-stop extrema` the same extrema-making engine runs until the remainder
+/// has too few extrema or the cap is reached, as in 1-D EMD: more IMFs than the
+/// default rule gives.
+#[test]
+fn the_extrema_rule_extracts_until_the_cap_or_too_few_extrema() {
+    use empiq_emd::{Decomposer, ImfStop};
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let n = mesh.vertex_count();
+    let x = smooth_random_field(&sphere, 5, 0.05);
+    let op = std::sync::Arc::new(sphere_operator(&mesh, &sphere));
+    let engine = |seed| {
+        Box::new(ExtremaMaking {
+            inner: Biharmonic::new(op.clone(), 2),
+            pattern: noise(seed, n),
+        }) as Box<dyn Envelope>
+    };
+    let count = |imf_stop| {
+        let o = EmdOptions {
+            max_imfs: 6,
+            imf_stop,
+            ..Default::default()
+        };
+        let mut decomposer = Decomposer::with_envelopes(&mesh, &o, engine(7), engine(8)).unwrap();
+        let d = decomposer.decompose(&x, &mut quiet()).unwrap();
+        assert_eq!(d.options.imf_stop, imf_stop);
+        let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(lossless_error(&d, &x) <= 1e-12 * max_abs);
+        let last = find_extrema(&mesh, &d.residual).unwrap();
+        (d.imf_count(), last.maxima.len().min(last.minima.len()))
+    };
+    let (coarser, _) = count(ImfStop::Coarser);
+    let (extrema, residual_extrema) = count(ImfStop::Extrema);
+    assert!(extrema > coarser, "extrema {extrema}, coarser {coarser}");
+    assert!(extrema == 6 || residual_extrema < 2, "{extrema} IMFs");
+}
+
+/// `rms-mean:T` is scale-free: the signal times 1000 takes the same sifts, and its
+/// IMFs are the first's times 1000 (to rounding), where `rms:T` changes the sifts.
+#[test]
+fn the_mean_scaled_rms_rule_does_not_depend_on_units() {
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let x = Signal::radius(&mesh, None).unwrap().channels[0]
+        .values
+        .clone();
+    let scaled: Vec<f64> = x.iter().map(|v| v * 1000.0).collect();
+    let sifts = |d: &Decomposition| d.diagnostics.iter().map(|g| g.sifts).collect::<Vec<_>>();
+    let options = |stop| EmdOptions {
+        stop,
+        ..Default::default()
+    };
+    let rule = StopRule::RmsMean(0.001);
+    let a = run(&mesh, &sphere, &x, &options(rule));
+    let b = run(&mesh, &sphere, &scaled, &options(rule));
+    assert!(a.imf_count() >= 1);
+    assert_eq!(sifts(&a), sifts(&b));
+    let worst = a
+        .imfs
+        .iter()
+        .zip(&b.imfs)
+        .map(|(p, q)| (p * 1000.0 - q).abs())
+        .fold(0.0f64, f64::max);
+    let scale = scaled.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(worst <= 1e-9 * scale, "{worst:e}");
+    // The absolute rule in the same units as the scaled mean would be: a different run.
+    let mean = x.iter().map(|v| v.abs()).sum::<f64>() / x.len() as f64;
+    let absolute = run(
+        &mesh,
+        &sphere,
+        &scaled,
+        &options(StopRule::Rms(0.001 * mean)),
+    );
+    assert_ne!(sifts(&absolute), sifts(&b));
+}
+
 #[test]
 fn bad_input_is_rejected_with_the_offending_index() {
     let mesh = icosphere(2);
@@ -678,10 +752,11 @@ fn the_coarse_solver_is_lossless_and_near_the_direct_one() {
     );
 }
 
-/// `Auto` takes the direct solver only where its predicted peak fits the memory
-/// limit, `Direct` is refused above it, and the prediction is what the analysis says.
+/// `Auto` takes the direct solver on a small mesh whatever the memory limit; the
+/// limit only refuses, naming the solvers that fit, and the prediction is what the
+/// symbolic analysis says.
 #[test]
-fn the_solver_choice_follows_the_memory_limit() {
+fn the_memory_limit_refuses_and_never_changes_the_solver() {
     use empiq_emd::{BiharmonicSolver, Decomposer};
     let (mesh, sphere) = bumpy_sphere(3, 0.05);
     let choose = |solver, max_solver_memory| {
@@ -694,7 +769,7 @@ fn the_solver_choice_follows_the_memory_limit() {
     };
     let roomy = choose(BiharmonicSolver::Auto, 1 << 30).unwrap();
     assert_eq!(roomy.solver, BiharmonicSolver::Direct);
-    let predicted = roomy.direct_bytes.unwrap();
+    let predicted = roomy.predicted_bytes;
     let op = sphere_operator(&mesh, &sphere);
     // At least the three factors, at most twice everything else on top.
     assert!(predicted >= 3 * 8 * op.factor_nnz() as u64, "{predicted}");
@@ -702,12 +777,25 @@ fn the_solver_choice_follows_the_memory_limit() {
         predicted <= 6 * 8 * op.factor_nnz() as u64 + (1 << 30) / 4,
         "{predicted}"
     );
-
-    let tight = choose(BiharmonicSolver::Auto, predicted - 1).unwrap();
-    assert_eq!(tight.solver, BiharmonicSolver::Coarse);
-    assert_eq!(tight.direct_bytes, Some(predicted));
-    // The coarse solver triangulates the sphere; on the surface `Auto` falls back to
-    // the iterative one, and asking for coarse there is refused.
+    assert_eq!(
+        choose(BiharmonicSolver::Auto, predicted).unwrap(),
+        SolverChoice {
+            limit: predicted,
+            ..roomy
+        }
+    );
+    for solver in [BiharmonicSolver::Auto, BiharmonicSolver::Direct] {
+        match choose(solver, predicted - 1) {
+            Err(e @ EmdError::OverMemoryLimit { .. }) => {
+                let text = e.to_string();
+                assert!(text.contains("the direct biharmonic solver"), "{text}");
+                assert!(text.contains("--solver coarse"), "{text}");
+            }
+            other => panic!("expected OverMemoryLimit, got {other:?}"),
+        }
+    }
+    // The coarse solver triangulates the sphere; asking for it on the surface is
+    // refused.
     let on_surface = |solver, max_solver_memory| {
         let options = EmdOptions {
             solver,
@@ -718,8 +806,8 @@ fn the_solver_choice_follows_the_memory_limit() {
         Decomposer::new(&mesh, &sphere, &options).map(|d| d.solver_choice().unwrap())
     };
     assert_eq!(
-        on_surface(BiharmonicSolver::Auto, 1).unwrap().solver,
-        BiharmonicSolver::Iterative
+        on_surface(BiharmonicSolver::Auto, 1 << 30).unwrap().solver,
+        BiharmonicSolver::Direct
     );
     match on_surface(BiharmonicSolver::Coarse, 1 << 30) {
         Err(e @ EmdError::InvalidOption { name: "solver", .. }) => {
@@ -727,19 +815,52 @@ fn the_solver_choice_follows_the_memory_limit() {
         }
         other => panic!("expected InvalidOption, got {other:?}"),
     }
+    let iterative = choose(BiharmonicSolver::Iterative, 1 << 30).unwrap();
     assert_eq!(
-        choose(BiharmonicSolver::Direct, predicted).unwrap().solver,
-        BiharmonicSolver::Direct
+        (iterative.solver, iterative.predicted_bytes),
+        (
+            BiharmonicSolver::Iterative,
+            empiq_emd::modelled_bytes(BiharmonicSolver::Iterative, mesh.vertex_count())
+        )
     );
-    match choose(BiharmonicSolver::Direct, predicted - 1) {
-        Err(e @ EmdError::OverMemoryLimit { .. }) => {
-            assert!(e.to_string().contains("coarse or iterative solver"), "{e}")
-        }
-        other => panic!("expected OverMemoryLimit, got {other:?}"),
+    assert!(matches!(
+        choose(BiharmonicSolver::Iterative, 1),
+        Err(EmdError::OverMemoryLimit { .. })
+    ));
+}
+
+/// The same decomposition under a tight and a roomy memory limit, and on one and two
+/// threads: bit-identical output.
+#[test]
+fn the_output_does_not_depend_on_the_memory_limit_or_the_threads() {
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let x = empiq_emd::Signal::radius(&mesh, None).unwrap().channels[0]
+        .values
+        .clone();
+    let run = |max_solver_memory, threads| {
+        let options = EmdOptions {
+            max_solver_memory,
+            ..EmdOptions::default()
+        };
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| decompose(&mesh, &sphere, &x, &options, &mut |_| {}).unwrap())
+    };
+    let reference = run(1 << 30, 2);
+    assert!(reference.imf_count() >= 1);
+    let predicted = empiq_emd::Decomposer::new(&mesh, &sphere, &EmdOptions::default())
+        .unwrap()
+        .solver_choice()
+        .unwrap()
+        .predicted_bytes;
+    for (limit, threads) in [(predicted, 2), (1 << 30, 1), (predicted, 1)] {
+        let other = run(limit, threads);
+        assert_eq!(
+            other.imfs, reference.imfs,
+            "limit {limit}, {threads} threads"
+        );
+        assert_eq!(other.residual, reference.residual);
     }
-    let iterative = choose(BiharmonicSolver::Iterative, 1).unwrap();
-    assert_eq!(
-        (iterative.solver, iterative.direct_bytes),
-        (BiharmonicSolver::Iterative, None)
-    );
 }

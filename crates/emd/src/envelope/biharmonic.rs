@@ -186,16 +186,6 @@ impl BiharmonicOperator {
         })
     }
 
-    /// Gives Q back (for the iterative engine, when the direct one is not used).
-    pub(crate) fn into_matrix(self) -> Csr {
-        Csr {
-            n_cols: self.n,
-            offsets: self.offsets,
-            cols: self.cols,
-            vals: self.vals,
-        }
-    }
-
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.n
