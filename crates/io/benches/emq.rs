@@ -86,8 +86,10 @@ fn synthetic(v: usize, k: usize) -> EmqFile {
             reconstruction_error: 1e-15,
             signal_max_abs: 1.1,
             timings: None,
+            fallback: None,
         }],
         options: EmdOptions::default(),
+        preset: None,
         provenance: Provenance {
             tool_version: "bench".to_owned(),
             input_file: None,

@@ -179,6 +179,7 @@ fn golden_content() -> EmqFile {
             reconstruction_error: 2.220446049250313e-16,
             signal_max_abs: 1.3,
             timings: None,
+            fallback: None,
         }],
         options: EmdOptions {
             envelope: EnvelopeKind::KrigingLinear,
@@ -194,10 +195,12 @@ fn golden_content() -> EmqFile {
             }),
             max_sifts: 100,
             max_imfs: 2,
+            imf_stop: empiq_emd::ImfStop::Coarser,
             solver_tasks: 1,
             max_dense_extrema: 5000,
             max_solver_memory: empiq_emd::DEFAULT_MAX_SOLVER_MEMORY,
         },
+        preset: None,
         provenance: Provenance {
             tool_version: "empiq-io emq test".to_owned(),
             input_file: Some("icosahedron.obj".to_owned()),
@@ -243,6 +246,7 @@ fn awkward_xyz() -> EmqFile {
             update: 0.0,
             total: 3.5,
         }),
+        fallback: (shift == 1).then(|| "the sphere's solve failed; on the surface".to_owned()),
     };
     EmqFile {
         positions,
@@ -258,9 +262,11 @@ fn awkward_xyz() -> EmqFile {
         signal: SignalDescriptor::Xyz,
         channels: vec![channel("x", 2, 0), channel("y", 0, 1), channel("z", 1, 2)],
         options: EmdOptions {
-            stop: StopRule::RmsRel(0.05),
+            stop: StopRule::RmsMean(0.01),
+            imf_stop: empiq_emd::ImfStop::Extrema,
             ..EmdOptions::default()
         },
+        preset: Some("paper".to_owned()),
         provenance: Provenance {
             tool_version: "ünïcødé \"quoted\" \\ tool".to_owned(),
             input_file: None,
@@ -562,7 +568,7 @@ fn the_layout_matches_the_spec() {
     let (major, minor, sections) = spec::split(&bytes);
     // The lowest minor that holds the contents: 1.1 unless the coarse solver ran.
     assert_eq!((major, minor), (FORMAT_MAJOR, 1));
-    assert_eq!(FORMAT_MINOR, 2);
+    assert_eq!(FORMAT_MINOR, 3);
     let kinds: Vec<(u32, u32, u32, u32, u64)> = sections
         .iter()
         .map(|s| (s.kind, s.channel, s.dtype, s.columns, s.rows))
@@ -1011,6 +1017,39 @@ fn a_coarse_decomposition_is_written_as_1_2_and_reads_back() {
     let back = decode_emq(&bytes, "coarse.emq").unwrap();
     assert_eq!(back.options.solver, empiq_emd::BiharmonicSolver::Coarse);
     assert_bit_identical(&file, &back);
+}
+
+/// Each 1.3 addition alone makes the file 1.3 and reads back; a 1.2 reader, which
+/// knows no `rms-mean` rule, refuses such a file by that rule's name rather than
+/// misread its stopping rule.
+#[test]
+fn the_1_3_additions_are_written_as_1_3_and_read_back() {
+    type Change = fn(&mut EmqFile);
+    let variants: [(&str, Change); 4] = [
+        ("rms-mean", |f| f.options.stop = StopRule::RmsMean(0.01)),
+        ("imf-stop", |f| {
+            f.options.imf_stop = empiq_emd::ImfStop::Extrema
+        }),
+        ("preset", |f| f.preset = Some("paper".to_owned())),
+        ("fallback", |f| {
+            f.channels[0].fallback = Some("the sphere's solve failed".to_owned())
+        }),
+    ];
+    for (name, change) in variants {
+        let mut file = golden_content();
+        change(&mut file);
+        let bytes = encode_emq(&file).unwrap();
+        let (major, minor, _) = spec::split(&bytes);
+        assert_eq!((major, minor), (1, 3), "{name}");
+        let back = decode_emq(&bytes, "new.emq").unwrap();
+        assert_bit_identical(&file, &back);
+        assert_eq!(back.preset, file.preset, "{name}");
+        assert_eq!(
+            back.channels[0].fallback, file.channels[0].fallback,
+            "{name}"
+        );
+        assert_eq!(back.options, file.options, "{name}");
+    }
 }
 
 #[test]

@@ -8,7 +8,7 @@
 
 use empiq_emd::{
     BiharmonicSolver, Channel, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
-    ImfDiagnostics, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry,
+    ImfDiagnostics, ImfStop, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry,
     StopReason, StopRule,
 };
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
@@ -94,6 +94,7 @@ impl EmqFile {
                 reconstruction_error: d.reconstruction_error,
                 signal_max_abs: d.signal_max_abs,
                 timings: Some(d.timings),
+                fallback: d.fallback.clone(),
             });
         }
         Ok(EmqFile {
@@ -104,6 +105,7 @@ impl EmqFile {
             signal: signal_descriptor,
             channels,
             options: options.clone(),
+            preset: None,
             provenance,
         })
     }
@@ -213,6 +215,7 @@ impl ChannelData {
             signal_max_abs: self.signal_max_abs,
             options: options.clone(),
             timings: self.timings.unwrap_or_default(),
+            fallback: self.fallback.clone(),
         }
     }
 }
@@ -308,6 +311,7 @@ pub(super) fn channel_to_wire(c: &ChannelData) -> ChannelMeta {
             update: t.update,
             total: t.total,
         }),
+        fallback: c.fallback.clone(),
     }
 }
 
@@ -320,6 +324,7 @@ pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
         stop: match o.stop {
             StopRule::Rms(threshold) => StopMeta::Rms { threshold },
             StopRule::RmsRel(threshold) => StopMeta::RmsRel { threshold },
+            StopRule::RmsMean(threshold) => StopMeta::RmsMean { threshold },
             StopRule::Cauchy(threshold) => StopMeta::Cauchy { threshold },
             StopRule::SNumber(count) => StopMeta::Snumber { count },
             StopRule::Rilling(r) => StopMeta::Rilling {
@@ -331,6 +336,8 @@ pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
         },
         max_sifts: o.max_sifts,
         max_imfs: o.max_imfs,
+        imf_stop: (o.imf_stop != ImfStop::Coarser).then(|| o.imf_stop.to_string()),
+        preset: None,
         solver_tasks: count(o.solver_tasks),
         max_dense_extrema: count(o.max_dense_extrema),
     }
@@ -481,6 +488,7 @@ pub(super) fn channel_from_wire(
             update: t.update,
             total: t.total,
         }),
+        fallback: c.fallback.clone(),
     })
 }
 
@@ -510,6 +518,7 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
         stop: match o.stop {
             StopMeta::Rms { threshold } => StopRule::Rms(threshold),
             StopMeta::RmsRel { threshold } => StopRule::RmsRel(threshold),
+            StopMeta::RmsMean { threshold } => StopRule::RmsMean(threshold),
             StopMeta::Cauchy { threshold } => StopRule::Cauchy(threshold),
             StopMeta::Snumber { count } => StopRule::SNumber(count),
             StopMeta::Rilling {
@@ -525,6 +534,13 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
         },
         max_sifts: o.max_sifts,
         max_imfs: o.max_imfs,
+        // Files without the field ended extraction by the coarser-remainder rule.
+        imf_stop: match &o.imf_stop {
+            None => ImfStop::Coarser,
+            Some(name) => name
+                .parse::<ImfStop>()
+                .map_err(|e| format!("options.imf_stop: {e}"))?,
+        },
         solver_tasks: size(o.solver_tasks, "options.solver_tasks")?,
         max_dense_extrema: size(o.max_dense_extrema, "options.max_dense_extrema")?,
         // A resource limit, not stored: `solver` records what it chose.

@@ -772,6 +772,7 @@ fn assemble(
         signal: signal_from_wire(&meta.signal, directions).map_err(at_meta)?,
         param_report: report_from_wire(&meta.sphere.report).map_err(at_meta)?,
         options: options_from_wire(&meta.options).map_err(at_meta)?,
+        preset: meta.options.preset.clone(),
         provenance: super::Provenance {
             tool_version: meta.provenance.tool_version,
             input_file: meta.provenance.input_file,

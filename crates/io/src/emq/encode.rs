@@ -15,7 +15,7 @@ use empiq_mesh::Vec3;
 
 use super::convert::{channel_to_wire, options_to_wire, report_to_wire, signal_to_wire};
 use super::layout::{self, ENTRY_LEN, Entry, HEADER_CRC_COVERS, HEADER_LEN, SectionKind};
-use super::wire::{MeshMeta, Meta, ProvenanceMeta, SphereMeta};
+use super::wire::{MeshMeta, Meta, OptionsMeta, ProvenanceMeta, SphereMeta};
 use super::{EmqError, EmqFile, SignalDescriptor, mesh_crc32};
 
 /// Bytes per streamed chunk: small enough to stay in L2 between hashing and copying.
@@ -193,7 +193,10 @@ fn plan<'a>(file: &'a EmqFile, target: &str) -> Result<Plan<'a>, EmqError> {
         },
         signal: signal_to_wire(&file.signal),
         channels: file.channels.iter().map(channel_to_wire).collect(),
-        options: options_to_wire(&file.options),
+        options: OptionsMeta {
+            preset: file.preset.clone(),
+            ..options_to_wire(&file.options)
+        },
         provenance: ProvenanceMeta {
             tool_version: file.provenance.tool_version.clone(),
             input_file: file.provenance.input_file.clone(),
@@ -255,7 +258,7 @@ fn plan<'a>(file: &'a EmqFile, target: &str) -> Result<Plan<'a>, EmqError> {
         end = offset + length;
     }
     Ok(Plan {
-        minor: layout::minor_for(file.options.solver),
+        minor: layout::minor_for(file),
         entries,
         data,
         payload_offset,

@@ -78,6 +78,8 @@ pub struct EmqFile {
     pub channels: Vec<ChannelData>,
     /// The options of the decomposition.
     pub options: EmdOptions,
+    /// The named preset the options came from (`"paper"`), if any (since 1.3).
+    pub preset: Option<String>,
     /// Where the file came from.
     pub provenance: Provenance,
 }
@@ -142,6 +144,9 @@ pub struct ChannelData {
     pub signal_max_abs: f64,
     /// Seconds per phase, if recorded (`None` makes files reproducible).
     pub timings: Option<PhaseTimes>,
+    /// Why this channel was decomposed on another domain than the options asked
+    /// for, when it was (since 1.3).
+    pub fallback: Option<String>,
 }
 
 impl ChannelData {

@@ -174,6 +174,10 @@ pub struct ChannelMeta {
     pub signal_max_abs: f64,
     /// Seconds per phase, or null when not recorded.
     pub timings: Option<TimingsMeta>,
+    /// Why the channel left the requested domain, if it did (since 1.3; absent
+    /// otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fallback: Option<String>,
 }
 
 /// `empiq_emd::ExtremaCount`.
@@ -255,6 +259,13 @@ pub struct OptionsMeta {
     pub max_sifts: u32,
     /// Cap on IMFs.
     pub max_imfs: u32,
+    /// "extrema" (since 1.3); absent for the default "coarser", which every
+    /// earlier file used.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub imf_stop: Option<String>,
+    /// The preset the options came from, "paper" (since 1.3); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<String>,
     /// Tasks per factorisation.
     pub solver_tasks: u64,
     /// Largest dense envelope.
@@ -272,6 +283,11 @@ pub enum StopMeta {
     },
     /// RMS(mean) < threshold · RMS(h).
     RmsRel {
+        /// T.
+        threshold: f64,
+    },
+    /// RMS(mean) < threshold · mean |signal| (since 1.3).
+    RmsMean {
         /// T.
         threshold: f64,
     },
