@@ -374,42 +374,128 @@ fn a_corrupted_emq_exits_2_and_a_missing_one_exits_1() {
 }
 
 #[test]
-fn the_memory_limit_picks_the_coarse_solver_and_refuses_a_direct_one() {
+fn the_memory_limit_refuses_and_never_changes_the_output() {
     let dir = temp_dir("memory-limit");
     let input = data("planet-small.obj");
-    let emq = dir.join("auto.emq");
+    let run = |name: &str, extra: &[&str]| {
+        let emq = dir.join(name);
+        let mut args = vec!["decompose", &input, "-o", emq.to_str().unwrap(), "--json"];
+        args.extend_from_slice(extra);
+        (empiq(&args), emq)
+    };
+    let (out, roomy) = run("roomy.emq", &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["options"]["solver"], "direct", "{summary}");
+    // A limit that the direct solver fits, and one thread instead of two: the same
+    // arrays. (The planet's direct solve needs a few MB.)
+    let (out, limited) = run("limited.emq", &["--max-memory", "256M", "--threads", "1"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let npy = |emq: &Path, name: &str| {
+        let path = dir.join(name);
+        let out = empiq(&[
+            "export",
+            emq.to_str().unwrap(),
+            "-o",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        std::fs::read(path).unwrap()
+    };
+    assert_eq!(npy(&roomy, "roomy.npy"), npy(&limited, "limited.npy"));
+    // A limit it does not fit: refused before sifting, naming the limit and what fits,
+    // never another solver.
+    // 512 KiB: below the direct solver's need, above the coarse solver's 257 kB.
+    for extra in [
+        &["--max-memory", "512K"][..],
+        &["--max-memory", "512K", "--solver", "direct"],
+    ] {
+        let (out, refused) = run("refused.emq", extra);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}");
+        let message = stderr(&out);
+        assert!(
+            message.contains("the direct biharmonic solver")
+                && message.contains("over the limit")
+                && message.contains("--solver coarse"),
+            "{message}"
+        );
+        assert!(!refused.exists());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `--preset paper` takes the paper's settings, a flag beside it overrides one of
+/// them, and `info` shows the preset; `--imf-stop extrema` runs past the default
+/// rule's stop.
+#[test]
+fn the_paper_preset_is_applied_overridable_and_recorded() {
+    let dir = temp_dir("preset");
+    let input = data("planet-small.obj");
+    let emq = dir.join("paper.emq");
     let out = empiq(&[
         "decompose",
         &input,
         "-o",
         emq.to_str().unwrap(),
+        "--preset",
+        "paper",
         "--max-imfs",
-        "1",
-        "--max-memory",
-        "1K",
+        "3",
         "--json",
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(summary["options"]["solver"], "coarse", "{summary}");
-    let refused = dir.join("direct.emq");
-    let out = empiq(&[
-        "decompose",
-        &input,
-        "-o",
-        refused.to_str().unwrap(),
-        "--solver",
-        "direct",
-        "--max-memory",
-        "1K",
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    let message = stderr(&out);
+    let options = &summary["options"];
+    assert_eq!(options["preset"], "paper", "{summary}");
+    assert_eq!(options["envelope"], "kriging-linear");
+    assert_eq!(options["stop"], "rms-mean:0.01");
+    assert_eq!(options["imf_stop"], "extrema");
+    assert_eq!(options["max_imfs"], 3, "the flag beside the preset wins");
+    assert_eq!(options["max_sifts"], 100);
+    assert_eq!(summary["parametrization"]["method"], "relax");
+    let info = empiq(&["info", emq.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&info.stdout);
     assert!(
-        message.contains("over the limit") && message.contains("coarse or iterative solver"),
-        "{message}"
+        text.contains("preset paper: envelope kriging-linear"),
+        "{text}"
     );
-    assert!(!refused.exists());
+    assert!(text.contains("IMF extraction rule extrema"), "{text}");
+
+    // The two extraction rules on the same Kriging run: `extrema` extracts at least as
+    // many IMFs as `coarser`, and up to its cap or a remainder without extrema.
+    let count = |rule: &str| {
+        let emq = dir.join(format!("{rule}.emq"));
+        let out = empiq(&[
+            "decompose",
+            &input,
+            "-o",
+            emq.to_str().unwrap(),
+            "--envelope",
+            "kriging-linear",
+            "--stop",
+            "fixed:10",
+            "--max-imfs",
+            "6",
+            "--imf-stop",
+            rule,
+            "--json",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(s["options"]["imf_stop"], rule);
+        s["channels"][0]["imf_count"].as_u64().unwrap()
+    };
+    let (coarser, extrema) = (count("coarser"), count("extrema"));
+    assert!(extrema >= coarser, "extrema {extrema}, coarser {coarser}");
+    let out = empiq(&["decompose", &input, "-o", "x.emq", "--imf-stop", "never"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("coarser or extrema"),
+        "{}",
+        stderr(&out)
+    );
+    let out = empiq(&["decompose", &input, "-o", "x.emq", "--preset", "mozart"]);
+    assert_eq!(out.status.code(), Some(2));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

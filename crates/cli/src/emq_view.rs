@@ -87,6 +87,7 @@ pub fn summary_json(file: &EmqFile) -> Value {
                 "reconstruction_error": c.reconstruction_error,
                 "signal_max_abs": c.signal_max_abs,
                 "seconds": c.timings.map(|t| t.total),
+                "fallback": c.fallback,
             })
         })
         .collect();
@@ -119,6 +120,8 @@ pub fn summary_json(file: &EmqFile) -> Value {
             "stop": o.stop.to_string(),
             "max_sifts": o.max_sifts,
             "max_imfs": o.max_imfs,
+            "imf_stop": o.imf_stop.to_string(),
+            "preset": file.preset,
         },
         "provenance": {
             "tool_version": file.provenance.tool_version,
@@ -161,8 +164,19 @@ pub fn print_summary(file: &EmqFile) {
         (
             "options",
             format!(
-                "envelope {} ({} domain, {} Laplacian, {} solver), stop {}, max {} sifts, max {} IMFs",
-                o.envelope, o.domain, o.laplacian, o.solver, o.stop, o.max_sifts, o.max_imfs
+                "{}envelope {} ({} domain, {} Laplacian, {} solver), stop {}, max {} sifts, max {} \
+                 IMFs, IMF extraction rule {}",
+                file.preset
+                    .as_deref()
+                    .map_or_else(String::new, |p| format!("preset {p}: ")),
+                o.envelope,
+                o.domain,
+                o.laplacian,
+                o.solver,
+                o.stop,
+                o.max_sifts,
+                o.max_imfs,
+                o.imf_stop
             ),
         ),
         (
@@ -187,6 +201,9 @@ pub fn print_summary(file: &EmqFile) {
             c.reconstruction_error,
             c.signal_max_abs
         );
+        if let Some(fallback) = &c.fallback {
+            println!("  note: {fallback}");
+        }
         println!(
             "  {:>4} {:>6} {:<16} {:>15} {:>15} {:>11} {:>11} {:>8}",
             "IMF", "sifts", "stop", "extrema first", "extrema last", "RMS", "energy", "share"

@@ -7,6 +7,7 @@ mod failure;
 mod load;
 mod output;
 mod pipeline;
+mod preset;
 mod progress;
 mod selection;
 mod signal_spec;

@@ -7,6 +7,7 @@ use std::path::Path;
 
 use empiq_emd::{
     BiharmonicSolver, Decomposer, Decomposition, EmdOptions, EnvelopeKind, Signal, SolverChoice,
+    resolve_solver,
 };
 use empiq_io::LoadedMesh;
 use empiq_io::emq::{EmqFile, Provenance, SignalDescriptor};
@@ -16,6 +17,7 @@ use empiq_sphere::{ParamOptions, SphericalParametrization};
 use crate::commands::Context;
 use crate::failure::Failure;
 use crate::load::MeshInput;
+use crate::preset::Preset;
 use crate::progress::SiftProgress;
 use crate::signal_spec::SignalSpec;
 
@@ -38,6 +40,8 @@ pub struct Pipeline<'a> {
     pub emd: EmdOptions,
     /// Bytes a dense envelope may use.
     pub memory_budget: u64,
+    /// The preset the options came from, recorded in the `.emq`.
+    pub preset: Option<Preset>,
 }
 
 /// Everything a run produced.
@@ -52,6 +56,8 @@ pub struct PipelineResult {
     pub signal: Signal,
     /// One decomposition per channel.
     pub decompositions: Vec<Decomposition>,
+    /// The preset the options came from.
+    pub preset: Option<Preset>,
 }
 
 impl Pipeline<'_> {
@@ -67,7 +73,18 @@ impl Pipeline<'_> {
         progress.phase("parametrising onto the sphere");
         let param = empiq_sphere::parametrize(&mesh, &self.param)
             .map_err(|e| Failure::invalid(format!("{}: {e}", self.mesh_path.display())))?;
-        if param.report.quality.flipped_triangles > 0 && !context.quiet {
+        let flips = param.report.quality.flipped_triangles;
+        if flips > 0 && self.preset.is_some() {
+            return Err(Failure::invalid(format!(
+                "{}: the {} map ended with {flips} flipped triangles after {} sweeps; Kriging on \
+                 a folded sphere is meaningless, so the paper preset does not sift on it: use \
+                 --method conformal (fold-free) beside --preset paper",
+                self.mesh_path.display(),
+                param.report.method,
+                param.report.iterations
+            )));
+        }
+        if flips > 0 && !context.quiet {
             eprintln!(
                 "warning: the parameter sphere has {} flipped triangles ({} method)",
                 param.report.quality.flipped_triangles, param.report.method
@@ -76,22 +93,38 @@ impl Pipeline<'_> {
         progress.phase("preparing the envelopes");
         let mut decomposer = Decomposer::new(&mesh, &param.positions, &self.emd)
             .map_err(|e| Failure::invalid(format!("{}: {e}", self.mesh_path.display())))?;
+        let long_run = mesh.vertex_count() >= LONG_RUN_VERTICES && !context.quiet;
         if let Some(choice) = decomposer.solver_choice()
-            && mesh.vertex_count() >= LONG_RUN_VERTICES
-            && !context.quiet
+            && long_run
         {
-            progress.println(&solver_line(&choice, mesh.vertex_count()));
+            progress.println(&solver_line(&choice));
         }
+        let mut first_sift_reported = false;
         let decompositions = decomposer
-            .decompose_signal(&signal, &mut |p| progress.update(p))
+            .decompose_signal(&signal, &mut |p| {
+                if long_run && !first_sift_reported && p.sifts_done == 1 {
+                    first_sift_reported = true;
+                    progress.println(&format!(
+                        "the first sift took {:.1} s on this machine",
+                        p.elapsed
+                    ));
+                }
+                progress.update(p)
+            })
             .map_err(|e| Failure::invalid(format!("{}: {e}", self.mesh_path.display())))?;
         progress.finish();
+        if let Some(fallback) = decompositions.iter().find_map(|d| d.fallback.as_deref())
+            && !context.quiet
+        {
+            eprintln!("note: {fallback}");
+        }
         Ok(PipelineResult {
             mesh,
             loaded: read.loaded,
             param,
             signal,
             decompositions,
+            preset: self.preset,
         })
     }
 
@@ -125,19 +158,26 @@ impl Pipeline<'_> {
         let v = mesh.vertex_count();
         let (envelope, memory) = match self.emd.envelope {
             // The direct solver's need is known once its analysis ran (`solver_line`).
-            EnvelopeKind::Biharmonic => (
-                format!(
-                    "biharmonic envelope ({} solver, direct only within {})",
-                    self.emd.solver,
-                    human_bytes(self.emd.max_solver_memory)
-                ),
-                format!(
-                    "beyond it the coarse solver needs about {} on the sphere, the iterative one \
-                     about {}",
-                    solver_memory(BiharmonicSolver::Coarse, v),
-                    solver_memory(BiharmonicSolver::Iterative, v)
-                ),
-            ),
+            EnvelopeKind::Biharmonic => {
+                let sphere = self.emd.domain == empiq_emd::Domain::Sphere;
+                let solver = resolve_solver(self.emd.solver, v, sphere);
+                let need = match solver {
+                    BiharmonicSolver::Direct | BiharmonicSolver::Auto => {
+                        "its need follows from the symbolic analysis".to_owned()
+                    }
+                    other => format!("about {}", human_bytes(empiq_emd::modelled_bytes(other, v))),
+                };
+                (
+                    format!(
+                        "biharmonic envelope ({solver} solver{})",
+                        approximate(solver)
+                    ),
+                    format!(
+                        "{need}, within the limit of {}",
+                        human_bytes(self.emd.max_solver_memory)
+                    ),
+                )
+            }
             other => {
                 let n = signal
                     .channels
@@ -154,8 +194,8 @@ impl Pipeline<'_> {
             }
         };
         format!(
-            "estimate: {v} vertices, {} channel(s), {envelope}; {memory}; the progress bar \
-             shows the sift rate and an ETA",
+            "estimate: {v} vertices, {} channel(s), {envelope}; {memory}; the time per sift is \
+             reported once the first sift ends",
             signal.channels.len(),
         )
     }
@@ -178,6 +218,7 @@ impl PipelineResult {
             options,
             provenance,
         )?;
+        file.preset = self.preset.map(|p| p.name().to_owned());
         if let SignalSpec::Property(name) = spec {
             file.signal = SignalDescriptor::Property { name: name.clone() };
         }
@@ -185,71 +226,17 @@ impl PipelineResult {
     }
 }
 
-/// Memory of the iterative biharmonic solver per vertex, measured (peak resident, whole
-/// process) on noisy igea: 2.0 KB at 537k vertices, 1.7 KB at 2.15M in the dense
-/// regime, plus what the few-constraint path adds in the last IMFs (the −L multigrid,
-/// its work vectors and the columns: 0.19 KB per vertex on igea).
-const ITERATIVE_BYTES_PER_VERTEX: u64 = 2_200;
-
-/// Memory of the coarse solver per vertex, from its data structures: about 40 bytes
-/// per vertex kept (sphere positions, location hints, subset numbering), and per fit
-/// about 1 KB per subset vertex (its triangulation, Q and factor), the subset being
-/// up to a quarter of the mesh in the noisiest sifts.
-const COARSE_BYTES_PER_VERTEX: u64 = 400;
-
-/// The expected memory of a solver that is not direct on `vertices`, for people.
-fn solver_memory(solver: BiharmonicSolver, vertices: usize) -> String {
-    let per_vertex = match solver {
-        BiharmonicSolver::Coarse => COARSE_BYTES_PER_VERTEX,
-        _ => ITERATIVE_BYTES_PER_VERTEX,
-    };
-    human_bytes(per_vertex * vertices as u64)
-}
-
-/// Seconds per sift of `solver` on `vertices`, from the `scale-sift` benches (noisy
-/// igea, first IMF, 2 cores; docs/PERFORMANCE.md): coarse 0.38 s at 134k vertices,
-/// 0.47 s at 537k and 1.26 s at 2.15M (a line through them); iterative 3.23 s at
-/// 134k growing as V^1.29; direct 3.6 s at 134k growing as V^1.52. Sifts with few
-/// extrema take the iterative solver several times longer.
-fn seconds_per_sift(solver: BiharmonicSolver, vertices: usize) -> f64 {
-    let v = vertices as f64;
-    let relative = v / 134_345.0;
-    match solver {
-        BiharmonicSolver::Coarse => 0.326 + 0.433e-6 * v,
-        BiharmonicSolver::Iterative => 3.23 * relative.powf(1.29),
-        BiharmonicSolver::Direct | BiharmonicSolver::Auto => 3.6 * relative.powf(1.52),
-    }
-}
-
-/// What the biharmonic envelopes will use, once the solver is chosen.
-fn solver_line(choice: &SolverChoice, vertices: usize) -> String {
+/// What the biharmonic envelopes will use, once the solver is chosen: the
+/// library's prediction, never a time (the progress line reports the measured
+/// sift rate once sifting runs).
+fn solver_line(choice: &SolverChoice) -> String {
     format!(
-        "{}; a sift takes about {:.1} s on 2 cores",
-        memory_part(choice, vertices),
-        seconds_per_sift(choice.solver, vertices)
+        "envelopes: {} solver{}, about {} (limit {})",
+        choice.solver,
+        approximate(choice.solver),
+        human_bytes(choice.predicted_bytes),
+        human_bytes(choice.limit)
     )
-}
-
-/// The solver and its expected memory.
-fn memory_part(choice: &SolverChoice, vertices: usize) -> String {
-    let limit = human_bytes(choice.limit);
-    let direct = choice.direct_bytes.map(human_bytes);
-    let solver = choice.solver;
-    if let (BiharmonicSolver::Direct, Some(bytes)) = (solver, &direct) {
-        return format!("envelopes: direct solver, about {bytes} (limit {limit})");
-    }
-    let line = format!(
-        "envelopes: {solver} solver{}, about {}",
-        approximate(solver),
-        solver_memory(solver, vertices)
-    );
-    match direct {
-        Some(bytes) => format!(
-            "{line} (the direct solver would need {bytes}, over the limit of {limit}; raise \
-             --max-memory to use it)"
-        ),
-        None => line,
-    }
 }
 
 /// Says so when the solver is approximate by design.
@@ -334,33 +321,22 @@ mod tests {
 
     #[test]
     fn the_solver_line_says_which_solver_is_approximate() {
-        let choice = |solver, direct_bytes| SolverChoice {
+        let choice = |solver| SolverChoice {
             solver,
-            direct_bytes,
-            limit: 1 << 30,
+            predicted_bytes: 3 << 29,
+            limit: 1 << 31,
         };
-        let coarse = solver_line(&choice(BiharmonicSolver::Coarse, Some(3 << 30)), 1_000_000);
-        assert!(
-            coarse.starts_with("envelopes: coarse solver (approximate")
-                && coarse.contains("over the limit"),
-            "{coarse}"
+        let coarse = solver_line(&choice(BiharmonicSolver::Coarse));
+        assert_eq!(
+            coarse,
+            "envelopes: coarse solver (approximate: within 3e-2 of the exact envelopes), about \
+             1.5 GiB (limit 2.0 GiB)"
         );
-        let iterative = solver_line(&choice(BiharmonicSolver::Iterative, None), 1_000_000);
-        assert!(
-            iterative.starts_with("envelopes: iterative solver, about")
-                && !iterative.contains("approximate"),
-            "{iterative}"
+        let iterative = solver_line(&choice(BiharmonicSolver::Iterative));
+        assert_eq!(
+            iterative,
+            "envelopes: iterative solver, about 1.5 GiB (limit 2.0 GiB)"
         );
-        // The time per sift follows the benches: the coarse solver at 2.15M vertices
-        // within 10% of its measured 1.26 s, the iterative one at 537k of its 18.1 s.
-        let coarse_2m = seconds_per_sift(BiharmonicSolver::Coarse, 2_149_490);
-        assert!((coarse_2m / 1.26 - 1.0).abs() < 0.1, "{coarse_2m}");
-        let iterative_537k = seconds_per_sift(BiharmonicSolver::Iterative, 537_374);
-        assert!(
-            (iterative_537k / 18.1 - 1.0).abs() < 0.1,
-            "{iterative_537k}"
-        );
-        assert!(coarse.ends_with("s on 2 cores"), "{coarse}");
     }
 
     #[test]

@@ -3,7 +3,9 @@
 
 use std::path::PathBuf;
 
-use empiq_emd::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, LaplacianKind, StopRule};
+use empiq_emd::{
+    BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, ImfStop, LaplacianKind, StopRule,
+};
 use empiq_mesh::Vec3;
 
 use super::Context;
@@ -13,12 +15,13 @@ use crate::failure::Outcome;
 use crate::load::MeshInput;
 use crate::output::print_json;
 use crate::pipeline::{self, Pipeline};
+use crate::preset::Preset;
 use crate::signal_spec::{SignalSpec, parse_centre};
 
 /// Decompose a mesh's radius (or another per-vertex signal) into IMFs and a residual.
 #[derive(clap::Args)]
 #[command(
-    after_help = "Examples:\n  empiq decompose bunny.obj -o bunny.emq\n  empiq decompose david.obj -o david.emq --envelope kriging-linear --stop fixed:10 --max-imfs 11\n  empiq decompose brain.ply -o brain.emq --signal prop:thickness --json"
+    after_help = "Examples:\n  empiq decompose bunny.obj -o bunny.emq\n  empiq decompose david.obj -o david.emq --preset paper\n  empiq decompose david.obj -o david.emq --envelope kriging-linear --stop fixed:10 --max-imfs 11 --imf-stop extrema\n  empiq decompose brain.ply -o brain.emq --signal prop:thickness --json"
 )]
 pub struct Args {
     /// The mesh (.obj, .ply, .off, .stl).
@@ -40,6 +43,9 @@ pub struct Args {
 /// Decomposition options, shared with `demo`.
 #[derive(clap::Args, Clone, Debug)]
 pub struct EmdArgs {
+    /// paper: every setting of the mesh-EMD paper (--method relax --envelope kriging-linear --stop rms-mean:0.01 --max-sifts 100 --max-imfs 11 --imf-stop extrema); a flag given beside it overrides that one setting.
+    #[arg(long, value_enum)]
+    pub preset: Option<Preset>,
     /// radius (distance from the centre), xyz, values:FILE (one number per line) or prop:NAME (PLY vertex property).
     #[arg(long, default_value = "radius")]
     pub signal: SignalSpec,
@@ -55,10 +61,10 @@ pub struct EmdArgs {
     /// biharmonic: the Laplacian of the energy, intrinsic-delaunay (default: the domain mesh's intrinsic Delaunay triangulation, no negative weights) or cotangent (the mesh's own, with negative weights at obtuse angles).
     #[arg(long = "envelope-laplacian")]
     pub laplacian: Option<LaplacianKind>,
-    /// biharmonic: auto (default: direct where its predicted peak fits --max-memory, else coarse on the sphere and iterative on the surface), direct (sparse Cholesky, exact), iterative (multigrid-preconditioned conjugate gradients, exact, O(V) memory) or coarse (approximate: solved on the extrema and a spread of about 50k vertices, interpolated to the rest; sphere domain only).
+    /// biharmonic: auto (default: direct up to 150,000 vertices, beyond it coarse on the sphere and iterative on the surface; never depends on the machine), direct (sparse Cholesky, exact), iterative (multigrid-preconditioned conjugate gradients, exact, O(V) memory) or coarse (approximate: solved on the extrema and a spread of about 50k vertices, interpolated to the rest; sphere domain only).
     #[arg(long)]
     pub solver: Option<BiharmonicSolver>,
-    /// Stopping rule: rms:T, rms-rel:T, cauchy:T, snumber:S, rilling[:t1,t2,a], fixed:N.
+    /// Stopping rule: cauchy:T (default cauchy:0.2), rms:T, rms-rel:T, rms-mean:T, snumber:S, rilling[:t1,t2,a], fixed:N.
     #[arg(long)]
     pub stop: Option<StopRule>,
     /// Cap on sifts per IMF (reaching it is reported, not an error).
@@ -67,9 +73,13 @@ pub struct EmdArgs {
     /// Cap on the number of IMFs.
     #[arg(long)]
     pub max_imfs: Option<u32>,
-    /// Memory limit in bytes (suffixes K, M, G; default: half the RAM). Dense envelopes whose
-    /// matrix would exceed it are refused; the auto solver uses the direct biharmonic solver only
-    /// where its predicted peak fits, and `--solver direct` is refused above it.
+    /// What else ends IMF extraction: coarser (default: a remainder with no fewer extrema than the last one ends it) or extrema (the paper's and 1-D EMD's: extract until the remainder has fewer than two maxima or minima, or --max-imfs).
+    #[arg(long)]
+    pub imf_stop: Option<ImfStop>,
+    /// Memory limit in bytes (suffixes K, M, G; default: half the RAM). A limit, never a choice:
+    /// a run whose biharmonic solver or dense envelope is predicted to need more is refused
+    /// before it starts, with the options that would fit; a run that fits gives the same
+    /// output whatever the limit.
     #[arg(long, value_parser = pipeline::parse_bytes)]
     pub max_memory: Option<u64>,
 }
@@ -77,7 +87,9 @@ pub struct EmdArgs {
 impl EmdArgs {
     /// The library options these flags select.
     pub fn options(&self) -> EmdOptions {
-        let mut options = EmdOptions::default();
+        let mut options = self
+            .preset
+            .map_or_else(EmdOptions::default, Preset::emd_options);
         if let Some(e) = self.envelope {
             options.envelope = e;
         }
@@ -99,6 +111,9 @@ impl EmdArgs {
         if let Some(n) = self.max_imfs {
             options.max_imfs = n;
         }
+        if let Some(rule) = self.imf_stop {
+            options.imf_stop = rule;
+        }
         let budget = self
             .max_memory
             .unwrap_or_else(pipeline::default_memory_budget);
@@ -113,7 +128,8 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let pipeline = Pipeline {
         mesh_path: &args.mesh,
         input: &args.input,
-        param: args.param.options()?,
+        param: args.param.options_with(args.emd.preset)?,
+        preset: args.emd.preset,
         signal: &args.emd.signal,
         centre: args.emd.centre,
         emd: args.emd.options(),

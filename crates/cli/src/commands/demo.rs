@@ -52,6 +52,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         centre: None,
         emd: EmdOptions::default(),
         memory_budget: pipeline::default_memory_budget(),
+        preset: None,
     };
     let started = std::time::Instant::now();
     let file = run.run(context)?.to_emq(&SignalSpec::Radius)?;

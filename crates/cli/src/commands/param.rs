@@ -10,6 +10,7 @@ use super::Context;
 use crate::failure::{Failure, Outcome};
 use crate::load::MeshInput;
 use crate::output::{print_fields, print_json};
+use crate::preset::Preset;
 
 /// Map a closed genus-0 mesh onto the unit sphere without flipped triangles.
 #[derive(clap::Args)]
@@ -34,9 +35,9 @@ pub struct Args {
 /// Parametrisation options, shared with `decompose`.
 #[derive(clap::Args, Clone, Debug)]
 pub struct ParamArgs {
-    /// conformal (default: fast FLASH map, Tutte fallback), relax (the paper's), tutte, external.
-    #[arg(long, default_value = "conformal")]
-    pub method: Method,
+    /// conformal (default: fast FLASH map, Tutte fallback; relax under --preset paper), relax (the paper's), tutte, external.
+    #[arg(long)]
+    pub method: Option<Method>,
     /// relax: damping eta in [0, 1].
     #[arg(long, default_value_t = 0.5)]
     pub eta: f64,
@@ -54,7 +55,17 @@ pub struct ParamArgs {
 impl ParamArgs {
     /// Validated parametrisation options.
     pub fn options(&self) -> Result<ParamOptions, Failure> {
-        let mut options = ParamOptions::with_method(self.method);
+        self.options_with(None)
+    }
+
+    /// Validated parametrisation options, with the method of `preset` unless
+    /// `--method` is given.
+    pub fn options_with(&self, preset: Option<Preset>) -> Result<ParamOptions, Failure> {
+        let method = self
+            .method
+            .or(preset.map(Preset::method))
+            .unwrap_or(Method::Conformal);
+        let mut options = ParamOptions::with_method(method);
         options.eta = self.eta;
         options.max_iters = self.max_iters;
         options.sweep = if self.jacobi {
@@ -65,7 +76,7 @@ impl ParamArgs {
         if let Some(path) = &self.sphere {
             options.method = Method::External;
             options.external_sphere = Some(empiq_io::read_mesh(path)?.soup);
-        } else if self.method == Method::External {
+        } else if method == Method::External {
             return Err(Failure::invalid("--method external needs --sphere SPHERE"));
         }
         Ok(options)
