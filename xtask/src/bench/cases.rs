@@ -1,7 +1,7 @@
-//! The benchmark cases the issues name, each with its target.
+//! The benchmark cases, each with its target (or none: a measurement).
 //!
 //! A case runs in its own child process (see [`super`]): it does its set-up
-//! untimed, then times `runs` repetitions of the work the issue names, and
+//! untimed, then times `runs` repetitions of its work, and
 //! reports the seconds of each run, figures such as flips or sifts, and any
 //! non-time target it missed. Peak memory (`VmHWM`) is read by the child at
 //! the end, so it covers set-up and work, the honest process-wide figure.
@@ -16,7 +16,7 @@ use empiquency::emd::envelope::{
 };
 use empiquency::emd::{
     BiharmonicSolver, Decomposition, EmdOptions, Envelope, EnvelopeKind, ExtremaCount,
-    ImfDiagnostics, Signal, StopReason, StopRule, decompose, find_extrema,
+    ImfDiagnostics, ImfStop, Signal, StopReason, StopRule, decompose, find_extrema,
 };
 use empiquency::io::emq::{self, EmqFile, Provenance};
 use empiquency::mesh::{SphereMesh, Vec3};
@@ -30,23 +30,24 @@ use super::meshes::{corpus_soup, subdivided, validated, with_noise};
 
 const GB: u64 = 1_000_000_000;
 
-const IGEA: &str = "genus0/common-3d-test-models/igea_triangles.ply";
+pub(super) const IGEA: &str = "genus0/common-3d-test-models/igea_triangles.ply";
 const LION: &str = "genus0/spherical-conformal-map/lion.obj";
 const BRAIN: &str = "genus0/spherical-conformal-map/brain.obj";
 const DAVID: &str = "genus0/spherical-conformal-map/david.obj";
-const TURBINE: &str = "genus0/vtk-data/turbineblade.ply";
+pub(super) const TURBINE: &str = "genus0/vtk-data/turbineblade.ply";
+/// The stand-in for the paper's Mozart bust (25k vertices): the nearest detailed
+/// bust of the corpus, Nefertiti at 35k vertices.
+pub(super) const PAPER_STAND_IN: &str = "genus0/odedstein-meshes/nefertiti-lowres.obj";
 
-/// A benchmark: what it measures and what the issue asks of it.
+/// A benchmark: what it measures and what is asked of it.
 pub struct Case {
     /// Unique name; `--filter` matches a substring of it.
     pub id: &'static str,
-    /// The issue that names the figure.
-    pub issue: u32,
     /// What is measured.
     pub what: &'static str,
-    /// Largest median time the issue allows, if it sets one.
+    /// Largest median time allowed, if a target sets one.
     pub target_seconds: Option<f64>,
-    /// Largest peak memory the issue allows, in bytes.
+    /// Largest peak memory allowed, in bytes.
     pub target_peak_bytes: Option<u64>,
     /// Targets other than time and memory, as text (checked by the case).
     pub target_note: &'static str,
@@ -72,10 +73,13 @@ pub struct Sample {
     pub misses: Vec<String>,
     /// Why the case could not run, if it could not (the step is not implemented).
     pub skipped: Option<String>,
+    /// The peak memory of the process the case measured, when that is not the
+    /// case's own (the `empiq` runs of [`super::cli_cases`]).
+    pub process_peak_bytes: Option<u64>,
 }
 
 impl Sample {
-    fn figure(&mut self, name: &str, value: impl Into<Value>, human: impl Into<String>) {
+    pub(super) fn figure(&mut self, name: &str, value: impl Into<Value>, human: impl Into<String>) {
         self.figures
             .push((name.to_owned(), value.into(), human.into()));
     }
@@ -91,9 +95,8 @@ impl Sample {
 
 /// Every case, in report order.
 pub fn all() -> Vec<Case> {
-    let case = |id, issue, what, target_seconds, target_peak_bytes, target_note, runs, run| Case {
+    let case = |id, what, target_seconds, target_peak_bytes, target_note, runs, run| Case {
         id,
-        issue,
         what,
         target_seconds,
         target_peak_bytes,
@@ -106,7 +109,6 @@ pub fn all() -> Vec<Case> {
     vec![
         case(
             "io-load-igea",
-            2,
             "read + validate igea_triangles.ply (134,345 V, binary PLY)",
             Some(0.1),
             None,
@@ -116,7 +118,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "io-load-lion",
-            2,
             "read + validate lion.obj (50,002 V, 4.5 MB OBJ)",
             Some(0.15),
             None,
@@ -126,7 +127,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "param-david",
-            3,
             "read + validate + conformal map, david (10,671 V)",
             Some(0.8),
             None,
@@ -136,7 +136,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "param-brain",
-            3,
             "read + validate + conformal map, brain (48,487 V)",
             Some(0.8),
             None,
@@ -146,7 +145,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "param-lion",
-            3,
             "read + validate + conformal map, lion (50,002 V)",
             Some(0.8),
             None,
@@ -156,7 +154,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "param-igea",
-            3,
             "read + validate + conformal map, igea (134,345 V)",
             Some(2.0),
             None,
@@ -168,7 +165,6 @@ pub fn all() -> Vec<Case> {
             memory_cap_bytes: 10 * GB,
             ..case(
                 "param-1m",
-                3,
                 "conformal map of turbineblade midpoint-subdivided twice (≈1.59M V)",
                 Some(15.0),
                 Some(3 * GB),
@@ -178,18 +174,28 @@ pub fn all() -> Vec<Case> {
             )
         },
         case(
-            "decompose-paper-david",
-            4,
-            "decompose david radius: kriging-linear, fixed:10, max-imfs 11, sphere from param",
+            "kriging-crosscheck-david",
+            "the Kriging engine: david radius, kriging-linear, fixed:10, max-imfs 11, imf-stop extrema, on the default (conformal) sphere from param",
             Some(0.37),
             None,
-            "",
+            "11 IMFs",
             3,
-            decompose_paper_david,
+            kriging_crosscheck_david,
         ),
+        Case {
+            time_limit_seconds: 600,
+            ..case(
+                "preset-paper-nefertiti",
+                "`empiq decompose --preset paper` on nefertiti-lowres (35,002 V), the Mozart stand-in: relaxation + Kriging sifting + write",
+                None,
+                None,
+                "",
+                1,
+                super::cli_cases::cli_preset_paper,
+            )
+        },
         case(
             "decompose-default-lion",
-            4,
             "decompose lion radius with the default options, sphere from param",
             Some(10.0),
             Some(GB),
@@ -199,7 +205,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "emq-write",
-            5,
             ".emq atomic write, turbineblade ×2 (≈1.59M V), 12 IMFs",
             None,
             None,
@@ -209,7 +214,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "emq-read",
-            5,
             ".emq read + validate, turbineblade ×2 (≈1.59M V), 12 IMFs",
             None,
             None,
@@ -219,7 +223,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "render-lion",
-            6,
             "render a 1024×1024 IMF panel of lion (50,002 V)",
             Some(0.3),
             None,
@@ -231,19 +234,43 @@ pub fn all() -> Vec<Case> {
             memory_cap_bytes: 12 * GB,
             time_limit_seconds: 900,
             ..case(
-                "scale-1m",
-                8,
-                "turbineblade ×2 subdivided + noise (≈1.59M V): validate + param + full default decomposition",
-                Some(120.0),
-                Some(4 * GB),
+                "scale-537k",
+                "`empiq decompose` default options, igea ×1 subdivided + noise (≈537k V): load, validate, param, sift, write",
+                Some(15.0),
+                Some(3 * GB / 2),
                 "",
                 1,
-                scale_1m,
+                super::cli_cases::cli_scale_537k,
+            )
+        },
+        Case {
+            memory_cap_bytes: 12 * GB,
+            time_limit_seconds: 900,
+            ..case(
+                "scale-1m",
+                "`empiq decompose` default options, turbineblade ×2 subdivided + noise (≈1.59M V): load, validate, param, sift, write",
+                Some(40.0),
+                Some(3 * GB),
+                "≤ 0.5 s per sift",
+                1,
+                super::cli_cases::cli_scale_1m,
+            )
+        },
+        Case {
+            memory_cap_bytes: 12 * GB,
+            time_limit_seconds: 900,
+            ..case(
+                "band-600k",
+                "`empiq decompose` default options, level-8 icosphere (655,362 V) with a Y60 fine band and a Y7 coarse band; then with --max-memory 2G",
+                Some(8.0),
+                Some(2 * GB),
+                "IMF 1 against the fine band: corr ≥ 0.975; identical output under --max-memory 2G",
+                1,
+                super::cli_cases::cli_band_600k,
             )
         },
         case(
             "scale-sift-134k",
-            8,
             "time per sift, igea + noise (134,345 V), coarse biharmonic (the default beyond the direct solver), 2 sifts of IMF 1",
             None,
             None,
@@ -253,7 +280,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "scale-sift-537k",
-            8,
             "time per sift, igea ×1 subdivided + noise (≈537k V), coarse biharmonic, 2 sifts of IMF 1",
             None,
             None,
@@ -265,7 +291,6 @@ pub fn all() -> Vec<Case> {
             memory_cap_bytes: 10 * GB,
             ..case(
                 "scale-sift-2.1m",
-                8,
                 "time per sift, igea ×2 subdivided + noise (≈2.15M V), coarse biharmonic, 2 sifts of IMF 1",
                 None,
                 None,
@@ -276,7 +301,6 @@ pub fn all() -> Vec<Case> {
         },
         case(
             "scale-iterative-sift-134k",
-            8,
             "time per sift, igea + noise (134,345 V), iterative biharmonic (exact), 2 sifts of IMF 1",
             None,
             None,
@@ -289,7 +313,6 @@ pub fn all() -> Vec<Case> {
             time_limit_seconds: 600,
             ..case(
                 "scale-iterative-sift-537k",
-                8,
                 "time per sift, igea ×1 subdivided + noise (≈537k V), iterative biharmonic (exact), 2 sifts of IMF 1",
                 None,
                 None,
@@ -303,7 +326,6 @@ pub fn all() -> Vec<Case> {
             time_limit_seconds: 900,
             ..case(
                 "scale-iterative-sift-2.1m",
-                8,
                 "time per sift, igea ×2 subdivided + noise (≈2.15M V), iterative biharmonic (exact), 2 sifts of IMF 1",
                 None,
                 None,
@@ -314,7 +336,6 @@ pub fn all() -> Vec<Case> {
         },
         case(
             "scale-accuracy-134k",
-            8,
             "iterative against direct biharmonic envelopes, igea + noise (134,345 V): upper and lower of sifts 1 and 2",
             None,
             None,
@@ -324,7 +345,6 @@ pub fn all() -> Vec<Case> {
         ),
         case(
             "scale-accuracy-coarse-134k",
-            8,
             "coarse (approximate by design) against direct biharmonic envelopes, igea + noise (134,345 V): upper and lower of sifts 1 and 2",
             None,
             None,
@@ -467,12 +487,13 @@ fn decomposition_figures(s: &mut Sample, d: &empiquency::emd::Decomposition) {
     }
 }
 
-fn decompose_paper_david(runs: usize) -> Result<Sample> {
+fn kriging_crosscheck_david(runs: usize) -> Result<Sample> {
     let (mesh, sphere, x) = decomposition_input(load_validated(DAVID)?)?;
     let options = EmdOptions {
         envelope: EnvelopeKind::KrigingLinear,
         stop: StopRule::Fixed(10),
         max_imfs: 11,
+        imf_stop: ImfStop::Extrema,
         ..EmdOptions::default()
     };
     let (seconds, d) = timed(runs, || {
@@ -483,6 +504,10 @@ fn decompose_paper_david(runs: usize) -> Result<Sample> {
         ..Sample::default()
     };
     decomposition_figures(&mut s, &d);
+    if d.imf_count() != 11 {
+        s.misses
+            .push(format!("{} IMFs, expected 11", d.imf_count()));
+    }
     Ok(s)
 }
 
@@ -567,6 +592,7 @@ fn emq_file() -> Result<EmqFile> {
         signal_max_abs: x.iter().fold(0.0, |m: f64, a| m.max(a.abs())),
         options: options.clone(),
         timings: Default::default(),
+        fallback: None,
     };
     let provenance = Provenance {
         tool_version: "xtask bench".to_owned(),
@@ -706,59 +732,6 @@ fn render_lion(runs: usize) -> Result<Sample> {
             options.supersample
         ),
     );
-    Ok(s)
-}
-
-fn scale_1m(runs: usize) -> Result<Sample> {
-    let soup = with_noise(subdivided(corpus_soup(TURBINE)?, 2));
-    let mut phases = (0.0, 0.0, 0.0);
-    let (seconds, (v, d)) = timed(runs, || {
-        let start = Instant::now();
-        let mesh = validated(soup.clone())?;
-        let validated_at = start.elapsed().as_secs_f64();
-        let sphere = parametrize(&mesh, &ParamOptions::default())?;
-        let param_at = start.elapsed().as_secs_f64();
-        let mut signal = Signal::radius(&mesh, None)?;
-        let x = signal.channels.swap_remove(0).values;
-        let d = decompose(
-            &mesh,
-            &sphere.positions,
-            &x,
-            &EmdOptions::default(),
-            &mut |p| {
-                super::report_progress(&format!(
-                    "IMF {} sift {} ({} maxima, {} minima; sifts done: {}) at {:.0} s, \
-                     after {param_at:.0} s of validation and parametrisation",
-                    p.imf,
-                    p.sift,
-                    p.maxima,
-                    p.minima,
-                    p.sifts_done,
-                    param_at + p.elapsed
-                ))
-            },
-        )?;
-        phases = (
-            validated_at,
-            param_at - validated_at,
-            start.elapsed().as_secs_f64() - param_at,
-        );
-        Ok((mesh.vertex_count(), d))
-    })?;
-    let mut s = Sample {
-        seconds,
-        ..Sample::default()
-    };
-    s.figure("vertices", v, format!("{v} V"));
-    s.figure(
-        "phases",
-        json!({"validate": phases.0, "param": phases.1, "decompose": phases.2}),
-        format!(
-            "validate {:.1} s, param {:.1} s, decompose {:.1} s",
-            phases.0, phases.1, phases.2
-        ),
-    );
-    decomposition_figures(&mut s, &d);
     Ok(s)
 }
 

@@ -1,9 +1,10 @@
 //! `cargo xtask bench [--filter NAME]… [--runs N] [--no-write] [--list]`: the
-//! benchmarks the issues name, and the performance record.
+//! benchmarks with their targets, and the performance record.
 //!
 //! Why xtask's own harness rather than the crates' criterion benches: the
 //! targets are end-to-end figures on real corpus meshes (load included where
-//! the issue says so) with peak-memory limits, several need million-vertex
+//! the target says so), several through the `empiq` binary as a user runs it
+//! ([`cli_cases`]), with peak-memory limits, several need million-vertex
 //! meshes generated in set-up, and a bounded number of runs keeps a full run
 //! within minutes on the shared 2-core machine. The criterion benches in
 //! `crates/*/benches` stay the tool for studying one function.
@@ -21,9 +22,11 @@
 //!   small fixed-seed radial noise for the scaling cases ([`meshes`]).
 //!
 //! It prints a table and rewrites the generated region of `docs/PERFORMANCE.md`
-//! ([`record`]) with each issue's target beside the measurement.
+//! ([`record`]) with each target beside the measurement. A case with no target
+//! is a measurement: its result says "measured", never PASS.
 
 mod cases;
+mod cli_cases;
 mod meshes;
 mod record;
 
@@ -69,6 +72,8 @@ const USAGE: &str = "usage: cargo xtask bench [--filter NAME]... [--runs N] [--n
 #[derive(Clone, Debug, PartialEq)]
 enum Verdict {
     Pass,
+    /// A case with no target: a measurement, never a pass.
+    Measured,
     Miss(Vec<String>),
     Skipped(String),
     Error(String),
@@ -112,11 +117,10 @@ pub fn run(mut args: Args) -> Result<ExitCode> {
         .filter(|c| filters.is_empty() || filters.iter().any(|f| c.id.contains(f.as_str())))
         .collect();
     if list {
-        let mut t = Table::new(&["case", "issue", "target", ">runs", "measures"]);
+        let mut t = Table::new(&["case", "target", ">runs", "measures"]);
         for c in &selected {
             t.push(vec![
                 c.id.into(),
-                c.issue.to_string(),
                 target(c),
                 c.runs.to_string(),
                 c.what.into(),
@@ -215,9 +219,9 @@ pub fn run(mut args: Args) -> Result<ExitCode> {
 fn rerun_in_release(raw: &[String]) -> Result<ExitCode> {
     let root = workspace_root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    eprintln!("building xtask in release (cargo build --release -p xtask)");
+    eprintln!("building xtask and empiq in release (cargo build --release -p xtask -p empiq-cli)");
     let status = Command::new(&cargo)
-        .args(["build", "--release", "-p", "xtask"])
+        .args(["build", "--release", "-p", "xtask", "-p", "empiq-cli"])
         .current_dir(&root)
         .status()
         .with_context(|| format!("running {cargo}"))?;
@@ -424,10 +428,15 @@ fn absorb(m: &mut Measured<'_>, result: &Value) {
             None => misses.push("peak memory unknown".into()),
         }
     }
-    m.verdict = if misses.is_empty() {
+    let has_target = m.case.target_seconds.is_some()
+        || m.case.target_peak_bytes.is_some()
+        || !m.case.target_note.is_empty();
+    m.verdict = if !misses.is_empty() {
+        Verdict::Miss(misses)
+    } else if has_target {
         Verdict::Pass
     } else {
-        Verdict::Miss(misses)
+        Verdict::Measured
     };
 }
 
@@ -444,19 +453,23 @@ pub fn run_case(mut args: Args) -> Result<ExitCode> {
         .iter()
         .find(|c| c.id == id)
         .ok_or_else(|| anyhow!("no case {id:?}"))?;
+    let mut process_peak = None;
     let result = match (case.run)(runs) {
-        Ok(sample) => json!({
+        Ok(sample) => {
+            process_peak = sample.process_peak_bytes;
+            json!({
             "id": id,
             "seconds": sample.seconds,
             "figures": sample.figures_json(),
             "details": sample.figures.iter().map(|(_, _, h)| h.clone()).collect::<Vec<_>>(),
             "misses": sample.misses,
             "skipped": sample.skipped,
-        }),
+            })
+        }
         Err(e) => json!({"id": id, "error": format!("{e:#}")}),
     };
     let mut result = result;
-    result["peak_rss_bytes"] = json!(machine::peak_rss_bytes());
+    result["peak_rss_bytes"] = json!(process_peak.or_else(machine::peak_rss_bytes));
     result["threads"] = json!(machine::threads());
     println!("{RESULT_PREFIX}{result}");
     Ok(ExitCode::SUCCESS)
@@ -519,6 +532,7 @@ fn spread_cell(m: &Measured<'_>) -> String {
 fn verdict_cell(v: &Verdict) -> String {
     match v {
         Verdict::Pass => "PASS".into(),
+        Verdict::Measured => "measured".into(),
         Verdict::Miss(why) => format!("MISS ({})", why.join("; ")),
         Verdict::Skipped(why) => why.clone(),
         Verdict::Error(why) => format!("ERROR: {why}"),
@@ -562,11 +576,11 @@ fn log_slope(points: &[(f64, f64)]) -> f64 {
 /// ("537374 V, 38.086 s/sift, …"), if the row passed.
 fn recorded_point(line: &str) -> Option<(f64, f64)> {
     let cells = record::cells(line);
-    let result = cells.get(8)?;
-    if result != "PASS" {
+    let result = cells.get(7)?;
+    if result != "PASS" && result != "measured" {
         return None;
     }
-    let details = cells.get(9)?;
+    let details = cells.get(8)?;
     let number_before = |unit: &str| -> Option<f64> {
         details
             .split(", ")
@@ -578,7 +592,7 @@ fn recorded_point(line: &str) -> Option<(f64, f64)> {
 
 /// The growth exponent of the time per sift over the scale-sift cases (those
 /// of this run, and the passed rows of earlier runs still in the record for
-/// sizes not run now), against that of V log V over the same sizes (issue 8).
+/// sizes not run now), against that of V log V over the same sizes.
 fn growth_row(measured: &[Measured<'_>], recorded: &BTreeMap<String, String>) -> Option<Growth> {
     let mut points: Vec<(f64, f64)> = Vec::new();
     let mut dates = Vec::new();
@@ -586,7 +600,7 @@ fn growth_row(measured: &[Measured<'_>], recorded: &BTreeMap<String, String>) ->
         .iter()
         .filter(|m| m.case.id.starts_with("scale-sift"))
     {
-        if m.verdict == Verdict::Pass
+        if matches!(m.verdict, Verdict::Pass | Verdict::Measured)
             && let (Some(v), Some(t)) = (
                 m.figures.get("vertices").and_then(Value::as_f64),
                 m.figures.get("seconds_per_sift").and_then(Value::as_f64),
@@ -662,7 +676,6 @@ fn write_record(
         rows.insert(
             c.id.to_owned(),
             record::row(&[
-                format!("#{}", c.issue),
                 format!("`{}`", c.id),
                 c.what.to_owned(),
                 target(c),
@@ -680,7 +693,6 @@ fn write_record(
         rows.insert(
             GROWTH_ID.to_owned(),
             record::row(&[
-                "#8".into(),
                 format!("`{GROWTH_ID}`"),
                 "growth of the time per sift with V (least-squares slope of ln t against ln V)"
                     .into(),

@@ -1,0 +1,359 @@
+//! The cases that run `empiq` as a user does: a process on a mesh file, default
+//! options unless the case says otherwise, timed from start to exit. Their peak
+//! memory is the `empiq` process's own (`VmHWM`, sampled until it exits), so it
+//! covers load, validation, parametrisation, sifting and the write.
+//!
+//! Each case also checks what the run produced (IMF counts, band scores,
+//! identical output under another memory limit) and misses when that differs
+//! from what it expects.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result, bail, ensure};
+use empiquency::io::emq::{self, EmqFile};
+use empiquency::io::{WriteOptions, write_mesh};
+use empiquency::mesh::{TriangleSoup, Vec3, shapes};
+use serde_json::{Value, json};
+
+use super::cases::Sample;
+use super::meshes::{corpus_soup, subdivided, with_noise};
+
+/// The release `empiq` binary beside this (release) xtask binary.
+fn empiq_binary() -> Result<PathBuf> {
+    let exe = std::env::current_exe().context("locating the xtask binary")?;
+    let path = exe.with_file_name("empiq");
+    ensure!(
+        path.exists(),
+        "{} is missing: `cargo xtask bench` builds it (cargo build --release -p empiq-cli)",
+        path.display()
+    );
+    Ok(path)
+}
+
+/// What one `empiq` process did.
+pub struct Run {
+    /// Wall seconds from spawn to exit.
+    pub seconds: f64,
+    /// Its peak resident memory, bytes.
+    pub peak_bytes: u64,
+    /// Its standard output.
+    pub stdout: String,
+}
+
+/// `VmHWM` of a running process, bytes.
+fn peak_of(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+/// Runs `empiq ARGS` in `dir`, sampling its peak memory every 20 ms; fails with
+/// its stderr when it exits non-zero.
+pub fn run_empiq(dir: &Path, args: &[&str]) -> Result<Run> {
+    let out_path = dir.join("stdout.txt");
+    let err_path = dir.join("stderr.txt");
+    let start = Instant::now();
+    let mut child = Command::new(empiq_binary()?)
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .stdout(std::fs::File::create(&out_path)?)
+        .stderr(std::fs::File::create(&err_path)?)
+        .spawn()
+        .context("starting empiq")?;
+    let mut peak = 0;
+    let status = loop {
+        if let Some(p) = peak_of(child.id()) {
+            peak = peak.max(p);
+        }
+        if let Some(status) = child.try_wait()? {
+            break status;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let seconds = start.elapsed().as_secs_f64();
+    super::report_progress(&format!(
+        "empiq {} ended after {seconds:.1} s ({status})",
+        args.first().copied().unwrap_or("")
+    ));
+    if !status.success() {
+        bail!(
+            "empiq {} failed ({status}): {}",
+            args.join(" "),
+            std::fs::read_to_string(&err_path)
+                .unwrap_or_default()
+                .trim()
+        );
+    }
+    Ok(Run {
+        seconds,
+        peak_bytes: peak,
+        stdout: std::fs::read_to_string(&out_path)?,
+    })
+}
+
+/// A fresh scratch folder for one case.
+fn scratch(case: &str) -> Result<PathBuf> {
+    let dir = std::env::temp_dir().join(format!("empiq-bench-{case}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    Ok(dir)
+}
+
+/// Writes a soup as binary PLY in `dir`.
+fn write_ply(dir: &Path, name: &str, soup: &TriangleSoup) -> Result<PathBuf> {
+    let path = dir.join(name);
+    write_mesh(&path, soup, &WriteOptions::default())?;
+    Ok(path)
+}
+
+/// Figures every CLI case reports from the `.emq` it wrote: IMFs, sifts, the
+/// time per sift (sifting phases over sifts) and the solver.
+fn emq_figures(s: &mut Sample, file: &EmqFile) {
+    let v = file.vertex_count();
+    s.figure("vertices", v, format!("{v} V"));
+    let channel = &file.channels[0];
+    let k = channel.imf_count();
+    let sifts: u64 = channel.diagnostics.iter().map(|d| u64::from(d.sifts)).sum();
+    s.figure("imfs", k, format!("{k} IMFs"));
+    s.figure("sifts", sifts, format!("{sifts} sifts"));
+    s.figure(
+        "solver",
+        file.options.solver.name(),
+        format!("{} solver", file.options.solver),
+    );
+    if let Some(t) = channel.timings
+        && sifts > 0
+    {
+        let per_sift = (t.extrema + t.envelopes + t.update) / sifts as f64;
+        s.figure(
+            "seconds_per_sift",
+            per_sift,
+            format!("{per_sift:.3} s/sift"),
+        );
+    }
+    let relative = channel.reconstruction_error / channel.signal_max_abs.max(f64::MIN_POSITIVE);
+    if relative > 1e-12 {
+        s.misses
+            .push(format!("reconstruction error {relative:.2e} × max|x|"));
+    }
+}
+
+/// `empiq decompose MESH -o out.emq` with default options on a generated mesh,
+/// `runs` times; the sample's peak is the process's.
+fn decompose_generated(case: &str, soup: TriangleSoup, runs: usize) -> Result<(Sample, EmqFile)> {
+    let dir = scratch(case)?;
+    let result = (|| {
+        let mesh = write_ply(&dir, "mesh.ply", &soup)?;
+        drop(soup);
+        let mesh = mesh.display().to_string();
+        let mut s = Sample::default();
+        let mut peak = 0;
+        for _ in 0..runs {
+            let run = run_empiq(&dir, &["decompose", &mesh, "-o", "out.emq", "--quiet"])?;
+            s.seconds.push(run.seconds);
+            peak = peak.max(run.peak_bytes);
+        }
+        s.process_peak_bytes = Some(peak);
+        let file = emq::read_emq(dir.join("out.emq"))?;
+        emq_figures(&mut s, &file);
+        Ok((s, file))
+    })();
+    let _ = std::fs::remove_dir_all(&dir);
+    result
+}
+
+/// igea midpoint-subdivided once with radial noise (537k vertices).
+pub fn cli_scale_537k(runs: usize) -> Result<Sample> {
+    let soup = with_noise(subdivided(corpus_soup(super::cases::IGEA)?, 1));
+    Ok(decompose_generated("scale-537k", soup, runs)?.0)
+}
+
+/// turbineblade midpoint-subdivided twice with radial noise (1.59M vertices).
+pub fn cli_scale_1m(runs: usize) -> Result<Sample> {
+    let soup = with_noise(subdivided(corpus_soup(super::cases::TURBINE)?, 2));
+    let (mut s, _) = decompose_generated("scale-1m", soup, runs)?;
+    let per_sift = s
+        .figures
+        .iter()
+        .find(|(name, _, _)| name == "seconds_per_sift")
+        .and_then(|(_, v, _)| v.as_f64());
+    match per_sift {
+        Some(t) if t <= 0.5 => {}
+        Some(t) => s
+            .misses
+            .push(format!("{t:.3} s per sift > 0.5 s at 1.59M vertices")),
+        None => s.misses.push("no sift timings recorded".to_owned()),
+    }
+    Ok(s)
+}
+
+/// The band sphere of the scaling cases: an icosphere of level 8 (655,362
+/// vertices) displaced radially by r = 1 + 0.02·Ŷ60^30 + 0.2·Ŷ7^3, each band
+/// at RMS 1 on the vertices, and its fine band.
+fn band_sphere() -> (TriangleSoup, Vec<f64>) {
+    let mut soup = shapes::icosphere(8);
+    let points: Vec<Vec3> = soup.positions.iter().map(|p| p.normalize()).collect();
+    let fine: Vec<f64> =
+        empiq_testkit::normalised_band(&points, |p| empiq_testkit::real_harmonic(60, 30, p))
+            .into_iter()
+            .map(|x| 0.02 * x)
+            .collect();
+    let coarse = empiq_testkit::normalised_band(&points, |p| empiq_testkit::real_harmonic(7, 3, p));
+    for ((p, u), (f, c)) in soup
+        .positions
+        .iter_mut()
+        .zip(&points)
+        .zip(fine.iter().zip(&coarse))
+    {
+        *p = u * (1.0 + f + 0.2 * c);
+    }
+    (soup, fine)
+}
+
+/// The band sphere decomposed with default options: IMF 1 against the fine band
+/// (correlation ≥ 0.975, RMS within 25%); then again under `--max-memory 2G`,
+/// which must succeed with bit-identical IMFs and residual.
+pub fn cli_band_600k(runs: usize) -> Result<Sample> {
+    let (soup, fine) = band_sphere();
+    let dir = scratch("band-600k")?;
+    let result = (|| {
+        let mesh = write_ply(&dir, "band.ply", &soup)?;
+        drop(soup);
+        let mesh = mesh.display().to_string();
+        let mut s = Sample::default();
+        let mut peak = 0;
+        for _ in 0..runs {
+            let run = run_empiq(&dir, &["decompose", &mesh, "-o", "default.emq", "--quiet"])?;
+            s.seconds.push(run.seconds);
+            peak = peak.max(run.peak_bytes);
+        }
+        s.process_peak_bytes = Some(peak);
+        let file = emq::read_emq(dir.join("default.emq"))?;
+        emq_figures(&mut s, &file);
+        let channel = &file.channels[0];
+        let imf1 = (channel.imf_count() > 0).then(|| channel.imf(0));
+        let (corr, amplitude) = empiq_testkit::band_score(imf1, &fine);
+        s.figure(
+            "band_correlation",
+            corr,
+            format!("IMF 1 against Y60: corr {corr:.4}, RMS ratio {amplitude:.3}"),
+        );
+        if corr < 0.975 {
+            s.misses.push(format!("band correlation {corr:.4} < 0.975"));
+        }
+        if !(0.75..=1.25).contains(&amplitude) {
+            s.misses
+                .push(format!("IMF 1 holds {amplitude:.3} of the band's RMS"));
+        }
+        let limited = run_empiq(
+            &dir,
+            &[
+                "decompose",
+                &mesh,
+                "-o",
+                "limited.emq",
+                "--quiet",
+                "--max-memory",
+                "2G",
+            ],
+        )?;
+        s.figure(
+            "limited_run",
+            json!({"seconds": limited.seconds, "peak_bytes": limited.peak_bytes}),
+            format!(
+                "--max-memory 2G: {:.1} s, {:.2} GB",
+                limited.seconds,
+                limited.peak_bytes as f64 / 1e9
+            ),
+        );
+        let other = emq::read_emq(dir.join("limited.emq"))?;
+        let same = other.channels.len() == file.channels.len()
+            && other.channels.iter().zip(&file.channels).all(|(a, b)| {
+                a.imfs.len() == b.imfs.len()
+                    && a.imfs
+                        .iter()
+                        .zip(&b.imfs)
+                        .all(|(x, y)| x.to_bits() == y.to_bits())
+                    && a.residual
+                        .iter()
+                        .zip(&b.residual)
+                        .all(|(x, y)| x.to_bits() == y.to_bits())
+            });
+        s.figure(
+            "identical_under_2g",
+            same,
+            if same {
+                "identical under --max-memory 2G"
+            } else {
+                "DIFFERENT under --max-memory 2G"
+            },
+        );
+        if !same {
+            s.misses
+                .push("the --max-memory 2G run gave other IMFs".to_owned());
+        }
+        Ok(s)
+    })();
+    let _ = std::fs::remove_dir_all(&dir);
+    result
+}
+
+/// `empiq decompose --preset paper` on the stand-in for the paper's Mozart bust:
+/// a measurement (time, IMF count, extrema per IMF), and the refusal when the
+/// relaxation leaves folds is an error of the case.
+pub fn cli_preset_paper(runs: usize) -> Result<Sample> {
+    let mesh = empiquency::corpus::shared_data_dir().join(super::cases::PAPER_STAND_IN);
+    let dir = scratch("preset-paper")?;
+    let result = (|| {
+        let mesh = mesh.display().to_string();
+        let mut s = Sample::default();
+        let mut peak = 0;
+        let mut last = None;
+        for _ in 0..runs {
+            let run = run_empiq(
+                &dir,
+                &[
+                    "decompose",
+                    &mesh,
+                    "-o",
+                    "paper.emq",
+                    "--preset",
+                    "paper",
+                    "--json",
+                ],
+            )?;
+            s.seconds.push(run.seconds);
+            peak = peak.max(run.peak_bytes);
+            last = Some(run);
+        }
+        s.process_peak_bytes = Some(peak);
+        let file = emq::read_emq(dir.join("paper.emq"))?;
+        emq_figures(&mut s, &file);
+        let summary: Value = serde_json::from_str(&last.expect("runs >= 1").stdout)?;
+        let param_seconds = summary["parametrization"]["seconds"]
+            .as_f64()
+            .unwrap_or(0.0);
+        let sift_seconds = file.channels[0].timings.map_or(0.0, |t| t.total);
+        s.figure(
+            "phases",
+            json!({"param": param_seconds, "decompose": sift_seconds}),
+            format!("relaxation {param_seconds:.1} s, sifting {sift_seconds:.1} s"),
+        );
+        let extrema: Vec<usize> = file.channels[0]
+            .diagnostics
+            .iter()
+            .map(|d| d.first_sift.maxima + d.first_sift.minima)
+            .collect();
+        s.figure(
+            "extrema_per_imf",
+            json!(extrema),
+            format!("extrema at each IMF's first sift {extrema:?}"),
+        );
+        Ok(s)
+    })();
+    let _ = std::fs::remove_dir_all(&dir);
+    result
+}
