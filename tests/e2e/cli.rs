@@ -3,10 +3,13 @@
 //! This file (in tests/e2e/, which the root package does not scan) is compiled
 //! as an integration test of the `empiq-cli` package
 //! (see crates/cli/Cargo.toml) so that Cargo builds the binary first and hands
-//! its path over in `CARGO_BIN_EXE_empiq`.
+//! its path over in `CARGO_BIN_EXE_empiq`. The README's usage block is run by
+//! the `readme` module.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+mod readme;
 
 fn empiq(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_empiq"))
@@ -508,5 +511,295 @@ fn param_writes_the_sphere_and_reports_no_flips() {
         bbox[1][0].as_f64().unwrap() <= 1.0 + 1e-12,
         "on the unit sphere: {bbox}"
     );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Decomposes a bundled mesh into `dir/name` with extra options; returns its
+/// path and the IMF count of each channel.
+fn decomposed(dir: &Path, mesh: &str, name: &str, extra: &[&str]) -> (String, Vec<u64>) {
+    let emq = dir.join(name).display().to_string();
+    let input = data(mesh);
+    let mut args = vec!["decompose", &input, "-o", &emq, "--json"];
+    args.extend(extra);
+    let out = empiq(&args);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let counts = summary["channels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["imf_count"].as_u64().unwrap())
+        .collect();
+    (emq, counts)
+}
+
+/// Runs empiq and asserts its exit code, returning the output.
+fn expect(code: i32, args: &[&str]) -> Output {
+    let out = empiq(args);
+    assert_eq!(
+        out.status.code(),
+        Some(code),
+        "{args:?}\nstdout: {}\nstderr: {}",
+        stdout(&out),
+        stderr(&out)
+    );
+    out
+}
+
+#[test]
+fn defaults_and_long_ranges_work_on_a_two_imf_file() {
+    let dir = temp_dir("two-imfs");
+    let (emq, counts) = decomposed(&dir, "planet-small.obj", "two.emq", &["--max-imfs", "2"]);
+    assert_eq!(counts, vec![2]);
+    let path = |name: &str| dir.join(name).display().to_string();
+
+    // filter without --imfs takes the two that exist and says so, on stderr and in --json.
+    let out = expect(0, &["filter", &emq, "-o", &path("smooth.ply")]);
+    assert!(
+        stderr(&out).contains("smoothing IMFs 1-2"),
+        "{}",
+        stderr(&out)
+    );
+    let out = expect(0, &["filter", &emq, "-o", &path("smooth.ply"), "--json"]);
+    let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        m["imfs_smoothed"]["radius"],
+        serde_json::json!([1, 2]),
+        "{m}"
+    );
+    assert!(m["notes"][0].as_str().unwrap().contains("1-2"), "{m}");
+    assert!(
+        m["rms_distance_imf_filtered"].as_f64().unwrap() > 0.0,
+        "{m}"
+    );
+    let quiet = expect(0, &["filter", &emq, "-o", &path("smooth.ply"), "-q"]);
+    assert!(stderr(&quiet).is_empty(), "{}", stderr(&quiet));
+    // The default and the explicit 1-6 (clamped to 1-2, with a note) smooth the same IMFs.
+    let default_bytes = std::fs::read(path("smooth.ply")).unwrap();
+    let out = expect(
+        0,
+        &["filter", &emq, "-o", &path("smooth16.ply"), "--imfs", "1-6"],
+    );
+    assert!(stderr(&out).contains("1-6 means 1-2"), "{}", stderr(&out));
+    assert_eq!(std::fs::read(path("smooth16.ply")).unwrap(), default_bytes);
+
+    // 3.. starts past the last IMF: the residual alone, with notes.
+    let out = expect(
+        0,
+        &[
+            "reconstruct",
+            &emq,
+            "-o",
+            &path("coarse.ply"),
+            "--imfs",
+            "3..",
+        ],
+    );
+    let message = stderr(&out);
+    assert!(
+        message.contains("selects none") && message.contains("residual alone"),
+        "{message}"
+    );
+    expect(
+        0,
+        &[
+            "reconstruct",
+            &emq,
+            "-o",
+            &path("residual.ply"),
+            "--drop",
+            "1,2",
+        ],
+    );
+    expect(0, &["reconstruct", &emq, "-o", &path("same.ply")]);
+    let coarse = std::fs::read(path("coarse.ply")).unwrap();
+    assert_eq!(coarse, std::fs::read(path("residual.ply")).unwrap());
+    assert_ne!(coarse, std::fs::read(path("same.ply")).unwrap());
+    // A clamped range past the end keeps every IMF: the input mesh back.
+    expect(
+        0,
+        &["reconstruct", &emq, "-o", &path("all.ply"), "--imfs", "1-6"],
+    );
+    assert_eq!(
+        std::fs::read(path("all.ply")).unwrap(),
+        std::fs::read(path("same.ply")).unwrap()
+    );
+
+    let png = path("filter.png");
+    let out = expect(
+        0,
+        &[
+            "render", &emq, "-o", &png, "--figure", "filter", "--size", "64x64",
+        ],
+    );
+    assert!(
+        stderr(&out).contains("smoothing IMFs 1-2"),
+        "{}",
+        stderr(&out)
+    );
+    assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_missing_single_imf_is_an_error_naming_the_count() {
+    let dir = temp_dir("three-imfs");
+    let (emq, counts) = decomposed(&dir, "planet.obj", "three.emq", &["--max-imfs", "3"]);
+    assert_eq!(counts, vec![3]);
+    let out_path = dir.join("out.ply").display().to_string();
+    let png = dir.join("out.png").display().to_string();
+    for args in [
+        vec!["reconstruct", &emq, "-o", &out_path, "--gain", "5=2"],
+        vec!["reconstruct", &emq, "-o", &out_path, "--imfs", "5"],
+        vec!["reconstruct", &emq, "-o", &out_path, "--drop", "1,4"],
+        vec!["filter", &emq, "-o", &out_path, "--imfs", "5"],
+        vec!["export", &emq, "-o", &out_path, "--color-imf", "5"],
+        vec![
+            "render", &emq, "-o", &png, "--figure", "imf", "--index", "5",
+        ],
+    ] {
+        let out = expect(2, &args);
+        assert!(
+            stderr(&out).contains("3 IMFs (1 to 3)"),
+            "{args:?}: {}",
+            stderr(&out)
+        );
+        assert!(!Path::new(&out_path).exists() && !Path::new(&png).exists());
+    }
+    // A range that starts past the end is empty: nothing smoothed, the mesh unchanged.
+    let out = expect(
+        0,
+        &["filter", &emq, "-o", &out_path, "--imfs", "4..", "--json"],
+    );
+    let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(m["imfs_smoothed"]["radius"], serde_json::json!([]), "{m}");
+    assert!(
+        m["rms_distance_imf_filtered"].as_f64().unwrap() < 1e-12,
+        "{m}"
+    );
+    assert!(stderr(&out).contains("selects none"), "{}", stderr(&out));
+    // Unsmoothed IMFs sum back in the order reconstruct uses: the same bits.
+    let same = dir.join("same.ply").display().to_string();
+    expect(0, &["reconstruct", &emq, "-o", &same]);
+    assert_eq!(
+        std::fs::read(&out_path).unwrap(),
+        std::fs::read(&same).unwrap()
+    );
+    // The same range in a gain is clamped.
+    let out = expect(
+        0,
+        &["reconstruct", &emq, "-o", &out_path, "--gain", "3-9=2"],
+    );
+    assert!(stderr(&out).contains("3-9 means 3"), "{}", stderr(&out));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_file_with_no_imfs_exports_and_draws_its_residual() {
+    let dir = temp_dir("no-imfs");
+    let (emq, counts) = decomposed(&dir, "icosphere-3.obj", "ico.emq", &[]);
+    assert_eq!(counts, vec![0], "a constant radius has no IMFs");
+    let path = |name: &str| dir.join(name).display().to_string();
+
+    let out = expect(0, &["export", &emq, "-o", &path("ico.ply")]);
+    assert!(
+        stderr(&out).contains("no IMFs") && stderr(&out).contains("residual"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(std::fs::metadata(path("ico.ply")).unwrap().len() > 642 * 8);
+    expect(0, &["export", &emq, "-o", &path("ico.csv")]);
+    let csv = std::fs::read_to_string(path("ico.csv")).unwrap();
+    assert_eq!(csv.lines().next(), Some("residual"));
+    assert_eq!(csv.lines().count(), 643);
+    expect(0, &["export", &emq, "-o", &path("ico.npy")]);
+    let npy = std::fs::read(path("ico.npy")).unwrap();
+    assert!(
+        String::from_utf8_lossy(&npy[..128]).contains("'shape': (1, 642)"),
+        "{}",
+        String::from_utf8_lossy(&npy[..128])
+    );
+    let out = expect(
+        2,
+        &["export", &emq, "-o", &path("c1.ply"), "--color-imf", "1"],
+    );
+    assert!(stderr(&out).contains("no IMFs"), "{}", stderr(&out));
+
+    for figure in ["imfs", "progressive", "filter"] {
+        let png = path(&format!("{figure}.png"));
+        let out = expect(
+            0,
+            &[
+                "render", &emq, "-o", &png, "--figure", figure, "--size", "64x64",
+            ],
+        );
+        assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
+        if figure == "imfs" {
+            assert!(stderr(&out).contains("residual alone"), "{}", stderr(&out));
+        }
+    }
+    let out = expect(
+        2,
+        &["render", &emq, "-o", &path("i.png"), "--figure", "imf"],
+    );
+    assert!(stderr(&out).contains("no IMFs"), "{}", stderr(&out));
+
+    let out = expect(0, &["filter", &emq, "-o", &path("smooth.ply")]);
+    assert!(
+        stderr(&out).contains("nothing is smoothed"),
+        "{}",
+        stderr(&out)
+    );
+    expect(0, &["reconstruct", &emq, "-o", &path("same.ply")]);
+    let out = expect(
+        0,
+        &["reconstruct", &emq, "-o", &path("r.ply"), "--imfs", "1-6"],
+    );
+    assert!(stderr(&out).contains("residual alone"), "{}", stderr(&out));
+    assert_eq!(
+        std::fs::read(path("r.ply")).unwrap(),
+        std::fs::read(path("same.ply")).unwrap()
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn each_channel_of_an_xyz_file_reads_the_selection_against_its_own_count() {
+    let dir = temp_dir("xyz");
+    let (emq, counts) = decomposed(
+        &dir,
+        "planet-small.obj",
+        "xyz.emq",
+        &["--signal", "xyz", "--max-imfs", "2"],
+    );
+    assert_eq!(counts.len(), 3);
+    let path = |name: &str| dir.join(name).display().to_string();
+    let out = expect(0, &["filter", &emq, "-o", &path("f.ply"), "--json"]);
+    let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for (name, &k) in ["x", "y", "z"].iter().zip(&counts) {
+        let expected: Vec<u64> = (1..=k).collect();
+        assert_eq!(m["imfs_smoothed"][name], serde_json::json!(expected), "{m}");
+    }
+    expect(
+        0,
+        &["reconstruct", &emq, "-o", &path("r.ply"), "--imfs", "1-6"],
+    );
+    for name in ["imfs.png", "progressive.png"] {
+        let figure = name.trim_end_matches(".png");
+        expect(
+            0,
+            &[
+                "render",
+                &emq,
+                "-o",
+                &path(name),
+                "--figure",
+                figure,
+                "--size",
+                "48x48",
+            ],
+        );
+    }
+    expect(0, &["export", &emq, "-o", &path("x.csv")]);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -59,7 +59,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let emq = dir.join("planet.emq");
     empiq_io::emq::write_emq(&emq, &file)?;
 
-    let reconstructed = weighted_positions(
+    let (reconstructed, _) = weighted_positions(
         &file,
         &WeightArgs {
             residual: "on".into(),
@@ -82,13 +82,14 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let k = file.channels[0].imf_count();
     let finest = k.saturating_sub(1).clamp(1, 2);
     let filter = FilterArgs {
-        imfs: format!("1-{finest}"),
+        imfs: Some(format!("1-{finest}")),
         laplacian: (10, 0.5),
     };
     let mesh = file.to_sphere_mesh()?;
     let filtered = filter.apply(&file, &mesh)?;
     let rms_imf = rms_distance(&filtered.imf_filtered, &filtered.original);
     let rms_geometry = rms_distance(&filtered.geometry_filtered, &filtered.original);
+    let smoothed = filtered.describe();
     write_mesh(
         &dir.join("planet-filtered.ply"),
         filtered.imf_filtered,
@@ -123,7 +124,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
             filter: filter.clone(),
             mesh_input: MeshInput::default(),
         };
-        let image = render_emq(&file, &render)?;
+        let (image, _) = render_emq(&file, &render)?;
         image
             .write_png(&render.output)
             .map_err(|e| Failure::other(format!("{}: {e}", render.output.display())))?;
@@ -149,7 +150,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
                 "filter",
                 format!(
                     "IMFs {} smoothed 10x0.5 moves the mesh {rms_imf:.2e} (rms); the same smoothing of the geometry {rms_geometry:.2e}",
-                    filter.imfs
+                    smoothed
                 ),
             ),
             ("wrote", dir.display().to_string()),

@@ -6,6 +6,11 @@
 //! - `.npy`: a float64 matrix of shape (k+1, V), rows imf1..imfk then the
 //!   residual (shape (C, k+1, V) for C channels), in NumPy's format 1.0.
 //! - `.csv`: one row per vertex, columns imf1..imfk,residual.
+//!
+//! A file with no IMFs (k = 0, e.g. a constant radius) exports its residual
+//! alone: a `(1, V)` array, a `residual` column, and PLY colours of the
+//! residual (viridis over its range) unless `--color-imf` names an IMF, which
+//! must then exist.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -18,6 +23,7 @@ use empiq_render::Colormap;
 use super::Context;
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
+use crate::selection;
 
 /// Export the IMFs and residual as a coloured PLY, a NumPy .npy or a CSV.
 #[derive(clap::Args)]
@@ -33,9 +39,9 @@ pub struct Args {
     /// PLY: the geometry to write, the mesh or its parameter sphere.
     #[arg(long, default_value = "mesh", value_parser = ["mesh", "sphere"])]
     pub on: String,
-    /// PLY: which IMF (from 1) the vertex colours show.
-    #[arg(long, default_value_t = 1)]
-    pub color_imf: usize,
+    /// PLY: which IMF (from 1) the vertex colours show [default: 1, or the residual if there are no IMFs].
+    #[arg(long, value_name = "K")]
+    pub color_imf: Option<usize>,
     /// PLY: write ASCII instead of binary.
     #[arg(long)]
     pub ascii: bool,
@@ -61,18 +67,46 @@ fn columns(file: &EmqFile) -> Vec<(String, Vec<f64>)> {
     out
 }
 
-fn write_ply(file: &EmqFile, args: &Args) -> Result<(), Failure> {
+/// Per-vertex colours: IMF `K` of the first channel through the diverging
+/// map (symmetric about 0), or its residual through viridis over its range.
+fn colours(
+    file: &EmqFile,
+    color_imf: Option<usize>,
+) -> Result<(Vec<[u8; 3]>, Vec<String>), Failure> {
     let channel = &file.channels[0];
-    let k = args.color_imf;
-    if k == 0 || k > channel.imf_count() {
-        return Err(Failure::invalid(format!(
-            "--color-imf {k}: the decomposition has IMFs 1 to {}",
-            channel.imf_count()
-        )));
-    }
-    let values = channel.imf(k - 1);
+    let count = selection::Count::of_channel(file, 0);
+    let rgb = |c: empiq_render::Rgb| [c.r, c.g, c.b];
+    let imf = match color_imf {
+        Some(0) => return Err(Failure::invalid("--color-imf 0: IMFs are numbered from 1")),
+        Some(k) if k > count.k => {
+            return Err(Failure::invalid(format!(
+                "--color-imf {k}: there is no IMF {k}: {}",
+                count.has()
+            )));
+        }
+        Some(k) => k,
+        None if count.k == 0 => {
+            let values = &channel.residual;
+            let (lo, hi) = values
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                    (lo.min(v), hi.max(v))
+                });
+            let colours = values
+                .iter()
+                .map(|v| {
+                    let t = if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
+                    rgb(Colormap::Viridis.sample(t))
+                })
+                .collect();
+            let note = format!("{}: the colours show the residual", count.has());
+            return Ok((colours, vec![note]));
+        }
+        None => 1,
+    };
+    let values = channel.imf(imf - 1);
     let limit = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let colors: Vec<[u8; 3]> = values
+    let colours = values
         .iter()
         .map(|v| {
             let t = if limit > 0.0 {
@@ -80,10 +114,14 @@ fn write_ply(file: &EmqFile, args: &Args) -> Result<(), Failure> {
             } else {
                 0.5
             };
-            let c = Colormap::RdBu.sample(t);
-            [c.r, c.g, c.b]
+            rgb(Colormap::RdBu.sample(t))
         })
         .collect();
+    Ok((colours, Vec::new()))
+}
+
+fn write_ply(file: &EmqFile, args: &Args) -> Result<Vec<String>, Failure> {
+    let (colors, notes) = colours(file, args.color_imf)?;
     let properties: Vec<VertexProperty> = columns(file)
         .into_iter()
         .map(|(name, values)| VertexProperty { name, values })
@@ -104,7 +142,8 @@ fn write_ply(file: &EmqFile, args: &Args) -> Result<(), Failure> {
         vertex_properties: &properties,
         colors: Some(&colors),
     };
-    Ok(empiq_io::write_mesh(&args.output, &soup, &options)?)
+    empiq_io::write_mesh(&args.output, &soup, &options)?;
+    Ok(notes)
 }
 
 /// The NumPy `.npy` (format 1.0) bytes of a little-endian float64 array.
@@ -178,17 +217,24 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
-    match extension.as_str() {
+    let notes = match extension.as_str() {
         "ply" => write_ply(&file, args)?,
-        "npy" => write_npy(&file, &args.output)?,
-        "csv" => write_csv(&file, &args.output)?,
+        "npy" => {
+            write_npy(&file, &args.output)?;
+            Vec::new()
+        }
+        "csv" => {
+            write_csv(&file, &args.output)?;
+            Vec::new()
+        }
         _ => {
             return Err(Failure::invalid(format!(
                 "{}: export writes .ply, .npy or .csv",
                 args.output.display()
             )));
         }
-    }
+    };
+    selection::print_notes(&notes, context.quiet);
     if !context.quiet {
         println!("wrote {}", args.output.display());
     }

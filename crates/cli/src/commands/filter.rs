@@ -2,6 +2,9 @@
 //! paper's feature-preserving smoothing. The Laplacian smoothing runs on the
 //! chosen IMFs only; everything is then summed back, so the coarse shape (the
 //! other IMFs and the residual) is untouched.
+//!
+//! Without `--imfs` the finest IMFs that exist, up to six, are smoothed, and a
+//! note says which; an explicit `--imfs` follows the rules of [`selection`].
 
 use std::path::PathBuf;
 
@@ -40,9 +43,9 @@ pub struct Args {
 /// The filter itself; shared with `render --figure filter` and `demo`.
 #[derive(clap::Args, Clone, Debug)]
 pub struct FilterArgs {
-    /// IMFs to smooth: 1-6, 1..3, 2,4 (numbered from 1, finest).
-    #[arg(long, value_name = "RANGE", default_value = "1-6")]
-    pub imfs: String,
+    /// IMFs to smooth: 1-6, 1..3, 2,4 (numbered from 1, finest) [default: the finest six, or all if fewer].
+    #[arg(long, value_name = "RANGE")]
+    pub imfs: Option<String>,
     /// Smoothing steps and step size, ITERS[:LAMBDA] with LAMBDA in (0, 1] (default 0.5).
     #[arg(long, value_name = "ITERS[:LAMBDA]", default_value = "10", value_parser = parse_laplacian)]
     pub laplacian: (usize, f64),
@@ -72,6 +75,27 @@ pub struct Filtered {
     pub imf_filtered: Vec<Vec3>,
     /// The same operator on the whole geometry.
     pub geometry_filtered: Vec<Vec3>,
+    /// Per channel, its name and the IMFs smoothed (1-based).
+    pub smoothed: Vec<(String, Vec<usize>)>,
+    /// How the selection was read: the default taken, ranges clamped, nothing selected.
+    pub notes: Vec<String>,
+}
+
+/// How many of the finest IMFs are smoothed when `--imfs` is not given.
+pub const DEFAULT_FINEST: usize = 6;
+
+impl Filtered {
+    /// The smoothed IMFs in the command line's syntax: `1-3`, or `x 1-3, y 1-2` for several channels.
+    pub fn describe(&self) -> String {
+        match self.smoothed.as_slice() {
+            [(_, numbers)] => selection::describe(numbers),
+            all => all
+                .iter()
+                .map(|(name, numbers)| format!("{name} {}", selection::describe(numbers)))
+                .collect::<Vec<_>>()
+                .join(", "),
+        }
+    }
 }
 
 impl FilterArgs {
@@ -79,10 +103,26 @@ impl FilterArgs {
     pub fn apply(&self, file: &EmqFile, mesh: &SphereMesh) -> Result<Filtered, Failure> {
         let (iterations, lambda) = self.laplacian;
         let mut sums = Vec::with_capacity(file.channels.len());
-        for channel in &file.channels {
-            let chosen = selection::parse_selection(&self.imfs, channel.imf_count())?;
+        let mut smoothed = Vec::with_capacity(file.channels.len());
+        let mut notes = Vec::new();
+        for (index, channel) in file.channels.iter().enumerate() {
+            let count = selection::Count::of_channel(file, index);
+            let chosen = match &self.imfs {
+                Some(text) => {
+                    let chosen = selection::parse_selection("--imfs", text, &count)?;
+                    notes.extend(chosen.notes.iter().cloned());
+                    if chosen.is_empty() {
+                        notes.push(format!(
+                            "no IMF of {} is selected: it is not smoothed",
+                            count.owner
+                        ));
+                    }
+                    chosen
+                }
+                None => selection::Selection::finest(DEFAULT_FINEST, count.k),
+            };
             let mut sum = vec![0.0; channel.vertex_count()];
-            for (k, &smooth) in chosen.iter().enumerate() {
+            for (k, &smooth) in chosen.mask.iter().enumerate() {
                 let imf = channel.imf(k);
                 let part = if smooth {
                     smooth_scalar(mesh, imf, iterations, lambda)
@@ -97,16 +137,45 @@ impl FilterArgs {
                 *s += r;
             }
             sums.push(sum);
+            smoothed.push((channel.name.clone(), chosen.numbers()));
         }
         let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
         let imf_filtered = file.rebuild_positions(&slices)?;
         let geometry_filtered = smooth_positions(mesh, mesh.positions(), iterations, lambda);
-        Ok(Filtered {
+        let mut filtered = Filtered {
             original: mesh.positions().to_vec(),
             imf_filtered,
             geometry_filtered,
-        })
+            smoothed,
+            notes,
+        };
+        if self.imfs.is_none() {
+            filtered.notes.insert(0, default_note(file, &filtered));
+        }
+        Ok(filtered)
     }
+}
+
+/// The note on the IMFs the default took.
+fn default_note(file: &EmqFile, filtered: &Filtered) -> String {
+    let counts: Vec<usize> = file.channels.iter().map(|c| c.imf_count()).collect();
+    let taken = filtered.describe();
+    if counts.iter().all(|&k| k == 0) {
+        let has = if counts.len() == 1 {
+            "the file has no IMFs (only a residual)"
+        } else {
+            "no channel has IMFs (only residuals)"
+        };
+        return format!("--imfs not given: {has}, so nothing is smoothed");
+    }
+    let why = if counts.len() > 1 {
+        format!("the finest up to {DEFAULT_FINEST} in each channel")
+    } else if counts[0] >= DEFAULT_FINEST {
+        format!("the default, the finest {DEFAULT_FINEST}")
+    } else {
+        format!("all the file has; the default is the finest {DEFAULT_FINEST}")
+    };
+    format!("--imfs not given: smoothing IMFs {taken} ({why})")
 }
 
 /// RMS of the vertex displacements between two position lists.
@@ -125,6 +194,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let file = emq_view::read(&args.input)?;
     let mesh = file.to_sphere_mesh()?;
     let filtered = args.filter.apply(&file, &mesh)?;
+    selection::print_notes(&filtered.notes, context.quiet);
     let write = |path: &PathBuf, positions: &[Vec3]| -> Result<(), Failure> {
         let soup = TriangleSoup::new(positions.to_vec(), file.triangles.clone());
         Ok(empiq_io::write_mesh(path, &soup, &WriteOptions::default())?)
@@ -133,7 +203,14 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     if let Some(path) = &args.compare {
         write(path, &filtered.geometry_filtered)?;
     }
+    let smoothed: serde_json::Map<String, serde_json::Value> = filtered
+        .smoothed
+        .iter()
+        .map(|(name, numbers)| (name.clone(), serde_json::json!(numbers)))
+        .collect();
     let measures = serde_json::json!({
+        "imfs_smoothed": smoothed,
+        "notes": filtered.notes,
         "rms_laplacian_input": rms_laplacian(&mesh, &filtered.original),
         "rms_laplacian_imf_filtered": rms_laplacian(&mesh, &filtered.imf_filtered),
         "rms_laplacian_geometry_filtered": rms_laplacian(&mesh, &filtered.geometry_filtered),
@@ -145,6 +222,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     } else if !context.quiet {
         let f = |key: &str| format!("{:.6e}", measures[key].as_f64().unwrap_or(f64::NAN));
         print_fields(&[
+            ("IMFs smoothed", filtered.describe()),
             ("RMS Laplacian, input", f("rms_laplacian_input")),
             (
                 "RMS Laplacian, IMF-filtered",

@@ -44,37 +44,43 @@ pub struct WeightArgs {
 }
 
 impl WeightArgs {
-    /// Per-IMF gains and the residual gain.
-    pub fn gains(&self, imf_count: usize) -> Result<(Vec<f64>, f64), Failure> {
-        let gains = selection::weights(
+    /// Per-IMF gains over `count`'s IMFs, the residual gain, and the notes on
+    /// how the selection was read (see [`selection`]).
+    pub fn gains(&self, count: &selection::Count) -> Result<(Vec<f64>, f64, Vec<String>), Failure> {
+        let residual = self.residual == "on";
+        let w = selection::weights(
             self.imfs.as_deref(),
             self.drop.as_deref(),
             self.gain.as_deref(),
-            imf_count,
+            residual,
+            count,
         )?;
-        Ok((gains, if self.residual == "on" { 1.0 } else { 0.0 }))
+        Ok((w.gains, if residual { 1.0 } else { 0.0 }, w.notes))
     }
 }
 
-/// Positions rebuilt from each channel's weighted sum. Every channel must have
-/// the same IMF count for a selection to mean the same thing in each.
+/// Positions rebuilt from each channel's weighted sum, and the notes on the
+/// selection. Each channel reads the selection against its own IMF count.
 pub fn weighted_positions(
     file: &empiq_io::emq::EmqFile,
     weights: &WeightArgs,
-) -> Result<Vec<empiq_mesh::Vec3>, Failure> {
+) -> Result<(Vec<empiq_mesh::Vec3>, Vec<String>), Failure> {
     let mut sums = Vec::with_capacity(file.channels.len());
-    for channel in &file.channels {
-        let (gains, residual) = weights.gains(channel.imf_count())?;
+    let mut notes = Vec::new();
+    for (i, channel) in file.channels.iter().enumerate() {
+        let (gains, residual, n) = weights.gains(&selection::Count::of_channel(file, i))?;
+        notes.extend(n);
         sums.push(channel.weighted_sum(&gains, residual)?);
     }
     let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
-    Ok(file.rebuild_positions(&slices)?)
+    Ok((file.rebuild_positions(&slices)?, notes))
 }
 
 /// Runs `empiq reconstruct`.
 pub fn run(args: &Args, context: &Context) -> Outcome {
     let file = emq_view::read(&args.input)?;
-    let positions = weighted_positions(&file, &args.weights)?;
+    let (positions, notes) = weighted_positions(&file, &args.weights)?;
+    selection::print_notes(&notes, context.quiet);
     let soup = TriangleSoup::new(positions, file.triangles.clone());
     empiq_io::write_mesh(&args.output, &soup, &WriteOptions::default())?;
     if !context.quiet {

@@ -3,8 +3,10 @@
 //! From an `.emq`: `imfs` (every IMF and the residual, on the sphere or as
 //! residual + IMF on the mesh), `progressive` (from the residual alone to the
 //! full mesh), `filter` (original, IMF-filtered, geometry-filtered) and `imf`
-//! (one large view). From a mesh file: the plain mesh, or with `--error-to`
-//! its per-vertex distance to another mesh with the same vertices.
+//! (one large view); a file with no IMFs draws its residual alone, and a file
+//! with several channels draws IMFs 1 to the largest channel count. From a
+//! mesh file: the plain mesh, or with `--error-to` its per-vertex distance to
+//! another mesh with the same vertices.
 
 use std::path::{Path, PathBuf};
 
@@ -156,8 +158,12 @@ fn positions_with(
     Ok(file.rebuild_positions(&slices)?)
 }
 
+/// The title of IMF `k` (0-based), from the first channel that has it
+/// (named when there are several channels).
 fn imf_title(file: &EmqFile, k: usize) -> String {
-    let c = &file.channels[0];
+    let Some(c) = file.channels.iter().find(|c| k < c.imf_count()) else {
+        return format!("IMF {}", k + 1);
+    };
     let d = &c.diagnostics[k];
     let total: f64 = c.diagnostics.iter().map(|d| d.energy).sum();
     let share = if total > 0.0 {
@@ -165,12 +171,49 @@ fn imf_title(file: &EmqFile, k: usize) -> String {
     } else {
         0.0
     };
+    let channel = if file.channels.len() > 1 {
+        format!(" ({})", c.name)
+    } else {
+        String::new()
+    };
     format!(
-        "IMF {}, {} extrema, {:.1}% energy",
+        "IMF {}{channel}, {} extrema, {:.1}% energy",
         k + 1,
         d.imf_extrema.maxima + d.imf_extrema.minima,
         share
     )
+}
+
+/// The most IMFs any channel has: the figures draw IMFs 1 to this.
+fn max_imf_count(file: &EmqFile) -> usize {
+    file.channels
+        .iter()
+        .map(|c| c.imf_count())
+        .max()
+        .unwrap_or(0)
+}
+
+/// "the file has 3 IMFs (1 to 3)", or for several channels the most any has.
+fn has_imfs(file: &EmqFile) -> String {
+    if file.channels.len() == 1 {
+        return crate::selection::Count::of_file(file.channels[0].imf_count()).has();
+    }
+    match max_imf_count(file) {
+        0 => "no channel has IMFs (only residuals)".to_owned(),
+        k => format!("its channels have at most {k} IMFs (1 to {k})"),
+    }
+}
+
+/// The error for `--index` naming an IMF that no channel has.
+fn no_such_imf(file: &EmqFile, index: usize) -> Failure {
+    if index == 0 {
+        Failure::invalid("--index 0: IMFs are numbered from 1")
+    } else {
+        Failure::invalid(format!(
+            "--index {index}: there is no IMF {index}: {}",
+            has_imfs(file)
+        ))
+    }
 }
 
 fn imf_panel(file: &EmqFile, k: usize, on: Surface) -> Result<PanelData, Failure> {
@@ -210,7 +253,7 @@ fn distances(a: &[Vec3], b: &[Vec3]) -> Vec<f64> {
 }
 
 fn progressive_panels(file: &EmqFile) -> Result<Vec<PanelData>, Failure> {
-    let k = file.channels[0].imf_count();
+    let k = max_imf_count(file);
     let full = positions_with(file, |_| 1.0, 1.0)?;
     let mut panels = Vec::with_capacity(k + 1);
     // Panel j adds IMFs j+1..=k (1-based) to the residual: j = k is the residual alone.
@@ -232,10 +275,15 @@ fn progressive_panels(file: &EmqFile) -> Result<Vec<PanelData>, Failure> {
     Ok(panels)
 }
 
-fn filter_panels(file: &EmqFile, filter: &FilterArgs) -> Result<Vec<PanelData>, Failure> {
+fn filter_panels(
+    file: &EmqFile,
+    filter: &FilterArgs,
+    notes: &mut Vec<String>,
+) -> Result<Vec<PanelData>, Failure> {
     let mesh = file.to_sphere_mesh()?;
     let f = filter.apply(file, &mesh)?;
     let (iters, lambda) = filter.laplacian;
+    notes.extend(f.notes.iter().cloned());
     let panel = |positions: Vec<Vec3>, title: String| PanelData {
         values: Some(distances(&positions, &f.original)),
         positions,
@@ -253,7 +301,7 @@ fn filter_panels(file: &EmqFile, filter: &FilterArgs) -> Result<Vec<PanelData>, 
             f.imf_filtered.clone(),
             format!(
                 "IMFs {} smoothed, rms {:.2e}",
-                filter.imfs,
+                f.describe(),
                 rms_distance(&f.imf_filtered, &f.original)
             ),
         ),
@@ -306,29 +354,31 @@ fn draw(
     empiq_render::render_grid(&panels, columns, size.0, size.1, options).map_err(Failure::invalid)
 }
 
-/// Renders one figure of a decomposition.
-pub fn render_emq(file: &EmqFile, args: &Args) -> Result<Image, Failure> {
+/// Renders one figure of a decomposition, with the notes on what it drew
+/// (the IMFs a default or a clamped range took, a residual drawn alone).
+pub fn render_emq(file: &EmqFile, args: &Args) -> Result<(Image, Vec<String>), Failure> {
     let options = RenderOptions {
         view: args.view,
         ..RenderOptions::default()
     };
-    let k = file.channels[0].imf_count();
+    let k = max_imf_count(file);
     let viridis = args.colormap == "viridis";
+    let mut notes = Vec::new();
     let (data, columns, shared) = match args.figure {
         Figure::Imfs => {
             let mut data = (0..k)
                 .map(|i| imf_panel(file, i, args.on))
                 .collect::<Result<Vec<_>, _>>()?;
             data.push(residual_panel(file, args.on)?);
+            if k == 0 {
+                notes.push(format!("{}: drawing the residual alone", has_imfs(file)));
+            }
             let columns = (data.len() as f64).sqrt().ceil() as usize;
             (data, columns, false)
         }
         Figure::Imf => {
             if args.index == 0 || args.index > k {
-                return Err(Failure::invalid(format!(
-                    "--index {}: the decomposition has IMFs 1 to {k}",
-                    args.index
-                )));
+                return Err(no_such_imf(file, args.index));
             }
             (vec![imf_panel(file, args.index - 1, args.on)?], 1, false)
         }
@@ -337,11 +387,11 @@ pub fn render_emq(file: &EmqFile, args: &Args) -> Result<Image, Failure> {
             let n = data.len();
             (data, n, true)
         }
-        Figure::Filter => (filter_panels(file, &args.filter)?, 3, true),
+        Figure::Filter => (filter_panels(file, &args.filter, &mut notes)?, 3, true),
     };
     let default_side = if data.len() == 1 { 1024 } else { 512 };
     let size = args.size.unwrap_or((default_side, default_side));
-    draw(
+    let image = draw(
         &data,
         &file.triangles,
         columns,
@@ -349,7 +399,8 @@ pub fn render_emq(file: &EmqFile, args: &Args) -> Result<Image, Failure> {
         &options,
         shared,
         viridis,
-    )
+    )?;
+    Ok((image, notes))
 }
 
 fn render_mesh_file(args: &Args) -> Result<Image, Failure> {
@@ -407,7 +458,9 @@ fn file_name(path: &Path) -> String {
 /// Runs `empiq render`.
 pub fn run(args: &Args, context: &Context) -> Outcome {
     let image = if emq_view::is_emq(&args.input) {
-        render_emq(&emq_view::read(&args.input)?, args)?
+        let (image, notes) = render_emq(&emq_view::read(&args.input)?, args)?;
+        crate::selection::print_notes(&notes, context.quiet);
+        image
     } else {
         render_mesh_file(args)?
     };
