@@ -120,6 +120,52 @@ pub enum Sweep {
     Jacobi,
 }
 
+/// Starting point of the `relax` method (the paper leaves it open).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum RelaxStart {
+    /// The [`Method::Tutte`] map: fold-free, and the planar fixed point of
+    /// the same uniform Laplacian (see docs/PARAMETRIZATION.md).
+    #[default]
+    Tutte,
+    /// Central projection of the vertices around their centroid.
+    Central,
+    /// Central projection relaxed on a hierarchy of coarser graphs first,
+    /// then prolonged (far fewer sweeps, but it can settle folded).
+    Multilevel,
+}
+
+impl RelaxStart {
+    /// The lower-case name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            RelaxStart::Multilevel => "multilevel",
+            RelaxStart::Central => "central",
+            RelaxStart::Tutte => "tutte",
+        }
+    }
+}
+
+impl std::fmt::Display for RelaxStart {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for RelaxStart {
+    type Err = ParamError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "multilevel" => Ok(RelaxStart::Multilevel),
+            "central" => Ok(RelaxStart::Central),
+            "tutte" => Ok(RelaxStart::Tutte),
+            other => Err(ParamError::InvalidOption {
+                option: "relax_start",
+                reason: format!("unknown start `{other}` (expected tutte, central or multilevel)"),
+            }),
+        }
+    }
+}
+
 /// Fill-reducing ordering of the sparse Cholesky factorisations.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum FillOrdering {
@@ -139,12 +185,16 @@ pub struct ParamOptions {
     pub method: Method,
     /// `relax`: damping η in [0, 1] (default 0.5).
     pub eta: f64,
-    /// `relax`: maximum number of sweeps (default 2000).
+    /// `relax`: maximum number of sweeps (default 2000; the corpus needs
+    /// at most a few hundred from the Tutte start, see docs/PARAMETRIZATION.md).
     pub max_iters: usize,
     /// `relax`: sweep order (default Gauss-Seidel).
     pub sweep: Sweep,
+    /// `relax`: starting point (default the Tutte map).
+    pub relax_start: RelaxStart,
     /// `relax`: stop when the largest vertex displacement of a sweep is at
-    /// most this (on the unit sphere) and no face is flipped (default 1e-7).
+    /// most this (on the unit sphere) and no face is flipped (default 3e-4,
+    /// chosen on the corpus: see docs/PARAMETRIZATION.md).
     pub tolerance: f64,
     /// `conformal`: share of vertices (nearest the south pole) fixed in the
     /// Beltrami step, in (0, 1] (at least 3). Default 0.05: Choi et al. use
@@ -168,7 +218,8 @@ impl Default for ParamOptions {
             eta: 0.5,
             max_iters: 2000,
             sweep: Sweep::GaussSeidel,
-            tolerance: 1e-7,
+            relax_start: RelaxStart::Tutte,
+            tolerance: 3e-4,
             south_fraction: 0.05,
             balance: true,
             ordering: FillOrdering::Amd,
@@ -441,20 +492,30 @@ impl SphericalParametrizer {
                 (sphere, 1, diagnostics, Method::Tutte)
             }
             Method::Relax => {
-                let out = relax::relax(
-                    positions,
-                    &self.triangles,
-                    &self.pattern,
-                    options.eta,
-                    options.sweep,
-                    options.max_iters,
-                    options.tolerance,
-                );
+                let params = relax::RelaxParams {
+                    eta: options.eta,
+                    sweep: options.sweep,
+                    max_iters: options.max_iters,
+                    tolerance: options.tolerance,
+                    start: options.relax_start,
+                };
+                let mut diagnostics = Diagnostics::default();
+                let initial = match options.relax_start {
+                    RelaxStart::Tutte => Some(
+                        self.tutte(positions, options, &mut diagnostics)
+                            .map_err(|e| ParamError::SolveFailed {
+                                method: Method::Relax,
+                                reason: format!("Tutte start: {e}"),
+                            })?,
+                    ),
+                    _ => None,
+                };
+                let out = relax::relax(positions, &self.triangles, &self.pattern, &params, initial);
                 let diagnostics = Diagnostics {
                     converged: out.converged,
                     final_change: out.final_change,
                     collapse_detected: out.collapse_detected,
-                    ..Diagnostics::default()
+                    ..diagnostics
                 };
                 (out.sphere, out.iterations, diagnostics, Method::Relax)
             }
