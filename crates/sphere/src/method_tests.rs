@@ -5,7 +5,8 @@ use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, shapes};
 
 use crate::test_shapes::{bumpy, dumbbell, ellipsoid};
 use crate::{
-    Method, ParamError, ParamOptions, SphericalParametrizer, Sweep, evaluate, parametrize,
+    Method, ParamError, ParamOptions, RelaxStart, SphericalParametrizer, Sweep, evaluate,
+    parametrize,
 };
 
 fn icosphere_mesh(level: u32) -> SphereMesh {
@@ -138,6 +139,13 @@ fn results_are_bit_identical_across_thread_counts() {
             max_iters: 200,
             ..ParamOptions::default()
         },
+        ParamOptions::with_method(Method::Relax),
+        ParamOptions {
+            method: Method::Relax,
+            relax_start: RelaxStart::Multilevel,
+            max_iters: 200,
+            ..ParamOptions::default()
+        },
     ] {
         let run = |threads| {
             rayon::ThreadPoolBuilder::new()
@@ -178,6 +186,62 @@ fn relax_converges_on_a_convex_shape_without_flips() {
     }
 }
 
+/// The dumbbell folds under the relaxation from the central projection (a
+/// few sweeps leave flips); the default start ends fold-free.
+#[test]
+fn relax_with_default_options_ends_fold_free_where_the_central_start_folds() {
+    let mesh = dumbbell(4);
+    let central = ParamOptions {
+        method: Method::Relax,
+        relax_start: RelaxStart::Central,
+        max_iters: 20,
+        ..ParamOptions::default()
+    };
+    let folded = parametrize(&mesh, &central).unwrap().report;
+    assert!(folded.quality.flipped_triangles > 0, "{folded:?}");
+    assert!(!folded.diagnostics.converged, "{folded:?}");
+    let r = parametrize(&mesh, &ParamOptions::with_method(Method::Relax))
+        .unwrap()
+        .report;
+    assert_eq!(r.quality.flipped_triangles, 0, "{r:?}");
+    assert!(r.diagnostics.converged, "{r:?}");
+    assert!(r.diagnostics.final_change <= ParamOptions::default().tolerance);
+    assert!(r.iterations >= 1 && r.iterations < ParamOptions::default().max_iters);
+}
+
+#[test]
+fn relax_capped_with_flips_left_is_not_converged() {
+    // A loose tolerance passes the change test at once, so only the flips
+    // keep the run going until the cap.
+    let mesh = dumbbell(4);
+    for start in [RelaxStart::Central, RelaxStart::Multilevel] {
+        let options = ParamOptions {
+            method: Method::Relax,
+            relax_start: start,
+            max_iters: 5,
+            tolerance: 1.0,
+            ..ParamOptions::default()
+        };
+        let r = parametrize(&mesh, &options).unwrap().report;
+        if r.quality.flipped_triangles > 0 {
+            assert_eq!(r.iterations, 5, "{start}: {r:?}");
+            assert!(!r.diagnostics.converged, "{start}: {r:?}");
+        } else {
+            assert!(r.diagnostics.converged, "{start}: {r:?}");
+        }
+    }
+    let options = ParamOptions {
+        method: Method::Relax,
+        relax_start: RelaxStart::Central,
+        max_iters: 5,
+        tolerance: 1.0,
+        ..ParamOptions::default()
+    };
+    let r = parametrize(&mesh, &options).unwrap().report;
+    assert!(r.quality.flipped_triangles > 0, "{r:?}");
+    assert!(!r.diagnostics.converged, "{r:?}");
+}
+
 #[test]
 fn relax_reports_unconverged_runs_honestly() {
     let mesh = dumbbell(3);
@@ -204,6 +268,7 @@ fn eta_zero_leaves_the_central_projection() {
     let mesh = icosphere_mesh(2);
     let options = ParamOptions {
         method: Method::Relax,
+        relax_start: RelaxStart::Central,
         eta: 0.0,
         ..ParamOptions::default()
     };

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use empiq_io::WriteOptions;
-use empiq_sphere::{Method, ParamOptions, ParamReport, Sweep};
+use empiq_sphere::{Method, ParamOptions, ParamReport, RelaxStart, Sweep};
 
 use super::Context;
 use crate::failure::{Failure, Outcome};
@@ -40,12 +40,17 @@ pub struct ParamArgs {
     /// relax: damping eta in [0, 1].
     #[arg(long, default_value_t = 0.5)]
     pub eta: f64,
-    /// relax: maximum number of sweeps.
+    /// relax: maximum number of sweeps; a run that reaches it with flipped
+    /// triangles left is reported as not converged.
     #[arg(long, default_value_t = 2000)]
     pub max_iters: usize,
     /// relax: parallel Jacobi sweeps instead of the paper's Gauss-Seidel.
     #[arg(long)]
     pub jacobi: bool,
+    /// relax: starting point: tutte (default, fold-free), central (projection
+    /// around the centroid) or multilevel (central, relaxed on coarser graphs first).
+    #[arg(long, default_value = "tutte", value_name = "START")]
+    pub relax_start: RelaxStart,
     /// external: the sphere mesh to use (same vertex count and faces).
     #[arg(long, value_name = "SPHERE")]
     pub sphere: Option<PathBuf>,
@@ -57,6 +62,7 @@ impl ParamArgs {
         let mut options = ParamOptions::with_method(self.method);
         options.eta = self.eta;
         options.max_iters = self.max_iters;
+        options.relax_start = self.relax_start;
         options.sweep = if self.jacobi {
             Sweep::Jacobi
         } else {
