@@ -3,7 +3,7 @@
 
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, shapes};
 
-use crate::test_shapes::{bumpy, dumbbell, ellipsoid};
+use crate::test_shapes::{bumpy, dumbbell, ellipsoid, horseshoe};
 use crate::{
     Method, ParamError, ParamOptions, RelaxStart, SphericalParametrizer, Sweep, evaluate,
     parametrize,
@@ -186,11 +186,11 @@ fn relax_converges_on_a_convex_shape_without_flips() {
     }
 }
 
-/// The dumbbell folds under the relaxation from the central projection (a
+/// The horseshoe folds under the relaxation from the central projection (a
 /// few sweeps leave flips); the default start ends fold-free.
 #[test]
 fn relax_with_default_options_ends_fold_free_where_the_central_start_folds() {
-    let mesh = dumbbell(4);
+    let mesh = horseshoe(4);
     let central = ParamOptions {
         method: Method::Relax,
         relax_start: RelaxStart::Central,
@@ -213,7 +213,7 @@ fn relax_with_default_options_ends_fold_free_where_the_central_start_folds() {
 fn relax_capped_with_flips_left_is_not_converged() {
     // A loose tolerance passes the change test at once, so only the flips
     // keep the run going until the cap.
-    let mesh = dumbbell(4);
+    let mesh = horseshoe(4);
     for start in [RelaxStart::Central, RelaxStart::Multilevel] {
         let options = ParamOptions {
             method: Method::Relax,

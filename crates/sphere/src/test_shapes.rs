@@ -38,3 +38,13 @@ pub(crate) fn dumbbell(level: u32) -> SphereMesh {
         Vec3::new(2.5 * p.x, p.y * neck, p.z * neck)
     })
 }
+
+/// A tube bent into a horseshoe: not star-shaped around its centroid, so
+/// the central projection folds it.
+pub(crate) fn horseshoe(level: u32) -> SphereMesh {
+    deformed(level, |p| {
+        let angle = 2.6 * p.x;
+        let radius = 1.5 + 0.4 * p.y;
+        Vec3::new(radius * angle.sin(), -radius * angle.cos(), 0.4 * p.z)
+    })
+}
