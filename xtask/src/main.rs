@@ -2,8 +2,9 @@
 //!
 //! - `data`: regenerate the bundled meshes in `data/` ([`data`]);
 //! - `verify`: the whole pipeline over the datasets, checking what must hold ([`verify`]);
-//! - `bench`: the benchmarks the issues name, recorded in `docs/PERFORMANCE.md` ([`bench`]);
-//! - `images`: regenerate the README's figures in `docs/images/` ([`images`]).
+//! - `bench`: the benchmarks, recorded in `docs/PERFORMANCE.md` ([`bench`]);
+//! - `images`: regenerate the README's figures in `docs/images/` ([`images`]);
+//! - `paper`: rerun the paper's experiment and regenerate `docs/PAPER.md`'s figures and numbers ([`paper`]).
 //!
 //! xtask links the project's crates directly instead of shelling out to the
 //! CLI, and keeps its own dependencies to anyhow and serde_json.
@@ -14,6 +15,7 @@ mod data;
 mod dataset;
 mod images;
 mod machine;
+mod paper;
 mod reason;
 mod table;
 mod verify;
@@ -31,6 +33,7 @@ tasks:
   verify    run the pipeline over the datasets and check it ([--data DIR]... [--quick] [--json REPORT])
   bench     run the benchmarks and rewrite docs/PERFORMANCE.md ([--filter NAME] [--runs N] [--no-write])
   images    regenerate the README's figures in docs/images/ (runs `empiq demo`)
+  paper     rerun the paper's experiment, regenerate docs/paper/ and docs/PAPER.md's table
 
 `cargo xtask <task> --help` describes a task's options.";
 
@@ -47,6 +50,11 @@ fn main() -> Result<ExitCode> {
         Some("images") => {
             rest.finish(USAGE)?;
             images::run(&empiquency::corpus::workspace_root())?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some("paper") => {
+            rest.finish(USAGE)?;
+            paper::run(&empiquency::corpus::workspace_root())?;
             Ok(ExitCode::SUCCESS)
         }
         Some("verify") => verify::run(rest),

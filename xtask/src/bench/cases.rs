@@ -953,7 +953,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn case_ids_are_unique_and_every_case_has_a_target_or_is_a_scaling_point() {
+    fn case_ids_are_unique_and_every_case_has_a_target_or_is_a_named_measurement() {
         let cases = all();
         let mut ids: Vec<&str> = cases.iter().map(|c| c.id).collect();
         ids.sort();
@@ -963,7 +963,8 @@ mod tests {
             assert!(
                 c.target_seconds.is_some()
                     || !c.target_note.is_empty()
-                    || c.id.starts_with("scale-sift"),
+                    || c.id.starts_with("scale-sift")
+                    || c.id.starts_with("preset-paper"),
                 "{} has no target",
                 c.id
             );

@@ -752,6 +752,17 @@ mod tests {
     }
 
     #[test]
+    fn a_case_without_a_target_is_a_measurement_never_a_pass() {
+        let all = cases::all();
+        let case = all.iter().find(|c| c.id == "preset-paper-nefertiti").unwrap();
+        let m = measure_from(case, json!({"seconds": [40.0], "peak_rss_bytes": 1u64}));
+        assert_eq!(m.verdict, Verdict::Measured);
+        assert_eq!(verdict_cell(&m.verdict), "measured");
+        let m = measure_from(case, json!({"seconds": [1.0], "misses": ["x"]}));
+        assert!(matches!(m.verdict, Verdict::Miss(_)));
+    }
+
+    #[test]
     fn a_case_over_its_time_or_memory_target_is_a_miss() {
         let all = cases::all();
         let case = all.iter().find(|c| c.id == "param-1m").unwrap();
@@ -780,12 +791,12 @@ mod tests {
     #[test]
     fn scaling_points_are_read_back_from_passed_rows() {
         let mut cells: Vec<String> = record::COLUMNS.iter().map(|_| "-".to_owned()).collect();
-        cells[1] = "`scale-sift-537k`".into();
-        cells[8] = "PASS".into();
-        cells[9] = "537374 V, 38.086 s/sift, setup 4.59 s, 2 sifts".into();
+        cells[0] = "`scale-sift-537k`".into();
+        cells[7] = "PASS".into();
+        cells[8] = "537374 V, 38.086 s/sift, setup 4.59 s, 2 sifts".into();
         let line = record::row(&cells);
         assert_eq!(recorded_point(&line), Some((537374.0, 38.086)));
-        cells[8] = "MISS (x)".into();
+        cells[7] = "MISS (x)".into();
         assert_eq!(recorded_point(&record::row(&cells)), None);
     }
 

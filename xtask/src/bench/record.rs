@@ -134,7 +134,7 @@ mod tests {
 
     fn line(id: &str, value: &str) -> String {
         let mut cells: Vec<String> = COLUMNS.iter().map(|_| value.to_owned()).collect();
-        cells[1] = format!("`{id}`");
+        cells[0] = format!("`{id}`");
         row(&cells)
     }
 
@@ -146,7 +146,7 @@ mod tests {
         assert_eq!(found.len(), 1);
         let c = cells(&found["a"]);
         assert_eq!(c.len(), COLUMNS.len());
-        assert_eq!((c[0].as_str(), c[1].as_str()), ("x y", "`a`"));
+        assert_eq!((c[0].as_str(), c[1].as_str()), ("`a`", "x y"));
         assert!(existing_rows("no markers").is_empty());
     }
 
