@@ -274,6 +274,19 @@ pub fn all() -> Vec<Case> {
                 scale_sift_2m,
             )
         },
+        Case {
+            memory_cap_bytes: 10 * GB,
+            ..case(
+                "scale-sift-turbine-1.6m",
+                8,
+                "time per sift, turbineblade ×2 subdivided + noise (≈1.59M V, the mesh of scale-1m), coarse biharmonic, 3 sifts of IMF 1",
+                None,
+                None,
+                "",
+                1,
+                scale_sift_turbine,
+            )
+        },
         case(
             "scale-iterative-sift-134k",
             8,
@@ -332,6 +345,34 @@ pub fn all() -> Vec<Case> {
             1,
             scale_accuracy_coarse_134k,
         ),
+        Case {
+            memory_cap_bytes: 10 * GB,
+            time_limit_seconds: 900,
+            ..case(
+                "scale-accuracy-coarse-537k",
+                8,
+                "coarse against iterative (exact) biharmonic envelopes, igea ×1 subdivided + noise (≈537k V): upper and lower of sifts 1 and 2",
+                None,
+                None,
+                "relative L2 difference ≤ 3e-2 per envelope (the documented bound)",
+                1,
+                scale_accuracy_coarse_537k,
+            )
+        },
+        Case {
+            memory_cap_bytes: 12 * GB,
+            time_limit_seconds: 1200,
+            ..case(
+                "scale-accuracy-coarse-1.6m",
+                8,
+                "coarse against iterative (exact) biharmonic envelopes, turbineblade ×2 subdivided + noise (≈1.59M V): upper and lower of sift 1",
+                None,
+                None,
+                "relative L2 difference ≤ 3e-2 per envelope (the documented bound)",
+                1,
+                scale_accuracy_coarse_1m,
+            )
+        },
     ]
 }
 
@@ -766,10 +807,25 @@ fn scale_1m(runs: usize) -> Result<Sample> {
 /// (`fixed:2`, one IMF), since the cost of a sift does not depend on the stopping
 /// rule and the first IMF has the most extrema.
 fn sift_rate(subdivisions: u32, solver: BiharmonicSolver) -> Result<Sample> {
-    let mesh = validated(with_noise(subdivided(corpus_soup(IGEA)?, subdivisions)))?;
+    sift_rate_of(IGEA, subdivisions, 2, solver)
+}
+
+/// [`sift_rate`] on the corpus mesh `relative`, over `sifts` sifts of IMF 1; for the
+/// coarse solver also the size of its background subset.
+fn sift_rate_of(
+    relative: &str,
+    subdivisions: u32,
+    sifts: u32,
+    solver: BiharmonicSolver,
+) -> Result<Sample> {
+    let mesh = validated(with_noise(subdivided(corpus_soup(relative)?, subdivisions)))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
+    let background = (solver == BiharmonicSolver::Coarse).then(|| {
+        CoarseDomain::new(&mesh, &sphere, EmdOptions::default().laplacian, BACKGROUND)
+            .background_len()
+    });
     let options = EmdOptions {
-        stop: StopRule::Fixed(2),
+        stop: StopRule::Fixed(sifts),
         max_imfs: 1,
         solver,
         ..EmdOptions::default()
@@ -808,7 +864,14 @@ fn sift_rate(subdivisions: u32, solver: BiharmonicSolver) -> Result<Sample> {
         extrema,
         format!("{extrema} extrema at IMF 1"),
     );
+    if let Some(b) = background {
+        s.figure("background", b, format!("{b} background vertices"));
+    }
     Ok(s)
+}
+
+fn scale_sift_turbine(_runs: usize) -> Result<Sample> {
+    sift_rate_of(TURBINE, 2, 3, BiharmonicSolver::Coarse)
 }
 
 fn scale_sift_134k(_runs: usize) -> Result<Sample> {
@@ -844,19 +907,29 @@ fn accuracy_against_direct<E: Envelope>(
     mesh: &SphereMesh,
     sphere: &[Vec3],
     x: &[f64],
-    mut fast: [E; 2],
-    mut after_fit: impl FnMut(&E),
+    fast: [E; 2],
+    after_fit: impl FnMut(&E),
 ) -> Result<Accuracy> {
-    let n = mesh.vertex_count();
     let exact_op = std::sync::Arc::new(BiharmonicOperator::new(
         sphere,
         mesh.triangles(),
         EmdOptions::default().laplacian,
         "sphere",
     )?);
-    let mut exact: Vec<Biharmonic> = (0..2)
-        .map(|_| Biharmonic::new(exact_op.clone(), 2))
-        .collect();
+    let exact = [0, 1].map(|_| Biharmonic::new(exact_op.clone(), 2));
+    accuracy_against(mesh, x, exact, fast, 2, after_fit)
+}
+
+/// [`accuracy_against_direct`] with any exact engines, over `sifts` sifts.
+fn accuracy_against<X: Envelope, E: Envelope>(
+    mesh: &SphereMesh,
+    x: &[f64],
+    mut exact: [X; 2],
+    mut fast: [E; 2],
+    sifts: usize,
+    mut after_fit: impl FnMut(&E),
+) -> Result<Accuracy> {
+    let n = mesh.vertex_count();
     let mut h = x.to_vec();
     let mut accuracy = Accuracy {
         vertices: n,
@@ -864,7 +937,7 @@ fn accuracy_against_direct<E: Envelope>(
     };
     // Timed from here: both solvers' operators are set up.
     let start = Instant::now();
-    for _sift in 0..2 {
+    for _sift in 0..sifts {
         let extrema = find_extrema(mesh, &h)?;
         let mut exact_envelopes = Vec::new();
         for (side, vertices) in [&extrema.maxima, &extrema.minima].into_iter().enumerate() {
@@ -901,7 +974,8 @@ struct Accuracy {
 }
 
 /// The accuracy sample of `accuracy_against_direct`, missed above `bound`.
-fn accuracy_sample(accuracy: Accuracy, fast_name: &str, bound: f64) -> Sample {
+/// `exact_name` names the reference engine.
+fn accuracy_sample(accuracy: Accuracy, fast_name: &str, exact_name: &str, bound: f64) -> Sample {
     let Accuracy {
         vertices: n,
         seconds,
@@ -923,8 +997,8 @@ fn accuracy_sample(accuracy: Accuracy, fast_name: &str, bound: f64) -> Sample {
     );
     s.figure(
         "fit_seconds",
-        json!({fast_name: fast_seconds, "direct": exact_seconds}),
-        format!("fits: {fast_name} {fast_seconds:.2} s, direct {exact_seconds:.1} s"),
+        json!({fast_name: fast_seconds, exact_name: exact_seconds}),
+        format!("fits: {fast_name} {fast_seconds:.2} s, {exact_name} {exact_seconds:.1} s"),
     );
     if worst > bound {
         s.misses
@@ -947,7 +1021,7 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
     let result = accuracy_against_direct(&mesh, &sphere, &x, engines, |e| {
         iterations.push(e.last_report().iterations)
     })?;
-    let mut s = accuracy_sample(result, "iterative", 1e-6);
+    let mut s = accuracy_sample(result, "iterative", "direct", 1e-6);
     s.figure(
         "iterations",
         json!(iterations),
@@ -972,7 +1046,41 @@ fn scale_accuracy_coarse_134k(_runs: usize) -> Result<Sample> {
     ));
     let engines = [0, 1].map(|_| CoarseBiharmonic::new(domain.clone()));
     let result = accuracy_against_direct(&mesh, &sphere, &x, engines, |_| {})?;
-    Ok(accuracy_sample(result, "coarse", COARSE_BOUND))
+    Ok(accuracy_sample(result, "coarse", "direct", COARSE_BOUND))
+}
+
+/// The coarse solver against the iterative one (exact, to a relative residual of
+/// 1e-12) on `relative` subdivided and with noise, over `sifts` sifts.
+fn coarse_accuracy_at_scale(relative: &str, subdivisions: u32, sifts: usize) -> Result<Sample> {
+    let mesh = validated(with_noise(subdivided(corpus_soup(relative)?, subdivisions)))?;
+    let (mesh, sphere, x) = decomposition_input(mesh)?;
+    let laplacian = EmdOptions::default().laplacian;
+    let exact_op = std::sync::Arc::new(IterativeOperator::new(
+        &sphere,
+        mesh.triangles(),
+        laplacian,
+        "sphere",
+    )?);
+    let exact = [0, 1].map(|_| BiharmonicCg::new(exact_op.clone()));
+    let domain = std::sync::Arc::new(CoarseDomain::new(&mesh, &sphere, laplacian, BACKGROUND));
+    let background = domain.background_len();
+    let engines = [0, 1].map(|_| CoarseBiharmonic::new(domain.clone()));
+    let result = accuracy_against(&mesh, &x, exact, engines, sifts, |_| {})?;
+    let mut s = accuracy_sample(result, "coarse", "iterative", COARSE_BOUND);
+    s.figure(
+        "background",
+        background,
+        format!("{background} background vertices"),
+    );
+    Ok(s)
+}
+
+fn scale_accuracy_coarse_537k(_runs: usize) -> Result<Sample> {
+    coarse_accuracy_at_scale(IGEA, 1, 2)
+}
+
+fn scale_accuracy_coarse_1m(_runs: usize) -> Result<Sample> {
+    coarse_accuracy_at_scale(TURBINE, 2, 1)
 }
 
 #[cfg(test)]

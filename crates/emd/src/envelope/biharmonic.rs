@@ -336,17 +336,22 @@ impl BiharmonicSystem {
         kind: LaplacianKind,
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let (laplacian, mass) = match kind {
-            LaplacianKind::Cotangent => (
-                empiq_mesh::laplacian::cotangent_laplacian(positions, triangles),
-                empiq_mesh::laplacian::lumped_mass(positions, triangles),
-            ),
-            LaplacianKind::IntrinsicDelaunay => {
-                let flipped = IntrinsicDelaunay::new(positions, triangles);
-                (flipped.laplacian(), flipped.lumped_mass())
-            }
-        };
+        let (laplacian, mass) = assembled_operators(positions, triangles, kind);
         Self::from_operators(positions.len(), &laplacian, &mass, domain)
+    }
+
+    /// The checked Laplacian (compressed rows) and lumped mass of `positions` with
+    /// the given triangles, without forming Q: for callers that need only some of
+    /// its rows.
+    pub(crate) fn checked_laplacian(
+        positions: &[Vec3],
+        triangles: &[[u32; 3]],
+        kind: LaplacianKind,
+        domain: &'static str,
+    ) -> Result<(Csr, Vec<f64>), EmdError> {
+        let (laplacian, mass) = assembled_operators(positions, triangles, kind);
+        let laplacian = checked_operators(positions.len(), &laplacian, &mass, domain)?;
+        Ok((laplacian, mass))
     }
 
     /// Checks an assembled Laplacian and lumped mass for `n` vertices (see
@@ -367,6 +372,25 @@ impl BiharmonicSystem {
             mass: mass.to_vec(),
             q,
         })
+    }
+}
+
+/// The chosen Laplacian L and lumped mass M of `positions` with the given triangles:
+/// the mesh's own, or those of its intrinsic Delaunay triangulation.
+fn assembled_operators(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    kind: LaplacianKind,
+) -> (sprs::CsMat<f64>, Vec<f64>) {
+    match kind {
+        LaplacianKind::Cotangent => (
+            empiq_mesh::laplacian::cotangent_laplacian(positions, triangles),
+            empiq_mesh::laplacian::lumped_mass(positions, triangles),
+        ),
+        LaplacianKind::IntrinsicDelaunay => {
+            let flipped = IntrinsicDelaunay::new(positions, triangles);
+            (flipped.laplacian(), flipped.lumped_mass())
+        }
     }
 }
 

@@ -26,7 +26,8 @@
 //!   plus a fan from the pole to their planar hull.
 //! - **Solve**: Q = L M⁻¹ L of that triangulation (the options' Laplacian kind),
 //!   and Q_FF f_F = −Q_FC z over its free vertices only, by sparse Cholesky: about
-//!   the background's size whatever the number of extrema.
+//!   the background's size whatever the number of extrema. Only Q's free rows are
+//!   formed (each as in the full product, so the same bits).
 //! - **Interpolation**: each vertex outside the subset is located by a visibility
 //!   walk from a triangle of its nearest background vertex (breadth-first on the
 //!   mesh, once per operator) and takes Σ λ_i (f_i + ½ g_i·(p − p_i)), with λ its
@@ -34,6 +35,17 @@
 //!   the area-weighted gradients at the corners. The half-gradient terms make it
 //!   exact for quadratics (plain linear interpolation leaves a kink at every edge,
 //!   which sifting turns into new extrema) and vanish at the corners.
+//! - **Smoothing** (optional, per fit, [`CoarseBiharmonic::with_smoothing_steps`];
+//!   [`SMOOTHING_PER_SPACING`] × d steps by default, which is none): Jacobi steps of
+//!   neighbour averaging on the mesh over the interpolated vertices, the subset's
+//!   values fixed. The blend is only continuous across the subset's edges and its
+//!   mesh-scale error ends up in the first IMF, the signal minus the mean envelopes:
+//!   on a level-8 icosphere (d = 4) 12 steps raised IMF 1's correlation with a
+//!   degree-60 band from 0.934 to 0.998. But averaging flattens curvature between
+//!   the fixed values, which leaves a cusp at every subset vertex: on the bumpy
+//!   icosphere of the tests (d = 3, 9 steps) the mesh-scale part of the difference
+//!   from the exact envelope grew from 1.8e-3 to 5.8e-2. So it is off until a
+//!   smoother that keeps curvature replaces it (docs/EMD.md).
 //!
 //! Everything is a function of the data alone (vertex order, sequential Cholesky),
 //! so the result is the same bits for any thread count.
@@ -56,6 +68,11 @@ use crate::sparse::Csr;
 /// size; at 14k vertices igea's envelopes were 7.7e-4 from the exact ones (relative
 /// L2), at 36k 3.7e-4 (docs/EMD.md).
 pub const BACKGROUND: usize = 50_000;
+
+/// Neighbour-averaging steps on the mesh per edge of background spacing after each
+/// interpolation, by default: none (see the module doc; 3 is what the band test at
+/// scale needed).
+pub const SMOOTHING_PER_SPACING: usize = 0;
 
 /// A point of the projected plane that remembers its subset index.
 #[derive(Clone, Copy)]
@@ -149,6 +166,11 @@ pub struct CoarseDomain {
     background: Vec<u32>,
     /// Per vertex: a nearby background vertex (breadth-first on the mesh).
     nearest: Vec<u32>,
+    /// The spacing d of the background, in mesh edges.
+    spacing: usize,
+    /// The mesh's 1-rings in compressed rows (starts, neighbours).
+    ring_starts: Vec<u32>,
+    rings: Vec<u32>,
     laplacian: LaplacianKind,
 }
 
@@ -170,13 +192,32 @@ impl CoarseDomain {
         laplacian: LaplacianKind,
         background: usize,
     ) -> Self {
-        let chosen = spread_subset(mesh, background);
+        let (chosen, spacing) = spread_subset(mesh, background);
         let nearest = nearest_in(mesh, &chosen);
+        let (starts, rings) = mesh.adjacency();
         Self {
+            ring_starts: starts.to_vec(),
+            rings: rings.to_vec(),
             sphere: sphere.to_vec(),
             background: chosen,
             nearest,
+            spacing,
             laplacian,
+        }
+    }
+
+    /// The background's spacing d in mesh edges (1: every vertex).
+    pub fn spacing(&self) -> usize {
+        self.spacing
+    }
+
+    /// Smoothing steps after each interpolation: [`SMOOTHING_PER_SPACING`] × d, none
+    /// when every vertex is in the background.
+    pub fn smoothing_steps(&self) -> usize {
+        if self.spacing > 1 {
+            SMOOTHING_PER_SPACING * self.spacing
+        } else {
+            0
         }
     }
 
@@ -188,7 +229,7 @@ impl CoarseDomain {
 
 /// Vertices at least `d` mesh edges apart, greedily in vertex order, with d chosen
 /// for about `target` of them (a packing of d-balls holds about V / (0.87 d²)).
-fn spread_subset(mesh: &SphereMesh, target: usize) -> Vec<u32> {
+fn spread_subset(mesh: &SphereMesh, target: usize) -> (Vec<u32>, usize) {
     let n = mesh.vertex_count();
     let d = ((n as f64 / (0.87 * target.max(1) as f64)).sqrt().round() as usize).max(1);
     // Per vertex: the chosen vertex whose ball of radius d − 1 took it, if any.
@@ -217,7 +258,7 @@ fn spread_subset(mesh: &SphereMesh, target: usize) -> Vec<u32> {
             std::mem::swap(&mut frontier, &mut next);
         }
     }
-    chosen
+    (chosen, d)
 }
 
 /// For every vertex, a vertex of `sources` fewest mesh edges away (ties: the first
@@ -245,6 +286,8 @@ pub struct CoarseBiharmonic {
     domain: Arc<CoarseDomain>,
     /// Per vertex: its index in the current subset, or u32::MAX.
     local: Vec<u32>,
+    /// Neighbour-averaging steps after each interpolation.
+    smoothing: usize,
 }
 
 impl CoarseBiharmonic {
@@ -252,9 +295,17 @@ impl CoarseBiharmonic {
     pub fn new(domain: Arc<CoarseDomain>) -> Self {
         let n = domain.sphere.len();
         Self {
-            domain,
             local: vec![u32::MAX; n],
+            smoothing: domain.smoothing_steps(),
+            domain,
         }
+    }
+
+    /// Replaces the smoothing steps after each interpolation (default
+    /// [`CoarseDomain::smoothing_steps`]), for measurements.
+    pub fn with_smoothing_steps(mut self, steps: usize) -> Self {
+        self.smoothing = steps;
+        self
     }
 }
 
@@ -270,7 +321,6 @@ fn solve_on_subset(
     values: &[f64],
 ) -> Result<Vec<f64>, EmdError> {
     let m = points.len();
-    let q = BiharmonicSystem::new(points, triangles, laplacian, "coarse sphere")?.q;
     let mut field = vec![0.0; m];
     let mut free_index = vec![0u32; m];
     for (&c, &z) in constraints.iter().zip(values) {
@@ -286,9 +336,19 @@ fn solve_on_subset(
     for (k, &i) in free.iter().enumerate() {
         free_index[i as usize] = k as u32;
     }
+    // Only the free rows of Q = Lᵀ M⁻¹ L: each is computed as in the full product.
+    let (l, mass) =
+        BiharmonicSystem::checked_laplacian(points, triangles, laplacian, "coarse sphere")?;
+    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+    let lt = l.transpose();
+    let lt_free = Csr::from_rows(free.len(), m, 8 * free.len(), |k, entries| {
+        let (cols, vals) = lt.row(free[k] as usize);
+        entries.extend(cols.iter().copied().zip(vals.iter().copied()));
+    });
+    let q_free = lt_free.multiply_scaled(Some(&inverse_mass), &l);
     let mut rhs = vec![0.0; free.len()];
     let reduced = Csr::from_rows(free.len(), free.len(), 30 * free.len(), |k, entries| {
-        let (cols, vals) = q.row(free[k] as usize);
+        let (cols, vals) = q_free.row(k);
         for (&j, &v) in cols.iter().zip(vals) {
             match free_index[j as usize] {
                 u32::MAX => rhs[k] -= v * field[j as usize],
@@ -409,6 +469,9 @@ impl CoarseBiharmonic {
                     corners.map(|c| (points[c], coarse[c], gradient[c])),
                 );
             });
+        if lost.load(Ordering::Relaxed) == usize::MAX {
+            smooth_outside(domain, local, self.smoothing, out);
+        }
         match lost.into_inner() {
             usize::MAX => Ok(()),
             v => Err(failed(format!(
@@ -416,6 +479,41 @@ impl CoarseBiharmonic {
                 points.len()
             ))),
         }
+    }
+}
+
+/// `steps` Jacobi steps of neighbour averaging on the mesh over the vertices outside
+/// the subset (`local[v] == u32::MAX`), the subset's values fixed. Each step writes
+/// every vertex from the previous step's values only, so the result does not depend
+/// on the thread count.
+fn smooth_outside(domain: &CoarseDomain, local: &[u32], steps: usize, out: &mut [f64]) {
+    if steps == 0 {
+        return;
+    }
+    let step = |src: &[f64], dst: &mut [f64]| {
+        dst.par_iter_mut()
+            .enumerate()
+            .with_min_len(CHUNK)
+            .for_each(|(v, d)| {
+                *d = if local[v] != u32::MAX {
+                    src[v]
+                } else {
+                    let ring = &domain.rings
+                        [domain.ring_starts[v] as usize..domain.ring_starts[v + 1] as usize];
+                    ring.iter().map(|&w| src[w as usize]).sum::<f64>() / ring.len() as f64
+                };
+            });
+    };
+    let mut scratch = vec![0.0; out.len()];
+    for k in 0..steps {
+        if k % 2 == 0 {
+            step(out, &mut scratch);
+        } else {
+            step(&scratch, out);
+        }
+    }
+    if steps % 2 == 1 {
+        out.copy_from_slice(&scratch);
     }
 }
 
@@ -446,21 +544,22 @@ fn union_of_ascending(a: &[u32], b: &[u32]) -> Vec<u32> {
 }
 
 /// Point location in a spherical triangulation by visibility walks.
-struct Walk<'a> {
-    points: &'a [Vec3],
-    triangles: &'a [[u32; 3]],
+struct Walk {
     /// Per triangle, the neighbour across edge k (corners k and k + 1).
     across: Vec<[u32; 3]>,
     /// Per point, a triangle that has it as a corner.
     incident: Vec<u32>,
+    /// Per triangle (a, b, c): b × c, c × a and a × b, whose products with p are
+    /// p's unnormalised barycentric weights in the central projection.
+    normals: Vec<[Vec3; 3]>,
 }
 
 /// Steps after which a walk gives up (it takes a handful from a nearby start).
 const WALK_STEPS: usize = 10_000;
 
-impl<'a> Walk<'a> {
+impl Walk {
     /// Adjacency of a closed triangulation: every edge in exactly two triangles.
-    fn new(points: &'a [Vec3], triangles: &'a [[u32; 3]]) -> Result<Self, String> {
+    fn new(points: &[Vec3], triangles: &[[u32; 3]]) -> Result<Self, String> {
         let mut edges: Vec<(u64, u32)> = Vec::with_capacity(3 * triangles.len());
         for (t, tri) in triangles.iter().enumerate() {
             for k in 0..3 {
@@ -491,11 +590,18 @@ impl<'a> Walk<'a> {
                 incident[v as usize] = t as u32;
             }
         }
+        let normals = triangles
+            .par_iter()
+            .with_min_len(CHUNK)
+            .map(|tri| {
+                let [a, b, c] = tri.map(|i| points[i as usize]);
+                [b.cross(&c), c.cross(&a), a.cross(&b)]
+            })
+            .collect();
         Ok(Self {
-            points,
-            triangles,
             across,
             incident,
+            normals,
         })
     }
 
@@ -505,12 +611,7 @@ impl<'a> Walk<'a> {
     fn locate(&self, p: Vec3, start: u32) -> Option<(u32, [f64; 3])> {
         let mut t = start;
         for _ in 0..WALK_STEPS {
-            let [a, b, c] = self.triangles[t as usize].map(|i| self.points[i as usize]);
-            let l = [
-                p.dot(&b.cross(&c)),
-                p.dot(&c.cross(&a)),
-                p.dot(&a.cross(&b)),
-            ];
+            let l = self.normals[t as usize].map(|n| p.dot(&n));
             let (worst, min) = (0..3).fold((0, f64::INFINITY), |(k, m), i| {
                 if l[i] < m { (i, l[i]) } else { (k, m) }
             });
@@ -684,6 +785,42 @@ mod tests {
         let difference = relative_l2_difference(&f, &e);
         assert!(difference <= BOUND_IN_TEST, "{difference:e}");
         assert!(difference > 0.0, "a subset this small cannot be exact");
+    }
+
+    #[test]
+    fn smoothing_keeps_the_extrema_and_the_bits_for_any_thread_count() {
+        let (mesh, maxima, values) = problem(4);
+        let domain = Arc::new(CoarseDomain::new(
+            &mesh,
+            mesh.positions(),
+            LaplacianKind::default(),
+            600,
+        ));
+        assert_eq!(domain.spacing(), 2);
+        let fit = |steps, threads| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| {
+                    let mut f = vec![0.0; mesh.vertex_count()];
+                    CoarseBiharmonic::new(domain.clone())
+                        .with_smoothing_steps(steps)
+                        .fit(&maxima, &values, &mut f)
+                        .unwrap();
+                    f
+                })
+        };
+        let (plain, one, two) = (fit(0, 2), fit(5, 1), fit(5, 2));
+        assert!(
+            one.iter()
+                .zip(&two)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        );
+        assert!(plain.iter().zip(&one).any(|(a, b)| a != b), "smoothing ran");
+        for (&v, &z) in maxima.iter().zip(&values) {
+            assert_eq!(one[v as usize].to_bits(), z.to_bits());
+        }
     }
 
     /// What `interpolates_the_extrema_exactly_and_stays_near_the_exact_envelope`
