@@ -79,20 +79,46 @@ pub fn run(root: &Path) -> Result<()> {
     let picture = |name: &str| figures.join(name).display().to_string();
 
     // Figure 5: the mesh and its relaxed sphere.
-    empiq(&binary, &scratch, &["param", &mesh, "-o", "sphere.ply", "--method", "relax"])?;
-    empiq(&binary, &scratch, &["render", &mesh, "-o", &picture("fig5-mesh.png")])?;
-    empiq(&binary, &scratch, &["render", "sphere.ply", "-o", &picture("fig5-sphere.png")])?;
+    empiq(
+        &binary,
+        &scratch,
+        &["param", &mesh, "-o", "sphere.ply", "--method", "relax"],
+    )?;
+    empiq(
+        &binary,
+        &scratch,
+        &["render", &mesh, "-o", &picture("fig5-mesh.png")],
+    )?;
+    empiq(
+        &binary,
+        &scratch,
+        &["render", "sphere.ply", "-o", &picture("fig5-sphere.png")],
+    )?;
 
     let mut settings = Vec::new();
     for (name, extra) in [("paper", &["--preset", "paper"][..]), ("default", &[][..])] {
         let emq = format!("{name}.emq");
-        let mut args = vec!["decompose", mesh.as_str(), "-o", emq.as_str(), "--json", "-q"];
+        let mut args = vec![
+            "decompose",
+            mesh.as_str(),
+            "-o",
+            emq.as_str(),
+            "--json",
+            "-q",
+        ];
         args.extend_from_slice(extra);
         let (stdout, seconds) = empiq(&binary, &scratch, &args)?;
         let summary: Value = serde_json::from_str(&stdout)?;
         // Figures 6 to 10 (the default's only where they differ from the paper's).
         let render = |figure: &str, on: Option<&str>, png: String| -> Result<()> {
-            let mut args = vec!["render", emq.as_str(), "-o", png.as_str(), "--figure", figure];
+            let mut args = vec![
+                "render",
+                emq.as_str(),
+                "-o",
+                png.as_str(),
+                "--figure",
+                figure,
+            ];
             if let Some(on) = on {
                 args.extend(["--on", on]);
             }
@@ -131,7 +157,8 @@ pub fn run(root: &Path) -> Result<()> {
         });
     }
     let path = root.join("docs").join("PAPER.md");
-    let old = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let old =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let new = replace_region(&old, &table(&settings))?;
     std::fs::write(&path, new).with_context(|| format!("writing {}", path.display()))?;
     println!("rewrote {}", path.display());
@@ -202,21 +229,27 @@ fn table(settings: &[Setting]) -> String {
         row("`decompose` wall time (this machine)", &|s| {
             format!("{:.1} s", s.seconds)
         }),
-        row("filter: RMS Laplacian input → IMF-filtered / geometry-filtered", &|s| {
-            format!(
-                "{:.3e} → {:.3e} / {:.3e}",
-                number(&s.filter["rms_laplacian_input"]),
-                number(&s.filter["rms_laplacian_imf_filtered"]),
-                number(&s.filter["rms_laplacian_geometry_filtered"])
-            )
-        }),
-        row("filter: RMS distance moved, IMF-filtered / geometry-filtered", &|s| {
-            format!(
-                "{:.3e} / {:.3e}",
-                number(&s.filter["rms_distance_imf_filtered"]),
-                number(&s.filter["rms_distance_geometry_filtered"])
-            )
-        }),
+        row(
+            "filter: RMS Laplacian input → IMF-filtered / geometry-filtered",
+            &|s| {
+                format!(
+                    "{:.3e} → {:.3e} / {:.3e}",
+                    number(&s.filter["rms_laplacian_input"]),
+                    number(&s.filter["rms_laplacian_imf_filtered"]),
+                    number(&s.filter["rms_laplacian_geometry_filtered"])
+                )
+            },
+        ),
+        row(
+            "filter: RMS distance moved, IMF-filtered / geometry-filtered",
+            &|s| {
+                format!(
+                    "{:.3e} / {:.3e}",
+                    number(&s.filter["rms_distance_imf_filtered"]),
+                    number(&s.filter["rms_distance_geometry_filtered"])
+                )
+            },
+        ),
     ];
     lines.join("\n")
 }
@@ -265,6 +298,9 @@ mod tests {
         let t = table(&[setting("paper", 11), setting("default", 3)]);
         assert!(t.starts_with("| | `paper` | `default` |"), "{t}");
         assert!(t.contains("| IMFs | 11 | 3 |"), "{t}");
-        assert!(t.contains("| extrema at each IMF's first sift | 22 | 22 |"), "{t}");
+        assert!(
+            t.contains("| extrema at each IMF's first sift | 22 | 22 |"),
+            "{t}"
+        );
     }
 }

@@ -754,7 +754,10 @@ mod tests {
     #[test]
     fn a_case_without_a_target_is_a_measurement_never_a_pass() {
         let all = cases::all();
-        let case = all.iter().find(|c| c.id == "preset-paper-nefertiti").unwrap();
+        let case = all
+            .iter()
+            .find(|c| c.id == "preset-paper-nefertiti")
+            .unwrap();
         let m = measure_from(case, json!({"seconds": [40.0], "peak_rss_bytes": 1u64}));
         assert_eq!(m.verdict, Verdict::Measured);
         assert_eq!(verdict_cell(&m.verdict), "measured");
