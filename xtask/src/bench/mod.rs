@@ -509,7 +509,7 @@ fn target(case: &Case) -> String {
         parts.push(case.target_note.to_owned());
     }
     if parts.is_empty() {
-        "(scaling point)".into()
+        "none (a measurement)".into()
     } else {
         parts.join(", ")
     }
