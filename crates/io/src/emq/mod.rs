@@ -14,7 +14,7 @@
 //!   arrays, each at an 8-byte aligned offset (memory-mappable, no
 //!   per-value parsing).
 //!
-//! Why not bincode: the measurements in `/work/shared/CRATES.md` (655k-vertex
+//! Why not bincode: the shared crate measurements, `CRATES.md` (655k-vertex
 //! mesh: bincode encode 34–44 ms / decode 59–66 ms / 25.5 MiB, a raw
 //! bytemuck + crc32fast layout 22–25 ms / 14–16 ms / 22.5 MiB) and the fact
 //! that a hand layout is easy to read from Python or C++ and to version.
