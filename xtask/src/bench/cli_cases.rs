@@ -141,6 +141,22 @@ fn emq_figures(s: &mut Sample, file: &EmqFile) {
     }
 }
 
+/// Runs `empiq ARGS` in `dir` `runs` times (at least once): a sample with each
+/// run's seconds and the largest peak, and the last run.
+fn repeat_empiq(dir: &Path, args: &[&str], runs: usize) -> Result<(Sample, Run)> {
+    let mut s = Sample::default();
+    let mut peak = 0;
+    let mut last = None;
+    for _ in 0..runs.max(1) {
+        let run = run_empiq(dir, args)?;
+        s.seconds.push(run.seconds);
+        peak = peak.max(run.peak_bytes);
+        last = Some(run);
+    }
+    s.process_peak_bytes = Some(peak);
+    Ok((s, last.expect("at least one run")))
+}
+
 /// `empiq decompose MESH -o out.emq` with default options on a generated mesh,
 /// `runs` times; the sample's peak is the process's.
 fn decompose_generated(case: &str, soup: TriangleSoup, runs: usize) -> Result<(Sample, EmqFile)> {
@@ -149,14 +165,11 @@ fn decompose_generated(case: &str, soup: TriangleSoup, runs: usize) -> Result<(S
         let mesh = write_ply(&dir, "mesh.ply", &soup)?;
         drop(soup);
         let mesh = mesh.display().to_string();
-        let mut s = Sample::default();
-        let mut peak = 0;
-        for _ in 0..runs {
-            let run = run_empiq(&dir, &["decompose", &mesh, "-o", "out.emq", "--quiet"])?;
-            s.seconds.push(run.seconds);
-            peak = peak.max(run.peak_bytes);
-        }
-        s.process_peak_bytes = Some(peak);
+        let (mut s, _) = repeat_empiq(
+            &dir,
+            &["decompose", &mesh, "-o", "out.emq", "--quiet"],
+            runs,
+        )?;
         let file = emq::read_emq(dir.join("out.emq"))?;
         emq_figures(&mut s, &file);
         Ok((s, file))
@@ -223,14 +236,11 @@ pub fn cli_band_600k(runs: usize) -> Result<Sample> {
         let mesh = write_ply(&dir, "band.ply", &soup)?;
         drop(soup);
         let mesh = mesh.display().to_string();
-        let mut s = Sample::default();
-        let mut peak = 0;
-        for _ in 0..runs {
-            let run = run_empiq(&dir, &["decompose", &mesh, "-o", "default.emq", "--quiet"])?;
-            s.seconds.push(run.seconds);
-            peak = peak.max(run.peak_bytes);
-        }
-        s.process_peak_bytes = Some(peak);
+        let (mut s, _) = repeat_empiq(
+            &dir,
+            &["decompose", &mesh, "-o", "default.emq", "--quiet"],
+            runs,
+        )?;
         let file = emq::read_emq(dir.join("default.emq"))?;
         emq_figures(&mut s, &file);
         let channel = &file.channels[0];
@@ -309,30 +319,22 @@ pub fn cli_preset_paper(runs: usize) -> Result<Sample> {
     let dir = scratch("preset-paper")?;
     let result = (|| {
         let mesh = mesh.display().to_string();
-        let mut s = Sample::default();
-        let mut peak = 0;
-        let mut last = None;
-        for _ in 0..runs {
-            let run = run_empiq(
-                &dir,
-                &[
-                    "decompose",
-                    &mesh,
-                    "-o",
-                    "paper.emq",
-                    "--preset",
-                    "paper",
-                    "--json",
-                ],
-            )?;
-            s.seconds.push(run.seconds);
-            peak = peak.max(run.peak_bytes);
-            last = Some(run);
-        }
-        s.process_peak_bytes = Some(peak);
+        let (mut s, last) = repeat_empiq(
+            &dir,
+            &[
+                "decompose",
+                &mesh,
+                "-o",
+                "paper.emq",
+                "--preset",
+                "paper",
+                "--json",
+            ],
+            runs,
+        )?;
         let file = emq::read_emq(dir.join("paper.emq"))?;
         emq_figures(&mut s, &file);
-        let summary: Value = serde_json::from_str(&last.expect("runs >= 1").stdout)?;
+        let summary: Value = serde_json::from_str(&last.stdout)?;
         let param_seconds = summary["parametrization"]["seconds"]
             .as_f64()
             .unwrap_or(0.0);
