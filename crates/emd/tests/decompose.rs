@@ -419,6 +419,17 @@ struct ExtremaMaking {
     pattern: Vec<f64>,
 }
 
+impl ExtremaMaking {
+    /// The engine over the sphere operator `op` of an `n`-vertex mesh, its pattern
+    /// seeded by `seed`.
+    fn engine(op: &std::sync::Arc<BiharmonicOperator>, seed: u64, n: usize) -> Box<dyn Envelope> {
+        Box::new(Self {
+            inner: Biharmonic::new(op.clone(), 2),
+            pattern: noise(seed, n),
+        })
+    }
+}
+
 impl Envelope for ExtremaMaking {
     fn name(&self) -> &'static str {
         "extrema-making"
@@ -464,12 +475,7 @@ fn extraction_stops_when_the_remainder_is_no_coarser() {
         ..Default::default()
     };
     let op = std::sync::Arc::new(sphere_operator(&mesh, &sphere));
-    let engine = |seed| {
-        Box::new(ExtremaMaking {
-            inner: Biharmonic::new(op.clone(), 2),
-            pattern: noise(seed, n),
-        }) as Box<dyn Envelope>
-    };
+    let engine = |seed| ExtremaMaking::engine(&op, seed, n);
     let mut decomposer = Decomposer::with_envelopes(&mesh, &o, engine(7), engine(8)).unwrap();
     let d = decomposer.decompose(&x, &mut quiet()).unwrap();
     let remainder_extrema: Vec<usize> = d
@@ -518,12 +524,7 @@ fn the_extrema_rule_extracts_until_the_cap_or_too_few_extrema() {
     let n = mesh.vertex_count();
     let x = smooth_random_field(&sphere, 5, 0.05);
     let op = std::sync::Arc::new(sphere_operator(&mesh, &sphere));
-    let engine = |seed| {
-        Box::new(ExtremaMaking {
-            inner: Biharmonic::new(op.clone(), 2),
-            pattern: noise(seed, n),
-        }) as Box<dyn Envelope>
-    };
+    let engine = |seed| ExtremaMaking::engine(&op, seed, n);
     let count = |imf_stop| {
         let o = EmdOptions {
             max_imfs: 6,
