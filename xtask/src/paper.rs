@@ -124,6 +124,9 @@ pub fn run(root: &Path) -> Result<()> {
             }
             if figure == "filter" {
                 args.extend(["--imfs", "1-6", "--laplacian", "10"]);
+            } else {
+                // Twelve panels of 512 pixels make a 2 MB picture; 320 keeps them legible.
+                args.extend(["--size", "320x320"]);
             }
             empiq(&binary, &scratch, &args).map(|_| ())
         };
