@@ -1,6 +1,6 @@
 //! Every `accept` mesh of the shared corpus maps onto the sphere without a
-//! flipped triangle with the default (conformal) method: the requirement of
-//! issue 3, checked on real scans and models rather than procedural shapes.
+//! flipped triangle with the default (conformal) method: the parametrisation's
+//! fold-free requirement, checked on real scans and models rather than procedural shapes.
 //!
 //! Why here, in the root package: loading needs `empiq-io`, which sits above
 //! `empiq-sphere`. In debug builds only meshes under 20,000 vertices run (to

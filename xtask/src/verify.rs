@@ -2,7 +2,7 @@
 //! pipeline over every dataset, checking what the project promises.
 //!
 //! Unit tests prove each crate on small shapes; this task proves the chain on
-//! real meshes made by others. Per mesh (see issue 7):
+//! real meshes made by others. Per mesh:
 //! 1. **load**: the loader's verdict equals the manifest's `expect` (accept;
 //!    reject for the listed reason, see [`crate::reason`]; accept only after
 //!    `weld(&soup, 0.0)`), and the vertex and face counts equal the manifest;

@@ -1,4 +1,4 @@
-//! Benchmarks of issue 4 (group "emd"), release profile, on a 10,242-vertex bumpy,
+//! Benchmarks of the decomposition (group "emd"), release profile, on a 10,242-vertex bumpy,
 //! sheared, rippled icosphere (`support::detailed_sphere(5, 0.05)`): a proxy for the
 //! david mesh (10,671 vertices) of similar size whose radius has about as many
 //! extrema at the first sift (73 maxima, 78 minima; david: 78 maxima). The real david

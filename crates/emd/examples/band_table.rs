@@ -1,5 +1,5 @@
 //! Generates the band-separation score table of docs/EMD.md: every envelope × stopping
-//! rule on the issue-4 band test (level-5 icosphere, x = 1 + 0.05·Y24^12 + 0.2·Y5^2),
+//! rule on the band test of `crates/emd/tests/band.rs` (level-5 icosphere, x = 1 + 0.05·Y24^12 + 0.2·Y5^2),
 //! plus sifts per IMF and time, and a second block on a bumpy, sheared sphere of the
 //! same size (a proxy for scanned shapes, whose parametrisations have no antipodes).
 //!

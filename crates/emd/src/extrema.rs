@@ -1,6 +1,6 @@
 //! Local extrema of a per-vertex signal on the 1-ring graph, with an exact tie-break.
 //!
-//! Definition (issue 4, so that results are reproducible): v is a maximum when
+//! Definition (exact, so that results are reproducible): v is a maximum when
 //! (h[v], v) > (h[u], u) lexicographically for every 1-ring neighbour u, a minimum
 //! with <. Ties are thus broken by vertex index as if the signal were h + ε·index:
 //! a plateau never vanishes (its highest-index vertex beats all its plateau

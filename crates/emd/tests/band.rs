@@ -1,4 +1,4 @@
-//! The band-separation test of issue 4 for the default envelope and stopping rule:
+//! The band-separation test for the default envelope and stopping rule:
 //! on a level-5 icosphere, x = 1 + 0.05·Y24^12 + 0.2·Y5^2 (each band at RMS 1 on the
 //! vertices); IMF 1 must correlate ≥ 0.95 with the Y24 band and hold its RMS to 25%.
 

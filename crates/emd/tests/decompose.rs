@@ -1,4 +1,4 @@
-//! Properties of the decomposition promised by issue 4: lossless, deterministic for any
+//! Properties the decomposition promises: lossless, deterministic for any
 //! rayon pool, invariant under rotation and scale, exact interpolation by every
 //! envelope, regularised (never NaN) Kriging on antipodal extrema, and the extrema
 //! tie-break. Each test compares against an independent definition or a second run.

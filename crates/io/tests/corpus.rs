@@ -267,7 +267,7 @@ fn uv_seams_do_not_split_vertices() {
         let path = data.join(rel);
         assert!(
             count_lines(&path, "vt ") > vertices,
-            "{rel} no longer has more vt than v; the test is moot"
+            "{rel} does not have more vt than v; the test is moot"
         );
         let m = read_mesh(&path).unwrap();
         assert_eq!(m.soup.vertex_count(), vertices, "{rel}");

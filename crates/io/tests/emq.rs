@@ -1333,7 +1333,7 @@ fn the_pipeline_result_survives_the_file() {
         bits3(&back.rebuild_positions(&slices).unwrap()),
         bits3(&signal.positions(&slices).unwrap())
     );
-    // And rebuild the input mesh to the tolerance (1e-9 × bbox diagonal).
+    // And rebuild the input mesh to the promised tolerance (1e-9 × bbox diagonal).
     let rebuilt = back.reconstruct_positions().unwrap();
     let worst = rebuilt
         .iter()

@@ -1,5 +1,6 @@
 //! Benchmarks of the default (conformal) parametrisation on the reference
-//! meshes of issue 3, against the published MATLAB figures of Choi et al.
+//! meshes david, brain, lion and igea, against the published MATLAB figures of
+//! Choi et al.
 //!
 //! Why it loads files here: the targets for david, brain, lion and igea
 //! include loading, so each iteration reads the file with `empiq-io` (a

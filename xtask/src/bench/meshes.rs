@@ -4,7 +4,7 @@
 //! The largest real mesh has 134k vertices, so million-vertex figures come from
 //! subdividing one (midpoint subdivision keeps a mesh closed and genus 0;
 //! `V' = V + E`). Subdivided faces are flat, which leaves the radius signal with
-//! few extrema; issue 8 asks for noise "so that the first IMFs have many
+//! few extrema; the scaling cases need noise "so that the first IMFs have many
 //! extrema": every vertex moves along its direction from the surface centroid
 //! by up to ±[`NOISE_AMPLITUDE`] × the mean edge length, from a fixed seed.
 //! Measured on igea's radius: 0.01 leaves 554 extrema at 134k vertices and

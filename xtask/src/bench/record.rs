@@ -2,9 +2,9 @@
 //!
 //! The document is prose written by people plus one region that `cargo xtask
 //! bench` owns, between [`BEGIN`] and [`END`]. Only that region is rewritten.
-//! Each row carries its own date and the rows of cases not run this time (a
-//! `--filter` run) are kept, so a partial run never erases older figures;
-//! rows of cases that no longer exist are dropped.
+//! Each row carries its own date and the rows of cases not in the current run
+//! (a `--filter` run) are kept, so a partial run never erases older figures;
+//! rows of cases the harness does not define are dropped.
 
 use std::collections::BTreeMap;
 
