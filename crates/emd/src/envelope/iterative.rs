@@ -19,7 +19,7 @@
 //! each smoothed level's spectrum is re-estimated. Measured against the
 //! alternative B = (−L_FF)⁻¹ M_F (−L_FF)⁻¹ (two Laplacian V-cycles, exact on
 //! Q_FF's first term): 10–40% fewer iterations on icospheres and on lion's
-//! conformal sphere (docs/EMD.md).
+//! conformal sphere (docs/decisions/012-iterative-multigrid-alternatives.md).
 //!
 //! Numbering: the operator renumbers its unknowns by reverse Cuthill–McKee
 //! ([`super::renumber`]) for the locality of its products and the shape of its
