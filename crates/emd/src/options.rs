@@ -92,7 +92,7 @@ option_names!(Domain, "domain", {
 });
 
 /// Which discretisation of the Laplace–Beltrami operator the biharmonic envelope's
-/// energy (Lf)ᵀM⁻¹(Lf) uses, on its domain (see docs/EMD.md, "The Laplacian").
+/// energy (Lf)ᵀM⁻¹(Lf) uses, on its domain (see docs/SOLVERS.md, "The Laplacian").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum LaplacianKind {
     /// The cotangent Laplacian of the intrinsic Delaunay triangulation of the domain
@@ -115,7 +115,7 @@ option_names!(LaplacianKind, "laplacian", {
 });
 
 /// How the biharmonic envelope solves its constrained system (both give the same
-/// envelope up to the iterative tolerance; see docs/EMD.md).
+/// envelope up to the iterative tolerance; see docs/SOLVERS.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BiharmonicSolver {
     /// Direct up to [`crate::solver_plan::DIRECT_MAX_VERTICES`] vertices; beyond,
@@ -124,7 +124,7 @@ pub enum BiharmonicSolver {
     /// only refuses ([`EmdOptions::max_solver_memory`]). The direct solve is exact
     /// and fast up to there; beyond, its time grows as V^1.5 and each of its three
     /// factors as V^1.2, and the exact iterative solve takes minutes per sift, so
-    /// the default gives up exactness for the coarse solver (docs/EMD.md).
+    /// the default gives up exactness for the coarse solver (docs/SOLVERS.md).
     #[default]
     Auto,
     /// Sparse Cholesky of the constrained system, refactored when the extrema change:
@@ -138,7 +138,7 @@ pub enum BiharmonicSolver {
     /// [`crate::envelope::BACKGROUND`] vertices, carried to the others by a
     /// quadratic-exact blend (sphere domain only). Exact at the extrema; elsewhere within 3e-2 of the exact
     /// envelope, relative L2 (3e-4 for igea's radius, 1–2e-2 for its noise-scale
-    /// remainder; docs/EMD.md).
+    /// remainder; docs/SOLVERS.md).
     Coarse,
 }
 

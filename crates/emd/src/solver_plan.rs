@@ -12,7 +12,7 @@
 //! Predictions: the direct solver's comes from its symbolic analysis
 //! ([`crate::envelope::BiharmonicOperator::predicted_pair_bytes`]); the iterative
 //! and coarse solvers' are per-vertex models ([`ITERATIVE_BYTES_PER_VERTEX`],
-//! [`COARSE_BYTES_PER_VERTEX`]). docs/EMD.md ("Choosing the solver") gives the
+//! [`COARSE_BYTES_PER_VERTEX`]). docs/SOLVERS.md ("Choosing the solver") gives the
 //! measurements behind each figure.
 
 use crate::error::EmdError;

@@ -1000,7 +1000,7 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
     Ok(s)
 }
 
-/// The documented bound of the coarse solver's envelopes (docs/EMD.md): measured
+/// The documented bound of the coarse solver's envelopes (docs/SOLVERS.md): measured
 /// 3.4e-4 for the radius's envelopes (sift 1) and 1.3e-2 to 1.7e-2 for those of the
 /// noise-scale remainder (sift 2), relative to each envelope's own norm.
 const COARSE_BOUND: f64 = 3e-2;

@@ -3,13 +3,13 @@
 //! background subset of the vertices, then interpolated to every other vertex.
 //!
 //! Why: on a million vertices every exact solve of Q_FF costs hundreds of multigrid
-//! products (docs/EMD.md, "Scaling"), yet an envelope varies only on the scale of
+//! products (docs/SOLVERS.md, "Scaling"), yet an envelope varies only on the scale of
 //! the spacing of its extrema and of the mesh. Its unknowns can be the extrema and
 //! a spread of vertices between them; the rest follow by interpolation. Approximate
 //! by design: the envelope still equals the values at the extrema exactly (they are
 //! in every subset), and elsewhere it is a coarser discretisation of the same energy
 //! (relative L2 difference from the exact envelope: 3e-4 to 1e-3 for smooth
-//! signals, 1–2e-2 for the noise-scale remainders of a noisy scan; docs/EMD.md has
+//! signals, 1–2e-2 for the noise-scale remainders of a noisy scan; docs/SOLVERS.md has
 //! the measurements).
 //!
 //! Method:
@@ -45,7 +45,7 @@
 //!   the fixed values, which leaves a cusp at every subset vertex: on the bumpy
 //!   icosphere of the tests (d = 3, 9 steps) the mesh-scale part of the difference
 //!   from the exact envelope grew from 1.8e-3 to 5.8e-2. So it is off until a
-//!   smoother that keeps curvature replaces it (docs/EMD.md).
+//!   smoother that keeps curvature replaces it (docs/SOLVERS.md).
 //!
 //! Everything is a function of the data alone (vertex order, sequential Cholesky),
 //! so the result is the same bits for any thread count.
@@ -66,7 +66,7 @@ use crate::sparse::Csr;
 
 /// Target size of the background subset. Per fit the solve costs about 0.4 s at this
 /// size; at 14k vertices igea's envelopes were 7.7e-4 from the exact ones (relative
-/// L2), at 36k 3.7e-4 (docs/EMD.md).
+/// L2), at 36k 3.7e-4 (docs/SOLVERS.md).
 pub const BACKGROUND: usize = 50_000;
 
 /// Neighbour-averaging steps on the mesh per edge of background spacing after each

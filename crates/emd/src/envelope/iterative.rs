@@ -68,7 +68,7 @@ use crate::sparse::Csr;
 
 /// Relative residual at which conjugate gradients stop. At 1e-10 the envelope of
 /// igea's 249 maxima was 1.1e-6 (relative L2) from the direct solve; at 1e-12 the
-/// difference stays below 1e-7 on the meshes measured (docs/EMD.md).
+/// difference stays below 1e-7 on the meshes measured (docs/SOLVERS.md).
 pub const TOLERANCE: f64 = 1e-12;
 /// Iteration cap of one solve.
 pub const MAX_ITERATIONS: usize = 2000;

@@ -9,7 +9,7 @@
 //! reversed as George & Liu, "Computer solution of large sparse positive definite
 //! systems", 1981, §4.3, from a pseudo-peripheral vertex) keeps neighbours close
 //! and makes the aggregates grow front by front. Measured with two noisy sifts
-//! (docs/EMD.md, "Scaling"): igea 12% faster, igea subdivided once 19%, a randomly
+//! (docs/SOLVERS.md, "Scaling"): igea 12% faster, igea subdivided once 19%, a randomly
 //! numbered copy of it 1.6× slower without the renumbering.
 //!
 //! The numbering depends on the graph only (ties by degree, then index), so results
