@@ -18,7 +18,8 @@
 //! constants on a connected mesh), so a plain sparse Cholesky (faer, AMD ordering)
 //! applies. A geometric nested dissection was measured as the alternative ordering
 //! and dropped: 6–11% less fill on uniform icospheres, but 36–43% more and 1.6–2.4×
-//! slower factorisations on the conformal spheres of lion and brain (docs/SOLVERS.md).
+//! slower factorisations on the conformal spheres of lion and brain
+//! (docs/decisions/016-direct-solver-ordering.md).
 //! The symbolic factorisation is computed once per operator and shared by the
 //! upper and lower engines and by every channel; each fit then costs one numeric
 //! factorisation (skipped when the constraint set is unchanged) and one solve, into
