@@ -51,7 +51,7 @@ pub enum StopReason {
     FixedCount,
     /// `max_sifts` was reached first (a diagnostic, not an error).
     MaxSifts,
-    /// The sifted h had fewer than two maxima or two minima, so no further envelope.
+    /// The sifted h had too few extrema to sift on ([`ImfStop::too_few_extrema`]).
     TooFewExtrema,
 }
 
@@ -548,7 +548,7 @@ impl Decomposer {
             times.extrema += t.elapsed().as_secs_f64();
             let extrema = maxima.len() + minima.len();
             let not_coarser = opts.imf_stop == ImfStop::Coarser && extrema >= previous_extrema;
-            if maxima.len() < 2 || minima.len() < 2 || not_coarser {
+            if opts.imf_stop.too_few_extrema(maxima.len(), minima.len()) || not_coarser {
                 break 'imfs;
             }
             previous_extrema = extrema;
@@ -659,7 +659,7 @@ impl Decomposer {
                     } else {
                         StopReason::Converged
                     })
-                } else if maxima.len() < 2 || minima.len() < 2 {
+                } else if opts.imf_stop.too_few_extrema(maxima.len(), minima.len()) {
                     Some(StopReason::TooFewExtrema)
                 } else if diag.sifts >= opts.max_sifts {
                     Some(StopReason::MaxSifts)

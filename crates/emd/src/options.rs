@@ -161,23 +161,39 @@ option_names!(BiharmonicSolver, "solver", {
     Coarse => "coarse",
 });
 
-/// When IMF extraction ends (besides `max_imfs` and a remainder with fewer than two
-/// maxima or two minima, which end it under both rules).
+/// When IMF extraction ends, besides `max_imfs` and an IMF at the signal's rounding
+/// level. Every function on a closed surface has at least one maximum and one
+/// minimum (the global ones), so a remainder with only those two is the sphere's
+/// analogue of a monotonic residual in 1-D EMD.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum ImfStop {
-    /// Also end when the remainder has at least as many extrema (maxima + minima) as
-    /// the remainder the last IMF was sifted from. Each IMF takes the finest
-    /// oscillation out, so a remainder that is not coarser shows the envelopes making
-    /// extrema of their own; further IMFs would be their artefacts. The default:
-    /// without it, biharmonic surface envelopes of few extrema produced IMFs up to
-    /// the cap on meshes with protrusions (docs/EMD.md, "Ending the extraction").
+    /// End when the remainder has fewer than two maxima or fewer than two minima
+    /// (one of its envelopes would be flat), or when it has at least as many
+    /// extrema (maxima + minima) as the remainder the last IMF was sifted from.
+    /// Each IMF takes the finest oscillation out, so a remainder that is not
+    /// coarser shows the envelopes making extrema of their own; further IMFs would
+    /// be their artefacts. The default: without it, biharmonic surface envelopes of
+    /// few extrema produced IMFs up to the cap on meshes with protrusions
+    /// (docs/EMD.md, "Ending the extraction").
     #[default]
     Coarser,
-    /// The classic rule of 1-D EMD and of the paper: extract until the remainder has
-    /// fewer than two maxima or two minima, or `max_imfs` is reached. Kriging's
-    /// cone-shaped envelopes add extrema, so under this rule its IMF count is set
-    /// by `max_imfs` (the paper's 11).
+    /// The classic rule of 1-D EMD and of the paper ("until there are no more
+    /// extrema left"): extract until the remainder has no extrema but its global
+    /// maximum and minimum (one maximum and one minimum), or `max_imfs` is reached.
+    /// Kriging's cone-shaped envelopes add extrema, so under this rule its IMF count
+    /// is set by `max_imfs` (the paper's 11).
     Extrema,
+}
+
+impl ImfStop {
+    /// Whether a remainder (or a sifted h) with these extrema counts has too few
+    /// extrema to be sifted under this rule.
+    pub fn too_few_extrema(self, maxima: usize, minima: usize) -> bool {
+        match self {
+            Self::Coarser => maxima < 2 || minima < 2,
+            Self::Extrema => maxima < 2 && minima < 2,
+        }
+    }
 }
 
 option_names!(ImfStop, "IMF stopping rule", {
@@ -497,6 +513,18 @@ mod tests {
             let e = text.parse::<StopRule>().unwrap_err();
             assert_eq!(e.input, text);
             assert!(!e.detail.is_empty());
+        }
+    }
+
+    #[test]
+    fn the_extrema_rule_sifts_until_only_the_global_extrema_remain() {
+        // One maximum and several minima: one envelope is flat, the other is not.
+        assert!(ImfStop::Coarser.too_few_extrema(1, 5));
+        assert!(!ImfStop::Extrema.too_few_extrema(1, 5));
+        assert!(!ImfStop::Extrema.too_few_extrema(4, 1));
+        for rule in ImfStop::ALL {
+            assert!(rule.too_few_extrema(1, 1), "{rule}");
+            assert!(!rule.too_few_extrema(2, 2), "{rule}");
         }
     }
 

@@ -537,11 +537,12 @@ fn the_extrema_rule_extracts_until_the_cap_or_too_few_extrema() {
         let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(lossless_error(&d, &x) <= 1e-12 * max_abs);
         let last = find_extrema(&mesh, &d.residual).unwrap();
-        (d.imf_count(), last.maxima.len().min(last.minima.len()))
+        (d.imf_count(), last.maxima.len().max(last.minima.len()))
     };
     let (coarser, _) = count(ImfStop::Coarser);
     let (extrema, residual_extrema) = count(ImfStop::Extrema);
     assert!(extrema > coarser, "extrema {extrema}, coarser {coarser}");
+    // Under `extrema` only the cap or a remainder of one maximum and one minimum ends it.
     assert!(extrema == 6 || residual_extrema < 2, "{extrema} IMFs");
 }
 

@@ -178,7 +178,7 @@ pub fn all() -> Vec<Case> {
             "the Kriging engine: david radius, kriging-linear, fixed:10, max-imfs 11, imf-stop extrema, on the default (conformal) sphere from param",
             Some(0.37),
             None,
-            "11 IMFs",
+            "11 IMFs, or fewer with a residual of one maximum and one minimum",
             3,
             kriging_crosscheck_david,
         ),
@@ -542,9 +542,20 @@ fn kriging_crosscheck_david(runs: usize) -> Result<Sample> {
         ..Sample::default()
     };
     decomposition_figures(&mut s, &d);
-    if d.imf_count() != 11 {
-        s.misses
-            .push(format!("{} IMFs, expected 11", d.imf_count()));
+    // The extraction ends at the cap of 11, or earlier only where the rule says so:
+    // a residual with no extrema but its global maximum and minimum.
+    let left = find_extrema(&mesh, &d.residual)?;
+    let (maxima, minima) = (left.maxima.len(), left.minima.len());
+    s.figure(
+        "residual_extrema",
+        maxima + minima,
+        format!("residual {maxima} max / {minima} min"),
+    );
+    if d.imf_count() != 11 && !ImfStop::Extrema.too_few_extrema(maxima, minima) {
+        s.misses.push(format!(
+            "{} IMFs, expected 11 or an exhausted residual, which has {maxima} maxima and {minima} minima",
+            d.imf_count()
+        ));
     }
     Ok(s)
 }

@@ -73,7 +73,7 @@ pub struct EmdArgs {
     /// Cap on the number of IMFs.
     #[arg(long)]
     pub max_imfs: Option<u32>,
-    /// What else ends IMF extraction: coarser (default: a remainder with no fewer extrema than the last one ends it) or extrema (the paper's and 1-D EMD's: extract until the remainder has fewer than two maxima or minima, or --max-imfs).
+    /// What else ends IMF extraction: coarser (default: a remainder with no fewer extrema than the last one ends it) or extrema (the paper's and 1-D EMD's: extract until the remainder has only its global maximum and minimum, or --max-imfs).
     #[arg(long)]
     pub imf_stop: Option<ImfStop>,
     /// Memory limit in bytes (suffixes K, M, G; default: half the RAM). A limit, never a choice:
