@@ -504,8 +504,10 @@ fn the_paper_preset_is_applied_overridable_and_recorded() {
 
 #[test]
 fn decompose_refuses_a_genus_one_mesh_and_an_impossible_dense_envelope() {
+    let never = std::env::temp_dir().join(format!("empiq-never-{}.emq", std::process::id()));
+    let never = never.to_str().unwrap();
     if let Some(torus) = shared("negative/odedstein-meshes/torus.obj") {
-        let out = empiq(&["decompose", &torus, "-o", "/tmp/never.emq"]);
+        let out = empiq(&["decompose", &torus, "-o", never]);
         assert_eq!(out.status.code(), Some(2));
         assert!(stderr(&out).contains("genus 1"), "{}", stderr(&out));
     }
@@ -513,7 +515,7 @@ fn decompose_refuses_a_genus_one_mesh_and_an_impossible_dense_envelope() {
         "decompose",
         &data("planet.obj"),
         "-o",
-        "/tmp/never.emq",
+        never,
         "--envelope",
         "kriging-linear",
         "--max-memory",
@@ -525,7 +527,7 @@ fn decompose_refuses_a_genus_one_mesh_and_an_impossible_dense_envelope() {
         "{}",
         stderr(&out)
     );
-    assert!(!Path::new("/tmp/never.emq").exists());
+    assert!(!Path::new(never).exists());
 }
 
 #[test]

@@ -4,6 +4,7 @@
 //! - `verify`: the whole pipeline over the datasets, checking what must hold ([`verify`]);
 //! - `bench`: the benchmarks, recorded in `docs/PERFORMANCE.md` ([`bench`]);
 //! - `images`: regenerate the README's figures in `docs/images/` ([`images`]);
+//! - `tidy`: the house rules on docs, comments and manifests ([`tidy`]);
 //! - `paper`: rerun the paper's experiment and regenerate `docs/PAPER.md`'s figures and numbers ([`paper`]).
 //!
 //! xtask links the project's crates directly instead of shelling out to the
@@ -18,6 +19,7 @@ mod machine;
 mod paper;
 mod reason;
 mod table;
+mod tidy;
 mod verify;
 
 use std::process::ExitCode;
@@ -34,6 +36,7 @@ tasks:
   bench     run the benchmarks and rewrite docs/PERFORMANCE.md ([--filter NAME] [--runs N] [--no-write])
   images    regenerate the README's figures in docs/images/ (runs `empiq demo`)
   paper     rerun the paper's experiment, regenerate docs/paper/ and docs/PAPER.md's table
+  tidy      check the house rules: no narrative or machine paths in docs, module docs, used dependencies
 
 `cargo xtask <task> --help` describes a task's options.";
 
@@ -55,6 +58,11 @@ fn main() -> Result<ExitCode> {
         Some("paper") => {
             rest.finish(USAGE)?;
             paper::run(&empiquency::corpus::workspace_root())?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some("tidy") => {
+            rest.finish(USAGE)?;
+            tidy::run(&empiquency::corpus::workspace_root())?;
             Ok(ExitCode::SUCCESS)
         }
         Some("verify") => verify::run(rest),
