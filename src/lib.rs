@@ -5,6 +5,9 @@
 
 pub mod bundled;
 pub mod corpus;
+pub mod job;
+
+pub use job::{Error, Job, Options, decompose_file};
 
 pub use empiq_emd as emd;
 pub use empiq_io as io;

@@ -48,5 +48,15 @@ impl From<empiq_io::IoError> for Failure {
     }
 }
 
+impl From<empiquency::Error> for Failure {
+    fn from(e: empiquency::Error) -> Self {
+        if e.is_invalid_input() {
+            Failure::invalid(e)
+        } else {
+            Failure::other(e)
+        }
+    }
+}
+
 /// What every subcommand returns: an exit code, or a failure to report.
 pub type Outcome = Result<i32, Failure>;

@@ -7,6 +7,7 @@ use std::path::Path;
 use clap::Args;
 use empiq_io::{LoadedMesh, MeshFormat};
 use empiq_mesh::{SphereMesh, WeldReport};
+use empiquency::job::{self, ReadOptions};
 
 use crate::failure::Failure;
 
@@ -31,37 +32,23 @@ pub struct ReadMesh {
 }
 
 impl MeshInput {
+    /// The library's read options these flags select.
+    pub fn options(&self) -> ReadOptions {
+        ReadOptions {
+            format: self.format,
+            weld: self.weld,
+        }
+    }
+
     /// Reads (and welds, when asked) without validating.
     pub fn read(&self, path: &Path) -> Result<ReadMesh, Failure> {
-        let mut loaded = match self.format {
-            Some(format) => empiq_io::read_mesh_as(path, format)?,
-            None => empiq_io::read_mesh(path)?,
-        };
-        let weld = self.weld.map(|eps| {
-            if !(eps >= 0.0 && eps.is_finite()) {
-                return Err(Failure::invalid(format!(
-                    "--weld needs a finite epsilon of at least 0, not {eps}"
-                )));
-            }
-            let (soup, report) = empiq_mesh::weld(&loaded.soup, eps);
-            loaded.soup = soup;
-            Ok(report)
-        });
-        let weld = weld.transpose()?;
+        let (loaded, weld) = job::read_soup(path, &self.options())?;
         Ok(ReadMesh { loaded, weld })
     }
 
     /// Reads and validates into a closed genus-0 mesh.
     pub fn read_sphere_mesh(&self, path: &Path) -> Result<(SphereMesh, ReadMesh), Failure> {
-        let read = self.read(path)?;
-        let mesh = SphereMesh::from_soup(read.loaded.soup.clone()).map_err(|e| {
-            let hint = if read.loaded.format == MeshFormat::Stl && self.weld.is_none() {
-                " (an STL file is a triangle soup: try --weld)"
-            } else {
-                ""
-            };
-            Failure::invalid(format!("{}: {e}{hint}", path.display()))
-        })?;
-        Ok((mesh, read))
+        let job::ReadMesh { mesh, loaded, weld } = job::read_mesh(path, &self.options())?;
+        Ok((mesh, ReadMesh { loaded, weld }))
     }
 }

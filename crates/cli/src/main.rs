@@ -7,7 +7,6 @@ mod failure;
 mod load;
 mod output;
 mod pipeline;
-mod preset;
 mod progress;
 mod selection;
 mod signal_spec;

@@ -36,4 +36,7 @@ pub use options::{
     ImfStop, LaplacianKind, RillingThresholds, StopRule,
 };
 pub use signal::{Channel, Signal, SignalGeometry};
-pub use solver_plan::{DIRECT_MAX_VERTICES, SolverChoice, modelled_bytes, resolve_solver};
+pub use solver_plan::{
+    DIRECT_MAX_VERTICES, SolverChoice, dense_envelope_bytes, dense_extrema_within, human_bytes,
+    modelled_bytes, resolve_solver,
+};

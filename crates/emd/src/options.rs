@@ -422,6 +422,17 @@ impl Default for EmdOptions {
 }
 
 impl EmdOptions {
+    /// These options with one memory limit for the biharmonic solver
+    /// ([`EmdOptions::max_solver_memory`]) and the dense envelopes (the extrema
+    /// count whose matrix fits it, [`crate::dense_extrema_within`]).
+    pub fn with_memory_limit(self, bytes: u64) -> Self {
+        Self {
+            max_solver_memory: bytes,
+            max_dense_extrema: crate::dense_extrema_within(bytes),
+            ..self
+        }
+    }
+
     /// The paper's sifting settings (section V of "Empiquency representation of mesh
     /// surface based on empirical mode decomposition"): ordinary Kriging with a
     /// linear variogram in great-circle distance, at most 100 sifts per IMF, the

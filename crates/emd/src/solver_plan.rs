@@ -112,21 +112,50 @@ impl SolverChoice {
     }
 }
 
-/// `1.50 GB`, `12.3 MB` or `640 kB` (powers of 1000), for messages.
-pub(crate) fn human_bytes(bytes: u64) -> String {
-    let b = bytes as f64;
-    if b >= 1e9 {
-        format!("{:.2} GB", b / 1e9)
-    } else if b >= 1e6 {
-        format!("{:.1} MB", b / 1e6)
-    } else {
-        format!("{:.0} kB", b / 1e3)
+/// `1.5 GiB`, `12.3 MiB` or `640 B` (powers of 1024), for messages.
+pub fn human_bytes(bytes: u64) -> String {
+    const UNITS: [&str; 5] = ["B", "KiB", "MiB", "GiB", "TiB"];
+    let mut value = bytes as f64;
+    let mut unit = 0;
+    while value >= 1024.0 && unit + 1 < UNITS.len() {
+        value /= 1024.0;
+        unit += 1;
     }
+    if unit == 0 {
+        format!("{bytes} B")
+    } else {
+        format!("{value:.1} {}", UNITS[unit])
+    }
+}
+
+/// Bytes of a dense envelope system (Kriging, RBF) for `n` extrema: `8 (n + 4)²`.
+pub fn dense_envelope_bytes(n: usize) -> u64 {
+    let m = n as u64 + 4;
+    8 * m * m
+}
+
+/// The largest extrema count whose dense envelope system fits in `budget` bytes
+/// (the inverse of [`dense_envelope_bytes`]), at least 1.
+pub fn dense_extrema_within(budget: u64) -> usize {
+    (((budget / 8) as f64).sqrt() as usize)
+        .saturating_sub(4)
+        .max(1)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sizes_print_in_binary_units_and_the_dense_budget_inverts_its_size() {
+        assert_eq!(human_bytes(512), "512 B");
+        assert_eq!(human_bytes(3 << 29), "1.5 GiB");
+        for n in [2usize, 100, 4000, 150_000] {
+            let budget = dense_envelope_bytes(n);
+            assert_eq!(dense_extrema_within(budget), n);
+            assert!(dense_envelope_bytes(dense_extrema_within(budget - 1)) < budget);
+        }
+    }
 
     #[test]
     fn auto_depends_on_the_vertex_count_and_the_domain_alone() {
@@ -155,11 +184,11 @@ mod tests {
         // Coarse (0.4 GB) fits 1 GiB, iterative (2.2 GB) does not.
         let e = choice.within_limit(vertices, true).unwrap_err().to_string();
         assert!(
-            e.contains("--solver coarse (about 400.0 MB) would fit"),
+            e.contains("--solver coarse (about 381.5 MiB) would fit"),
             "{e}"
         );
         assert!(
-            e.contains("would need about 21.47 GB, over the limit of 1.07 GB"),
+            e.contains("would need about 20.0 GiB, over the limit of 1.0 GiB"),
             "{e}"
         );
         assert!(!e.contains("--solver iterative"), "{e}");

@@ -7,6 +7,7 @@ use empiq_emd::{
     BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, ImfStop, LaplacianKind, StopRule,
 };
 use empiq_mesh::Vec3;
+use empiquency::job::{self, Options, Preset};
 
 use super::Context;
 use super::param::ParamArgs;
@@ -14,8 +15,7 @@ use crate::emq_view;
 use crate::failure::Outcome;
 use crate::load::MeshInput;
 use crate::output::print_json;
-use crate::pipeline::{self, Pipeline};
-use crate::preset::Preset;
+use crate::pipeline;
 use crate::signal_spec::{SignalSpec, parse_centre};
 
 /// Decompose a mesh's radius (or another per-vertex signal) into IMFs and a residual.
@@ -44,7 +44,7 @@ pub struct Args {
 #[derive(clap::Args, Clone, Debug)]
 pub struct EmdArgs {
     /// paper: every setting of the mesh-EMD paper (--method relax --envelope kriging-linear --stop rms-mean:0.01 --max-sifts 100 --max-imfs 11 --imf-stop extrema); a flag given beside it overrides that one setting.
-    #[arg(long, value_enum)]
+    #[arg(long)]
     pub preset: Option<Preset>,
     /// radius (distance from the centre), xyz, values:FILE (one number per line) or prop:NAME (PLY vertex property).
     #[arg(long, default_value = "radius")]
@@ -114,31 +114,31 @@ impl EmdArgs {
         if let Some(rule) = self.imf_stop {
             options.imf_stop = rule;
         }
-        let budget = self
-            .max_memory
-            .unwrap_or_else(pipeline::default_memory_budget);
-        options.max_dense_extrema = pipeline::dense_extrema_within(budget);
-        options.max_solver_memory = budget;
-        options
+        options.with_memory_limit(self.max_memory.unwrap_or_else(job::default_memory_limit))
+    }
+
+    /// The library's job options these flags, with the reading and
+    /// parametrisation flags, select.
+    pub fn job_options(
+        &self,
+        input: &MeshInput,
+        param: &ParamArgs,
+    ) -> Result<Options, crate::failure::Failure> {
+        Ok(Options {
+            read: input.options(),
+            param: param.options_with(self.preset)?,
+            signal: self.signal.source(),
+            centre: self.centre,
+            emd: self.options(),
+            preset: self.preset,
+        })
     }
 }
 
 /// Runs `empiq decompose`.
 pub fn run(args: &Args, context: &Context) -> Outcome {
-    let pipeline = Pipeline {
-        mesh_path: &args.mesh,
-        input: &args.input,
-        param: args.param.options_with(args.emd.preset)?,
-        preset: args.emd.preset,
-        signal: &args.emd.signal,
-        centre: args.emd.centre,
-        emd: args.emd.options(),
-        memory_budget: args
-            .emd
-            .max_memory
-            .unwrap_or_else(pipeline::default_memory_budget),
-    };
-    let file = pipeline.run(context)?.to_emq(&args.emd.signal)?;
+    let options = args.emd.job_options(&args.input, &args.param)?;
+    let (_, file) = pipeline::run(&args.mesh, &options, &args.emd.signal, context)?;
     empiq_io::emq::write_emq(&args.output, &file)?;
     if args.json {
         print_json(&emq_view::summary_json(&file));

@@ -3,10 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use empiq_emd::EmdOptions;
 use empiq_io::WriteOptions;
 use empiq_mesh::{TriangleSoup, Vec3};
-use empiq_sphere::ParamOptions;
+use empiquency::job::Options;
 
 use super::Context;
 use super::filter::{FilterArgs, rms_distance};
@@ -16,7 +15,7 @@ use crate::emq_view;
 use crate::failure::{Failure, Outcome};
 use crate::load::MeshInput;
 use crate::output::print_fields;
-use crate::pipeline::{self, Pipeline};
+use crate::pipeline;
 use crate::signal_spec::SignalSpec;
 
 /// Run the whole workflow on the bundled planet mesh and write every output.
@@ -44,18 +43,8 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let soup = (planet.generate)();
     empiq_io::write_mesh(&input, &soup, &WriteOptions::default())?;
 
-    let run = Pipeline {
-        mesh_path: &input,
-        input: &MeshInput::default(),
-        param: ParamOptions::default(),
-        signal: &SignalSpec::Radius,
-        centre: None,
-        emd: EmdOptions::default(),
-        memory_budget: pipeline::default_memory_budget(),
-        preset: None,
-    };
     let started = std::time::Instant::now();
-    let file = run.run(context)?.to_emq(&SignalSpec::Radius)?;
+    let (_, file) = pipeline::run(&input, &Options::default(), &SignalSpec::Radius, context)?;
     let seconds = started.elapsed().as_secs_f64();
     let emq = dir.join("planet.emq");
     empiq_io::emq::write_emq(&emq, &file)?;

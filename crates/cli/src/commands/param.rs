@@ -10,7 +10,7 @@ use super::Context;
 use crate::failure::{Failure, Outcome};
 use crate::load::MeshInput;
 use crate::output::{print_fields, print_json};
-use crate::preset::Preset;
+use empiquency::job::Preset;
 
 /// Map a closed genus-0 mesh onto the unit sphere without flipped triangles.
 #[derive(clap::Args)]

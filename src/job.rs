@@ -1,0 +1,611 @@
+//! The whole job as one call: read a mesh file, validate it, map it onto the
+//! sphere, build the signal and decompose it, with the command line's defaults.
+//!
+//! Why a module of its own: every front end (the `empiq` command line, the Python
+//! package, a viewer) runs the same sequence with the same checks and the same
+//! error messages, so the sequence lives once, here, and the front ends only
+//! translate their arguments into [`Options`] and display [`Event`]s.
+//!
+//! ```no_run
+//! use empiquency::job::{Options, decompose_file};
+//!
+//! let job = decompose_file("bunny.obj", &Options::default(), None)?;
+//! job.save("bunny.emq")?;
+//! // Exaggerate the finest IMF, keep the others and the residual.
+//! let gains: Vec<f64> = (0..job.imf_count()).map(|k| if k == 0 { 2.0 } else { 1.0 }).collect();
+//! let enhanced = job.reconstruct(&gains, 1.0)?;
+//! empiquency::io::write_mesh("enhanced.ply", &enhanced, &Default::default())?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use empiq_emd::{
+    Decomposer, Decomposition, EmdError, EmdOptions, EnvelopeKind, Progress, Signal, SolverChoice,
+};
+use empiq_io::emq::{EmqError, EmqFile, Provenance, SignalDescriptor};
+use empiq_io::{IoError, LoadedMesh, MeshFormat};
+use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, WeldReport};
+use empiq_sphere::{Method, ParamError, ParamOptions, SphericalParametrization};
+
+/// A named set of options, each overridable afterwards.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Preset {
+    /// Every setting of the mesh-EMD paper: the damped relaxation onto the sphere
+    /// (`Method::Relax`), then [`EmdOptions::paper`] (Kriging envelopes,
+    /// `rms-mean:0.01`, 100 sifts, 11 IMFs, the `extrema` IMF rule).
+    Paper,
+}
+
+impl Preset {
+    /// Every preset, in documentation order.
+    pub const ALL: [Preset; 1] = [Preset::Paper];
+
+    /// The name written to `.emq` files and typed on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Paper => "paper",
+        }
+    }
+
+    /// The parametrisation method it takes.
+    pub fn method(self) -> Method {
+        match self {
+            Self::Paper => Method::Relax,
+        }
+    }
+
+    /// The decomposition options it starts from.
+    pub fn emd_options(self) -> EmdOptions {
+        match self {
+            Self::Paper => EmdOptions::paper(),
+        }
+    }
+}
+
+impl std::fmt::Display for Preset {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Preset {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| format!("unknown preset {s:?}: expected paper"))
+    }
+}
+
+/// How to read the mesh file.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ReadOptions {
+    /// Read as this format instead of guessing from the extension.
+    pub format: Option<MeshFormat>,
+    /// Merge vertices within this distance (0: equal coordinates) before
+    /// validating; needed for STL triangle soups. `None`: no welding.
+    pub weld: Option<f64>,
+}
+
+/// Which per-vertex scalar(s) to decompose.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SignalSource {
+    /// Distance from the centre ([`Options::centre`], or the area-weighted
+    /// surface centroid): the paper's signal.
+    Radius,
+    /// The coordinates x, y and z, as three channels.
+    Xyz,
+    /// Given values, one per vertex in the file's vertex order.
+    Values {
+        /// The channel's name.
+        name: String,
+        /// One value per vertex.
+        values: Vec<f64>,
+    },
+    /// Values read from a text file: one finite number per non-empty line, in
+    /// vertex order (`#` starts a comment line); the channel is named after the file.
+    ValuesFile(PathBuf),
+    /// A named per-vertex property of the input file (PLY).
+    Property(String),
+}
+
+/// Everything the job takes. `Options::default()` is the command line's default.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// How to read the file.
+    pub read: ReadOptions,
+    /// How to map the mesh onto the sphere.
+    pub param: ParamOptions,
+    /// Which signal.
+    pub signal: SignalSource,
+    /// The centre of the radius signal; `None`: the area-weighted surface centroid.
+    pub centre: Option<Vec3>,
+    /// How to decompose. Its memory limits ([`EmdOptions::max_solver_memory`],
+    /// [`EmdOptions::max_dense_extrema`]) refuse a run; they never change it.
+    pub emd: EmdOptions,
+    /// The preset these options came from, recorded in the `.emq` file.
+    pub preset: Option<Preset>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            read: ReadOptions::default(),
+            param: ParamOptions::default(),
+            signal: SignalSource::Radius,
+            centre: None,
+            emd: EmdOptions::default().with_memory_limit(default_memory_limit()),
+            preset: None,
+        }
+    }
+}
+
+impl Options {
+    /// The options of a preset, with the default memory limit.
+    pub fn preset(preset: Preset) -> Self {
+        let defaults = Self::default();
+        Self {
+            param: ParamOptions {
+                method: preset.method(),
+                ..defaults.param
+            },
+            emd: preset
+                .emd_options()
+                .with_memory_limit(defaults.emd.max_solver_memory),
+            preset: Some(preset),
+            ..defaults
+        }
+    }
+}
+
+/// Half the physical memory (from `/proc/meminfo`), or 4 GiB where it is unknown:
+/// the default memory limit. A limit only refuses, so the output never depends on it.
+pub fn default_memory_limit() -> u64 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|text| {
+            text.lines()
+                .find(|l| l.starts_with("MemTotal:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<u64>().ok())
+        })
+        .map_or(4 << 30, |kb| kb * 1024 / 2)
+}
+
+/// What the job reports as it goes, for a progress display.
+#[derive(Debug)]
+pub enum Event<'a> {
+    /// The mesh is read and validated and the signal built: what the run will
+    /// work on, for an estimate of its cost.
+    Ready {
+        /// Vertices of the validated mesh.
+        vertices: usize,
+        /// For a dense envelope (Kriging, RBF): the most extrema of any channel's
+        /// signal, which sets its first matrix; `None` for the biharmonic one.
+        dense_extrema: Option<usize>,
+    },
+    /// A phase begins: "parametrising onto the sphere", "preparing the envelopes".
+    Phase(&'static str),
+    /// The biharmonic solver was chosen, with its predicted memory.
+    Solver(SolverChoice),
+    /// A sift is about to run.
+    Sift(&'a Progress),
+    /// Something the user should know that does not stop the job (a folded
+    /// sphere, a fallback to another domain).
+    Warning(String),
+}
+
+/// Why the job failed. Every variant names the file and, where the layer gives
+/// one, the element (vertex, face, line, byte).
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// The mesh file could not be read or parsed.
+    #[error(transparent)]
+    Read(#[from] IoError),
+    /// The mesh is not a closed genus-0 manifold, or has bad coordinates.
+    #[error("{}: {source}{hint}", path.display())]
+    Mesh {
+        /// The mesh file.
+        path: PathBuf,
+        /// What validation found.
+        #[source]
+        source: empiq_mesh::ValidationError,
+        /// A suggestion, or "".
+        hint: &'static str,
+    },
+    /// The spherical parametrisation failed.
+    #[error("{}: {source}", path.display())]
+    Param {
+        /// The mesh file.
+        path: PathBuf,
+        /// What failed.
+        #[source]
+        source: ParamError,
+    },
+    /// The signal or the decomposition failed, or was refused by a limit.
+    #[error("{}: {source}", path.display())]
+    Decompose {
+        /// The mesh file.
+        path: PathBuf,
+        /// What failed.
+        #[source]
+        source: EmdError,
+    },
+    /// The options cannot run on this input (a missing property, a folded sphere
+    /// under the paper preset, a dense envelope over the memory limit).
+    #[error("{}: {message}", path.display())]
+    Refused {
+        /// The mesh file.
+        path: PathBuf,
+        /// What is wrong and what would work.
+        message: String,
+    },
+    /// Assembling, writing or reading the `.emq` file failed.
+    #[error(transparent)]
+    Emq(#[from] EmqError),
+}
+
+impl Error {
+    /// Whether the input or the options are at fault (the command line exits
+    /// with 2), rather than the operating system (exit 1).
+    pub fn is_invalid_input(&self) -> bool {
+        !matches!(
+            self,
+            Error::Read(IoError::Io { .. }) | Error::Emq(EmqError::Io { .. })
+        )
+    }
+}
+
+/// A mesh file read and validated, with what was read beside the mesh.
+pub struct ReadMesh {
+    /// The validated mesh.
+    pub mesh: SphereMesh,
+    /// What the reader returned (the soup is the welded one when welding was asked for).
+    pub loaded: LoadedMesh,
+    /// What welding did, when asked for.
+    pub weld: Option<WeldReport>,
+}
+
+/// Reads (and welds, when asked) without validating.
+pub fn read_soup(
+    path: &Path,
+    read: &ReadOptions,
+) -> Result<(LoadedMesh, Option<WeldReport>), Error> {
+    let mut loaded = match read.format {
+        Some(format) => empiq_io::read_mesh_as(path, format)?,
+        None => empiq_io::read_mesh(path)?,
+    };
+    let weld = match read.weld {
+        None => None,
+        Some(eps) if eps >= 0.0 && eps.is_finite() => {
+            let (soup, report) = empiq_mesh::weld(&loaded.soup, eps);
+            loaded.soup = soup;
+            Some(report)
+        }
+        Some(eps) => {
+            return Err(Error::Refused {
+                path: path.to_path_buf(),
+                message: format!("welding needs a finite epsilon of at least 0, not {eps}"),
+            });
+        }
+    };
+    Ok((loaded, weld))
+}
+
+/// Reads, welds when asked, and validates into a closed genus-0 mesh.
+pub fn read_mesh(path: &Path, read: &ReadOptions) -> Result<ReadMesh, Error> {
+    let (loaded, weld) = read_soup(path, read)?;
+    let mesh = SphereMesh::from_soup(loaded.soup.clone()).map_err(|source| Error::Mesh {
+        path: path.to_path_buf(),
+        source,
+        hint: if loaded.format == MeshFormat::Stl && read.weld.is_none() {
+            " (an STL file is a triangle soup: weld it)"
+        } else {
+            ""
+        },
+    })?;
+    Ok(ReadMesh { mesh, loaded, weld })
+}
+
+/// Builds the signal of a validated mesh read from `loaded`.
+pub fn build_signal(
+    path: &Path,
+    mesh: &SphereMesh,
+    loaded: &LoadedMesh,
+    source: &SignalSource,
+    centre: Option<Vec3>,
+) -> Result<Signal, Error> {
+    let failed = |source| Error::Decompose {
+        path: path.to_path_buf(),
+        source,
+    };
+    match source {
+        SignalSource::Radius => Signal::radius(mesh, centre).map_err(failed),
+        SignalSource::Xyz => Ok(Signal::xyz(mesh)),
+        SignalSource::Values { name, values } => {
+            Signal::values(mesh, name, values.clone()).map_err(failed)
+        }
+        SignalSource::ValuesFile(file) => {
+            let values = read_values(file, mesh.vertex_count())?;
+            let name = file
+                .file_stem()
+                .map_or("values".into(), |s| s.to_string_lossy());
+            Signal::values(mesh, &name, values).map_err(failed)
+        }
+        SignalSource::Property(name) => {
+            let values = loaded.vertex_property(name).ok_or_else(|| {
+                let known: Vec<&str> = loaded
+                    .vertex_properties
+                    .iter()
+                    .map(|p| p.name.as_str())
+                    .collect();
+                Error::Refused {
+                    path: path.to_path_buf(),
+                    message: format!(
+                        "the mesh has no vertex property {name:?} (it has: {})",
+                        if known.is_empty() {
+                            "none".to_owned()
+                        } else {
+                            known.join(", ")
+                        }
+                    ),
+                }
+            })?;
+            Signal::values(mesh, name, values.to_vec()).map_err(failed)
+        }
+    }
+}
+
+/// Reads one finite f64 per non-empty line (`#` lines are comments); the count
+/// must equal the vertex count. Errors name the file and the line.
+pub fn read_values(path: &Path, vertex_count: usize) -> Result<Vec<f64>, Error> {
+    let text = std::fs::read_to_string(path).map_err(|source| IoError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let refused = |message: String| Error::Refused {
+        path: path.to_path_buf(),
+        message,
+    };
+    let mut values = Vec::with_capacity(vertex_count.min(text.len() / 2 + 1));
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let v: f64 = line
+            .parse()
+            .map_err(|_| refused(format!("line {}: {line:?} is not a number", i + 1)))?;
+        if !v.is_finite() {
+            return Err(refused(format!("line {}: the value is not finite", i + 1)));
+        }
+        values.push(v);
+    }
+    if values.len() != vertex_count {
+        return Err(refused(format!(
+            "{} values for a mesh of {vertex_count} vertices",
+            values.len()
+        )));
+    }
+    Ok(values)
+}
+
+/// Everything a job produced: the mesh, its sphere, the signal and one
+/// decomposition per channel.
+pub struct Job {
+    /// The validated mesh.
+    pub mesh: SphereMesh,
+    /// The file as read.
+    pub loaded: LoadedMesh,
+    /// The parameter sphere.
+    pub param: SphericalParametrization,
+    /// The signal and how to rebuild positions from it.
+    pub signal: Signal,
+    /// One decomposition per channel.
+    pub decompositions: Vec<Decomposition>,
+    /// The preset the options came from.
+    pub preset: Option<Preset>,
+}
+
+/// Runs the whole job on a mesh file: read, validate, parametrise, build the
+/// signal, decompose. `observer` receives [`Event`]s as it goes.
+pub fn decompose_file(
+    path: impl AsRef<Path>,
+    options: &Options,
+    observer: Option<&mut dyn FnMut(&Event)>,
+) -> Result<Job, Error> {
+    let path = path.as_ref();
+    let mut quiet = |_: &Event| {};
+    let observe: &mut dyn FnMut(&Event) = match observer {
+        Some(o) => o,
+        None => &mut quiet,
+    };
+    let ReadMesh { mesh, loaded, .. } = read_mesh(path, &options.read)?;
+    let signal = build_signal(path, &mesh, &loaded, &options.signal, options.centre)?;
+    let dense_extrema = refuse_oversized_dense_envelopes(path, &mesh, &signal, &options.emd)?;
+    observe(&Event::Ready {
+        vertices: mesh.vertex_count(),
+        dense_extrema,
+    });
+
+    observe(&Event::Phase("parametrising onto the sphere"));
+    let param =
+        empiq_sphere::parametrize(&mesh, &options.param).map_err(|source| Error::Param {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    let flips = param.report.quality.flipped_triangles;
+    if flips > 0 && options.preset.is_some() {
+        return Err(Error::Refused {
+            path: path.to_path_buf(),
+            message: format!(
+                "the {} map ended with {flips} flipped triangles after {} sweeps; Kriging on a \
+                 folded sphere is meaningless, so the paper preset does not sift on it: use \
+                 --method conformal (fold-free) beside --preset paper",
+                param.report.method, param.report.iterations
+            ),
+        });
+    }
+    if flips > 0 {
+        observe(&Event::Warning(format!(
+            "the parameter sphere has {flips} flipped triangles ({} method)",
+            param.report.method
+        )));
+    }
+
+    observe(&Event::Phase("preparing the envelopes"));
+    let decompose_failed = |source| Error::Decompose {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut decomposer =
+        Decomposer::new(&mesh, &param.positions, &options.emd).map_err(decompose_failed)?;
+    if let Some(choice) = decomposer.solver_choice() {
+        observe(&Event::Solver(choice));
+    }
+    let decompositions = decomposer
+        .decompose_signal(&signal, &mut |p| observe(&Event::Sift(p)))
+        .map_err(decompose_failed)?;
+    if let Some(fallback) = decompositions.iter().find_map(|d| d.fallback.as_deref()) {
+        observe(&Event::Warning(fallback.to_owned()));
+    }
+    Ok(Job {
+        mesh,
+        loaded,
+        param,
+        signal,
+        decompositions,
+        preset: options.preset,
+    })
+}
+
+/// Refuses a dense envelope whose matrix would not fit the memory limit, before
+/// any expensive work (the biharmonic solver's limit is checked when it is set
+/// up). Returns the most extrema of any channel for a dense envelope.
+fn refuse_oversized_dense_envelopes(
+    path: &Path,
+    mesh: &SphereMesh,
+    signal: &Signal,
+    emd: &EmdOptions,
+) -> Result<Option<usize>, Error> {
+    if emd.envelope == EnvelopeKind::Biharmonic {
+        return Ok(None);
+    }
+    let mut most = 0;
+    for channel in &signal.channels {
+        let extrema =
+            empiq_emd::find_extrema(mesh, &channel.values).map_err(|source| Error::Decompose {
+                path: path.to_path_buf(),
+                source,
+            })?;
+        let n = extrema.maxima.len().max(extrema.minima.len());
+        most = most.max(n);
+        if n > emd.max_dense_extrema {
+            return Err(Error::Refused {
+                path: path.to_path_buf(),
+                message: format!(
+                    "the {} envelope of channel {:?} needs a dense {n}×{n} matrix ({}), over the \
+                     memory limit of {}; use --envelope biharmonic (sparse, scales to millions of \
+                     vertices) or raise --max-memory",
+                    emd.envelope,
+                    channel.name,
+                    empiq_emd::human_bytes(empiq_emd::dense_envelope_bytes(n)),
+                    empiq_emd::human_bytes(emd.max_solver_memory)
+                ),
+            });
+        }
+    }
+    Ok(Some(most))
+}
+
+impl std::fmt::Debug for Job {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Job")
+            .field("vertices", &self.mesh.vertex_count())
+            .field(
+                "imfs_per_channel",
+                &self
+                    .decompositions
+                    .iter()
+                    .map(Decomposition::imf_count)
+                    .collect::<Vec<_>>(),
+            )
+            .field("preset", &self.preset)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Job {
+    /// IMFs of the first channel.
+    pub fn imf_count(&self) -> usize {
+        self.decompositions
+            .first()
+            .map_or(0, Decomposition::imf_count)
+    }
+
+    /// The `.emq` contents of this job; `signal` overrides how the signal is
+    /// described (a property's name), `None` keeps what the signal says.
+    pub fn to_emq(&self, signal: Option<SignalDescriptor>) -> Result<EmqFile, Error> {
+        let provenance = Provenance {
+            tool_version: format!("empiq {}", env!("CARGO_PKG_VERSION")),
+            input_file: self.loaded.path.as_ref().map(|p| p.display().to_string()),
+            created: empiq_io::emq::creation_time_now(),
+        };
+        let options = &self.decompositions[0].options;
+        let mut file = EmqFile::from_parts(
+            &self.mesh,
+            &self.param,
+            &self.signal,
+            &self.decompositions,
+            options,
+            provenance,
+        )?;
+        file.preset = self.preset.map(|p| p.name().to_owned());
+        if let Some(descriptor) = signal {
+            file.signal = descriptor;
+        }
+        Ok(file)
+    }
+
+    /// Writes the job as an `.emq` file (atomically).
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<(), Error> {
+        Ok(empiq_io::emq::write_emq(path, &self.to_emq(None)?)?)
+    }
+
+    /// The mesh rebuilt from every channel's Σ_k gains[k]·IMF_k + residual·r, summed
+    /// in IMF order then the residual (gain 1 everywhere gives the input back to
+    /// the reconstruction error). Gains past a channel's last IMF are ignored;
+    /// missing gains are 0. Fails for signals that are not positions (values,
+    /// properties).
+    pub fn reconstruct(&self, gains: &[f64], residual: f64) -> Result<TriangleSoup, Error> {
+        let sums: Vec<Vec<f64>> = self
+            .decompositions
+            .iter()
+            .map(|d| {
+                let n = d.vertex_count;
+                let mut sum = vec![0.0; n];
+                for (k, &gain) in gains.iter().enumerate().take(d.imf_count()) {
+                    for (s, c) in sum.iter_mut().zip(&d.imfs[k * n..(k + 1) * n]) {
+                        *s += gain * c;
+                    }
+                }
+                for (s, r) in sum.iter_mut().zip(&d.residual) {
+                    *s += residual * r;
+                }
+                sum
+            })
+            .collect();
+        let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
+        let positions = self
+            .signal
+            .positions(&slices)
+            .map_err(|source| Error::Decompose {
+                path: self.loaded.path.clone().unwrap_or_default(),
+                source,
+            })?;
+        Ok(TriangleSoup::new(positions, self.mesh.triangles().to_vec()))
+    }
+}

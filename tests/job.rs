@@ -1,0 +1,83 @@
+//! The library's whole job (`empiquency::job`): the command line's defaults, one
+//! error type that says what failed and whether the input is at fault, and a
+//! result that saves and reconstructs.
+
+use std::path::Path;
+
+use empiquency::job::{Error, Event, Options, Preset, SignalSource, decompose_file};
+
+fn data(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data")
+        .join(name)
+}
+
+#[test]
+fn the_job_decomposes_reports_progress_and_reconstructs_the_input() {
+    let mut phases = Vec::new();
+    let mut sifts = 0;
+    let mut ready = None;
+    let job = decompose_file(
+        data("planet-small.obj"),
+        &Options::default(),
+        Some(&mut |e: &Event| match e {
+            Event::Phase(p) => phases.push(*p),
+            Event::Sift(_) => sifts += 1,
+            Event::Ready { vertices, .. } => ready = Some(*vertices),
+            _ => {}
+        }),
+    )
+    .unwrap();
+    assert_eq!(ready, Some(job.mesh.vertex_count()));
+    assert_eq!(
+        phases,
+        ["parametrising onto the sphere", "preparing the envelopes"]
+    );
+    let d = &job.decompositions[0];
+    let total: u32 = d.diagnostics.iter().map(|g| g.sifts).sum();
+    assert_eq!(sifts, total as usize);
+    // All gains 1: the input back, to the reconstruction error.
+    let same = job.reconstruct(&vec![1.0; job.imf_count()], 1.0).unwrap();
+    let worst = same
+        .positions
+        .iter()
+        .zip(job.mesh.positions())
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0f64, f64::max);
+    assert!(worst < 1e-12, "{worst}");
+    // The residual alone is another surface.
+    let coarse = job.reconstruct(&[], 1.0).unwrap();
+    assert_ne!(coarse.positions, same.positions);
+}
+
+#[test]
+fn errors_name_the_file_and_tell_input_faults_from_system_faults() {
+    let missing = decompose_file(data("no-such.obj"), &Options::default(), None).unwrap_err();
+    assert!(matches!(missing, Error::Read(_)), "{missing}");
+    assert!(!missing.is_invalid_input());
+    assert!(missing.to_string().contains("no-such.obj"), "{missing}");
+
+    let options = Options {
+        signal: SignalSource::Property("thickness".into()),
+        ..Options::default()
+    };
+    let e = decompose_file(data("planet-small.obj"), &options, None).unwrap_err();
+    assert!(e.is_invalid_input());
+    assert!(
+        e.to_string().contains("planet-small.obj") && e.to_string().contains("thickness"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_paper_preset_sets_its_method_and_sifting() {
+    let o = Options::preset(Preset::Paper);
+    assert_eq!(o.param.method, empiquency::sphere::Method::Relax);
+    assert_eq!(o.emd.max_imfs, 11);
+    assert_eq!(
+        o.emd.max_solver_memory,
+        Options::default().emd.max_solver_memory
+    );
+    assert_eq!("paper".parse::<Preset>(), Ok(Preset::Paper));
+    assert!("mozart".parse::<Preset>().is_err());
+}
