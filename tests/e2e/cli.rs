@@ -891,3 +891,56 @@ fn each_channel_of_an_xyz_file_reads_the_selection_against_its_own_count() {
     expect(0, &["export", &emq, "-o", &path("x.csv")]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// FNV-1a, 64 bits: enough to notice any changed byte.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The numbers a user gets are locked: `decompose` with default options then
+/// `export .npy`, on the bundled planet and three corpus meshes, must give these
+/// bytes. The hashes were taken before the pipeline moved into the library, so
+/// the move (and any later refactoring) changed no bit. A change of method that
+/// changes the numbers on purpose updates them, and says so in its commit.
+#[test]
+fn the_npy_exports_are_locked_bit_for_bit() {
+    let mut meshes = vec![("planet", data("planet.obj"), 0x1261_16e8_61c2_3d9a_u64)];
+    for (name, relative, hash) in [
+        (
+            "david",
+            "genus0/spherical-conformal-map/david.obj",
+            0x15cd_3cc2_2c4c_dde3_u64,
+        ),
+        (
+            "spot_low_resolution",
+            "genus0/odedstein-meshes/spot_low_resolution.obj",
+            0xeb21_650c_b7ba_c996,
+        ),
+        (
+            "cheburashka",
+            "genus0/common-3d-test-models/cheburashka.obj",
+            0xc488_3222_94f5_30e5,
+        ),
+    ] {
+        if let Some(path) = shared(relative) {
+            meshes.push((name, path, hash));
+        }
+    }
+    let dir = temp_dir("npy-lock");
+    for (name, mesh, expected) in meshes {
+        let emq = dir.join(format!("{name}.emq")).display().to_string();
+        let npy = dir.join(format!("{name}.npy")).display().to_string();
+        let out = empiq(&["decompose", &mesh, "-o", &emq, "--quiet"]);
+        assert!(out.status.success(), "{name}: {}", stderr(&out));
+        let out = empiq(&["export", &emq, "-o", &npy, "--quiet"]);
+        assert!(out.status.success(), "{name}: {}", stderr(&out));
+        let hash = fnv1a(&std::fs::read(&npy).unwrap());
+        assert_eq!(
+            hash, expected,
+            "{name}: .npy hash {hash:#x}, locked {expected:#x}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
