@@ -3,7 +3,7 @@
 //! radius signal and for sparser constraint sets, and for sets of at most
 //! `ITERATIVE_FEW_CONSTRAINTS` the Green's-function path as well.
 //!
-//! `cargo run --release --example iterative_probe -- MESH [STRIDE...]`; with
+//! `cargo run --release -p xtask --example iterative_probe -- MESH [STRIDE...]`; with
 //! `PROBE_SUBDIVIDE=N` the mesh is midpoint-subdivided N times first (as the scaling
 //! benchmarks do), with `PROBE_NOISE=AMPLITUDE:SEED` radial noise is added then
 //! (`shapes::with_radial_noise`; the scaling benchmarks use `0.2:0xE3B1C02026`), with
