@@ -4,7 +4,7 @@
 //! per-process high-water mark, so it is only meaningful in a fresh process.
 //!
 //! ```text
-//! cargo run --release -p empiq-sphere --example million -- [MESH] [SUBDIVISIONS] [amd|nd] [SOUTH_FRACTION]
+//! cargo run --release -p xtask --example million -- [MESH] [SUBDIVISIONS] [amd|nd] [SOUTH_FRACTION]
 //! ```
 //!
 //! Default: `../shared/data/genus0/vtk-data/turbineblade.ply` midpoint-subdivided
@@ -27,11 +27,7 @@ fn vm_hwm_mib() -> Option<f64> {
 fn main() {
     let mut args = std::env::args().skip(1);
     let path = args.next().map(PathBuf::from).unwrap_or_else(|| {
-        let mut dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-        while !dir.join("Cargo.lock").exists() {
-            assert!(dir.pop(), "no Cargo.lock above the crate");
-        }
-        dir.join("../shared/data/genus0/vtk-data/turbineblade.ply")
+        empiquency::corpus::shared_data_dir().join("genus0/vtk-data/turbineblade.ply")
     });
     let subdivisions: usize = args
         .next()

@@ -23,11 +23,7 @@ use empiq_mesh::{SphereMesh, shapes};
 use empiq_sphere::{ParamOptions, parametrize};
 
 fn data_dir() -> PathBuf {
-    let mut dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    while !dir.join("Cargo.lock").exists() {
-        assert!(dir.pop(), "no Cargo.lock above the crate");
-    }
-    dir.join("../shared/data/genus0")
+    empiquency::corpus::shared_data_dir().join("genus0")
 }
 
 fn load(path: &std::path::Path) -> SphereMesh {

@@ -2,7 +2,7 @@
 //! for choosing and checking its defaults.
 //!
 //! ```text
-//! cargo run --release -p empiq-sphere --example relax_probe -- [--central] [--jacobi] [--max-iters N] [--tolerance T] [--eta E] MESH...
+//! cargo run --release -p xtask --example relax_probe -- [--central] [--jacobi] [--max-iters N] [--tolerance T] [--eta E] MESH...
 //! ```
 
 use std::time::Instant;
