@@ -575,7 +575,7 @@ impl Job {
         Ok(empiq_io::emq::write_emq(path, &self.to_emq(None)?)?)
     }
 
-    /// The mesh rebuilt from every channel's Σ_k gains[k]·IMF_k + residual·r, summed
+    /// The mesh rebuilt from every channel's Σ_k g_k·IMF_k + residual·r (g = `gains`), summed
     /// in IMF order then the residual (gain 1 everywhere gives the input back to
     /// the reconstruction error). Gains past a channel's last IMF are ignored;
     /// missing gains are 0. Fails for signals that are not positions (values,

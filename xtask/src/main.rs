@@ -2,7 +2,7 @@
 //!
 //! - `data`: regenerate the bundled meshes in `data/` ([`data`]);
 //! - `verify`: the whole pipeline over the datasets, checking what must hold ([`verify`]);
-//! - `bench`: the benchmarks, recorded in `docs/PERFORMANCE.md` ([`bench`]);
+//! - `bench`: the benchmarks, recorded in `docs/PERFORMANCE.md` ([`mod@bench`]);
 //! - `images`: regenerate the README's figures in `docs/images/` ([`images`]);
 //! - `tidy`: the house rules on docs, comments and manifests ([`tidy`]);
 //! - `paper`: rerun the paper's experiment and regenerate `docs/PAPER.md`'s figures and numbers ([`paper`]).

@@ -844,7 +844,7 @@ pub fn decompose(
 }
 
 /// Finds the maxima and minima of a per-vertex signal on the mesh (tie-break by
-/// vertex index, see [`crate::extrema`]).
+/// vertex index, see docs/EMD.md).
 pub fn find_extrema(mesh: &SphereMesh, h: &[f64]) -> Result<crate::Extrema, EmdError> {
     check_signal(h, mesh.vertex_count(), "signal")?;
     let adjacency = Adjacency::from_mesh(mesh);

@@ -26,7 +26,7 @@ pub struct Channel {
 /// How channel values map back to vertex positions.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SignalGeometry {
-    /// v_i = centre + r_i · directions[i], one channel r.
+    /// v_i = centre + r_i · u_i with u_i = `directions[i]`, one channel r.
     Radial {
         /// The centre c.
         centre: Vec3,

@@ -64,7 +64,7 @@ pub struct EmdArgs {
     /// biharmonic: auto (default: direct up to 150,000 vertices, beyond it coarse on the sphere and iterative on the surface; never depends on the machine), direct (sparse Cholesky, exact), iterative (multigrid-preconditioned conjugate gradients, exact, O(V) memory) or coarse (approximate: solved on the extrema and a spread of about 50k vertices, interpolated to the rest; sphere domain only).
     #[arg(long)]
     pub solver: Option<BiharmonicSolver>,
-    /// Stopping rule: cauchy:T (default cauchy:0.2), rms:T, rms-rel:T, rms-mean:T, snumber:S, rilling[:t1,t2,a], fixed:N.
+    /// Stopping rule: cauchy:T (default cauchy:0.2), rms:T, rms-rel:T, rms-mean:T, snumber:S, rilling or rilling:t1,t2,a, fixed:N.
     #[arg(long)]
     pub stop: Option<StopRule>,
     /// Cap on sifts per IMF (reaching it is reported, not an error).

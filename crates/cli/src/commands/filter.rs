@@ -46,7 +46,7 @@ pub struct FilterArgs {
     /// IMFs to smooth: 1-6, 1..3, 2,4 (numbered from 1, finest) [default: the finest six, or all if fewer].
     #[arg(long, value_name = "RANGE")]
     pub imfs: Option<String>,
-    /// Smoothing steps and step size, ITERS[:LAMBDA] with LAMBDA in (0, 1] (default 0.5).
+    /// Smoothing steps and step size, ITERS or ITERS:LAMBDA, with LAMBDA in (0, 1] (default 0.5).
     #[arg(long, value_name = "ITERS[:LAMBDA]", default_value = "10", value_parser = parse_laplacian)]
     pub laplacian: (usize, f64),
 }

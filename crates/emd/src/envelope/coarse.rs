@@ -211,7 +211,7 @@ impl CoarseDomain {
         self.spacing
     }
 
-    /// Smoothing steps after each interpolation: [`SMOOTHING_PER_SPACING`] × d, none
+    /// Smoothing steps after each interpolation: `SMOOTHING_PER_SPACING` × d, none
     /// when every vertex is in the background.
     pub fn smoothing_steps(&self) -> usize {
         if self.spacing > 1 {

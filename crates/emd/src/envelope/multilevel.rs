@@ -413,7 +413,7 @@ impl ConstrainedCycle {
     /// λ_max(D⁻¹A)). Obtuse triangles make the Gershgorin bound loose (4.2× the
     /// estimate on igea's sphere), and a smoother tuned to a spectrum four times too
     /// wide barely touches the middle of the real one. An estimate can still fall
-    /// short; [`Self::use_gershgorin_bounds`] is the fallback that cannot.
+    /// short; `use_gershgorin_bounds` is the fallback that cannot.
     pub fn constrain(&mut self, hierarchy: &Hierarchy, vertices: &[u32]) -> Result<(), EmdError> {
         self.constraints.replace(vertices);
         let fine = &hierarchy.fine;

@@ -16,7 +16,7 @@ pub const MAGIC: [u8; 8] = [0x89, b'E', b'M', b'Q', b'\r', b'\n', 0x1a, b'\n'];
 /// The major format version this build writes and reads.
 pub const FORMAT_MAJOR: u16 = 1;
 /// The highest minor format version this build writes (it reads every 1.x). It
-/// writes the lowest minor that holds a file's contents ([`minor_for`]).
+/// writes the lowest minor that holds a file's contents (`minor_for`).
 pub const FORMAT_MINOR: u16 = 3;
 
 /// The lowest minor version that holds `file` (`docs/emq-format.md`): 1.3 added
