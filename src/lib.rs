@@ -1,10 +1,10 @@
 //! empiquency: empirical mode decomposition of closed genus-0 triangle meshes.
 //!
-//! This crate re-exports the layers, from the bottom up, and defines the
-//! meshes bundled in `data/` and the manifest-driven test corpora. Its `tests/` folder holds the end-to-end tests.
+//! This crate re-exports the layers, from the bottom up, runs the whole job as
+//! one call ([`job`]), and defines the meshes bundled in `data/`. Its `tests/`
+//! folder holds the end-to-end tests.
 
 pub mod bundled;
-pub mod corpus;
 pub mod job;
 
 pub use job::{Error, Job, Options, decompose_file};

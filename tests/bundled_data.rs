@@ -1,7 +1,7 @@
 //! `data/` holds only what the project generates, exactly as it generates it.
 
+use empiq_corpus::workspace_root;
 use empiquency::bundled::{BUNDLED, bundled_bytes};
-use empiquency::corpus::workspace_root;
 use empiquency::mesh::SphereMesh;
 
 #[test]

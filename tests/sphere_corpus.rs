@@ -8,49 +8,13 @@
 //! The corpus is `../shared/data` next to the workspace root; without it the
 //! test prints a notice and passes, except under `CI=true`, where it fails.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
+use empiq_corpus::{Expect, shared_corpus_for_tests};
 use empiq_mesh::{SphereMesh, weld};
 use empiq_sphere::{ParamOptions, parametrize};
 
 const DEBUG_VERTEX_LIMIT: usize = 20_000;
-
-fn workspace_root() -> PathBuf {
-    let mut dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    while !dir.join("Cargo.lock").exists() {
-        assert!(
-            dir.pop(),
-            "no Cargo.lock above {}",
-            env!("CARGO_MANIFEST_DIR")
-        );
-    }
-    dir
-}
-
-/// One manifest row we use: path, vertex count and whether it needs welding.
-struct Entry {
-    path: String,
-    vertices: usize,
-    weld: bool,
-}
-
-fn accepted_entries(manifest: &str) -> Vec<Entry> {
-    manifest
-        .lines()
-        .skip(1)
-        .filter_map(|line| {
-            let cols: Vec<&str> = line.split('\t').collect();
-            if cols.len() < 6 || !cols[5].starts_with("accept") {
-                return None;
-            }
-            Some(Entry {
-                path: cols[0].to_owned(),
-                vertices: cols[2].parse().unwrap_or(usize::MAX),
-                weld: cols[5] == "accept-after-weld",
-            })
-        })
-        .collect()
-}
 
 fn load(path: &Path, weld_first: bool) -> SphereMesh {
     let soup = empiq_io::read_mesh(path)
@@ -62,23 +26,17 @@ fn load(path: &Path, weld_first: bool) -> SphereMesh {
 
 #[test]
 fn every_accepted_corpus_mesh_maps_without_flips() {
-    let data = workspace_root().join("../shared/data");
-    let manifest_path = data.join("MANIFEST.tsv");
-    let Ok(manifest) = std::fs::read_to_string(&manifest_path) else {
-        assert!(
-            std::env::var("CI").as_deref() != Ok("true"),
-            "CI=true but the corpus is missing: {}",
-            manifest_path.display()
-        );
-        eprintln!(
-            "notice: {} not found, corpus test skipped",
-            manifest_path.display()
-        );
+    let Some(corpus) = shared_corpus_for_tests("every_accepted_corpus_mesh_maps_without_flips")
+    else {
         return;
     };
     let everything =
         std::env::var("EMPIQ_FULL_CORPUS").as_deref() == Ok("1") || !cfg!(debug_assertions);
-    let entries = accepted_entries(&manifest);
+    let entries: Vec<_> = corpus
+        .entries
+        .iter()
+        .filter(|e| e.expect != Expect::Reject)
+        .collect();
     assert!(
         entries.len() >= 20,
         "the manifest lists only {} accept meshes",
@@ -90,13 +48,13 @@ fn every_accepted_corpus_mesh_maps_without_flips() {
         if !everything && entry.vertices >= DEBUG_VERTEX_LIMIT {
             continue;
         }
-        let mesh = load(&data.join(&entry.path), entry.weld);
+        let mesh = load(&corpus.file(entry), entry.expect == Expect::AcceptAfterWeld);
         let map = parametrize(&mesh, &ParamOptions::default())
-            .unwrap_or_else(|e| panic!("{}: {e}", entry.path));
+            .unwrap_or_else(|e| panic!("{}: {e}", entry.path.display()));
         let r = &map.report;
         eprintln!(
             "{}: {} vertices, {} ({} used), {} flips, mean angle {:.3}°, {:.2} s",
-            entry.path,
+            entry.path.display(),
             mesh.vertex_count(),
             r.requested,
             r.method,
@@ -108,12 +66,14 @@ fn every_accepted_corpus_mesh_maps_without_flips() {
         assert!(
             map.positions.iter().all(|p| (p.norm() - 1.0).abs() < 1e-9),
             "{}",
-            entry.path
+            entry.path.display()
         );
         if r.quality.flipped_triangles != 0 {
             failures.push(format!(
                 "{}: {} flips ({:?})",
-                entry.path, r.quality.flipped_triangles, r.diagnostics
+                entry.path.display(),
+                r.quality.flipped_triangles,
+                r.diagnostics
             ));
         }
         checked += 1;

@@ -28,17 +28,8 @@ fn data(name: &str) -> String {
 
 /// The shared corpus folder, or `None` (with a notice) when absent outside CI.
 fn shared(relative: &str) -> Option<String> {
-    let dir = root().join("../shared/data");
-    if dir.join("MANIFEST.tsv").exists() {
-        return Some(dir.join(relative).display().to_string());
-    }
-    assert!(
-        std::env::var("CI").as_deref() != Ok("true"),
-        "the shared corpus is missing at {} and CI=true",
-        dir.display()
-    );
-    eprintln!("notice: skipped: no shared corpus at {}", dir.display());
-    None
+    empiq_corpus::shared_data_for_tests(relative)
+        .map(|dir| dir.join(relative).display().to_string())
 }
 
 fn stderr(o: &Output) -> String {

@@ -23,7 +23,7 @@ use empiq_mesh::{SphereMesh, shapes};
 use empiq_sphere::{ParamOptions, parametrize};
 
 fn data_dir() -> PathBuf {
-    empiquency::corpus::shared_data_dir().join("genus0")
+    empiq_corpus::shared_data_dir().join("genus0")
 }
 
 fn load(path: &std::path::Path) -> SphereMesh {

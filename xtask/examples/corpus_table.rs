@@ -16,9 +16,9 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use empiq_corpus::shared_data_dir;
 use empiq_mesh::{SphereMesh, weld};
 use empiq_sphere::{Method, ParamOptions, parametrize};
-use empiquency::corpus::shared_data_dir;
 
 const START: &str = "<!-- corpus-table:start -->";
 const END: &str = "<!-- corpus-table:end -->";

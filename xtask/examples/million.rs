@@ -27,7 +27,7 @@ fn vm_hwm_mib() -> Option<f64> {
 fn main() {
     let mut args = std::env::args().skip(1);
     let path = args.next().map(PathBuf::from).unwrap_or_else(|| {
-        empiquency::corpus::shared_data_dir().join("genus0/vtk-data/turbineblade.ply")
+        empiq_corpus::shared_data_dir().join("genus0/vtk-data/turbineblade.ply")
     });
     let subdivisions: usize = args
         .next()

@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 
 /// Writes every bundled mesh into `data/` atomically.
 pub fn run() -> Result<()> {
-    let dir = empiquency::corpus::workspace_root().join("data");
+    let dir = empiq_corpus::workspace_root().join("data");
     std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
     for mesh in &empiquency::bundled::BUNDLED {
         let bytes = empiquency::bundled::bundled_bytes(mesh)?;

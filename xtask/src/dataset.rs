@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
-use empiquency::corpus::{Corpus, Entry, Expect, shared_data_dir, workspace_root};
+use empiq_corpus::{Corpus, Entry, Expect, shared_data_dir, workspace_root};
 
 /// A named corpus.
 pub struct Dataset {
@@ -73,6 +73,7 @@ pub fn bundled() -> Result<Dataset> {
                 genus: "0".to_owned(),
                 expect: Expect::Accept,
                 reject_reason: "-".to_owned(),
+                notes: String::new(),
             }
         })
         .collect();

@@ -52,17 +52,17 @@ fn main() -> Result<ExitCode> {
         }
         Some("images") => {
             rest.finish(USAGE)?;
-            images::run(&empiquency::corpus::workspace_root())?;
+            images::run(&empiq_corpus::workspace_root())?;
             Ok(ExitCode::SUCCESS)
         }
         Some("paper") => {
             rest.finish(USAGE)?;
-            paper::run(&empiquency::corpus::workspace_root())?;
+            paper::run(&empiq_corpus::workspace_root())?;
             Ok(ExitCode::SUCCESS)
         }
         Some("tidy") => {
             rest.finish(USAGE)?;
-            tidy::run(&empiquency::corpus::workspace_root())?;
+            tidy::run(&empiq_corpus::workspace_root())?;
             Ok(ExitCode::SUCCESS)
         }
         Some("verify") => verify::run(rest),

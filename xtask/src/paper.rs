@@ -67,7 +67,7 @@ pub fn run(root: &Path) -> Result<()> {
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let binary = target.join("release").join("empiq");
-    let mesh = empiquency::corpus::shared_data_dir().join(STAND_IN);
+    let mesh = empiq_corpus::shared_data_dir().join(STAND_IN);
     if !mesh.exists() {
         bail!("the stand-in mesh {} is missing", mesh.display());
     }

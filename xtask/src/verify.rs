@@ -26,7 +26,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use empiquency::corpus::{Corpus, Entry, Expect};
+use empiq_corpus::{Corpus, Entry, Expect};
 use empiquency::emd::{Decomposition, EmdOptions, Signal, decompose};
 use empiquency::io::emq::{self, EmqFile, Provenance};
 use empiquency::mesh::{SphereMesh, analyze, geometry::bounding_box_diagonal, weld};

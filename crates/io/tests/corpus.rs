@@ -4,57 +4,16 @@
 //!
 //! Skips with a notice when the corpus is absent; fails under CI=true.
 
-mod common;
-
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
+use empiq_corpus::{Corpus, Entry, Expect, shared_data_for_tests};
 use empiq_io::{LoadedMesh, read_mesh};
 use empiq_mesh::{SphereMesh, TriangleSoup, weld};
 
-/// One manifest row, by column name.
-struct Row {
-    path: String,
-    vertices: usize,
-    faces: usize,
-    expect: String,
-    reason: String,
-    notes: String,
-}
-
-fn manifest(data: &Path) -> Vec<Row> {
-    let text =
-        std::fs::read_to_string(data.join("MANIFEST.tsv")).expect("MANIFEST.tsv is readable");
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().expect("a header line").split('\t').collect();
-    let col = |name: &str| {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .unwrap_or_else(|| panic!("manifest has no {name} column"))
-    };
-    let (path, vertices, faces, expect, reason, notes) = (
-        col("path"),
-        col("vertices"),
-        col("faces"),
-        col("expect"),
-        col("reject_reason"),
-        col("notes"),
-    );
-    lines
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            let f: Vec<&str> = l.split('\t').collect();
-            Row {
-                path: f[path].to_owned(),
-                vertices: f[vertices].parse().expect("vertex count"),
-                faces: f[faces].parse().expect("face count"),
-                expect: f[expect].to_owned(),
-                reason: f[reason].to_owned(),
-                notes: f[notes].to_owned(),
-            }
-        })
-        .collect()
+/// The manifest's rows.
+fn manifest(data: &Path) -> Vec<Entry> {
+    Corpus::open(data).unwrap_or_else(|e| panic!("{e}")).entries
 }
 
 /// The phrases the validation error must contain for a manifest reason.
@@ -92,83 +51,83 @@ fn counts(soup: &TriangleSoup) -> (usize, usize) {
 }
 
 /// Checks one row; returns a description of each failure.
-fn check_row(data: &Path, row: &Row) -> Vec<String> {
+fn check_row(data: &Path, row: &Entry) -> Vec<String> {
     let mut failures = Vec::new();
+    let path = row.path.display();
     let mesh = match read_mesh(data.join(&row.path)) {
         Ok(m) => m,
-        Err(e) => return vec![format!("{}: does not load: {e}", row.path)],
+        Err(e) => return vec![format!("{path}: does not load: {e}")],
     };
     let expected = (row.vertices, row.faces);
     if counts(&mesh.soup) != expected {
         failures.push(format!(
             "{}: counts {:?}, manifest {expected:?}",
-            row.path,
+            path,
             counts(&mesh.soup)
         ));
     }
-    match row.expect.as_str() {
-        "accept" => {
+    match row.expect {
+        Expect::Accept => {
             if let Err(e) = SphereMesh::from_soup(mesh.soup) {
-                failures.push(format!("{}: rejected: {e}", row.path));
+                failures.push(format!("{}: rejected: {e}", path));
             }
         }
-        "reject" => {
-            let phrases = expected_phrases(&row.reason);
+        Expect::Reject => {
+            let phrases = expected_phrases(&row.reject_reason);
             if phrases.is_empty() {
                 failures.push(format!(
                     "{}: no phrase known for reason {:?}; extend expected_phrases",
-                    row.path, row.reason
+                    path, row.reject_reason
                 ));
             }
             match SphereMesh::from_soup(mesh.soup) {
                 Ok(_) => failures.push(format!(
                     "{}: accepted, but the manifest says {:?}",
-                    row.path, row.reason
+                    path, row.reject_reason
                 )),
                 Err(e) => {
                     let msg = e.to_string();
                     for p in phrases.iter().filter(|p| !msg.contains(p.as_str())) {
-                        failures.push(format!("{}: error lacks {p:?}: {msg}", row.path));
+                        failures.push(format!("{}: error lacks {p:?}: {msg}", path));
                     }
                 }
             }
         }
-        "accept-after-weld" => {
+        Expect::AcceptAfterWeld => {
             let (welded, report) = weld(&mesh.soup, 0.0);
             if SphereMesh::from_soup(mesh.soup).is_ok() {
                 failures.push(format!(
                     "{}: the unwelded soup validated; the reader must not weld",
-                    row.path
+                    path
                 ));
             }
             match welded_vertex_count(&row.notes) {
                 Some(n) if n == welded.vertex_count() => {}
                 other => failures.push(format!(
                     "{}: {} vertices after welding ({report:?}), notes say {other:?}",
-                    row.path,
+                    path,
                     welded.vertex_count()
                 )),
             }
             if welded.face_count() != row.faces {
                 failures.push(format!(
                     "{}: welding left {} faces of {}",
-                    row.path,
+                    path,
                     welded.face_count(),
                     row.faces
                 ));
             }
             if let Err(e) = SphereMesh::from_soup(welded) {
-                failures.push(format!("{}: rejected after weld: {e}", row.path));
+                failures.push(format!("{}: rejected after weld: {e}", path));
             }
         }
-        other => failures.push(format!("{}: unknown expect value {other:?}", row.path)),
     }
     failures
 }
 
 #[test]
 fn every_manifest_row_loads_with_its_counts_and_verdict() {
-    let Some(data) = common::shared_data() else {
+    let Some(data) = shared_data_for_tests("io corpus") else {
         return;
     };
     let rows = manifest(&data);
@@ -218,7 +177,7 @@ fn load(data: &Path, rel: &str) -> LoadedMesh {
 
 #[test]
 fn igea_strips_decode_to_the_triangle_list() {
-    let Some(data) = common::shared_data() else {
+    let Some(data) = shared_data_for_tests("io corpus") else {
         return;
     };
     let strips = load(&data, "genus0/common-3d-test-models/igea.ply");
@@ -257,7 +216,7 @@ fn count_lines(path: &Path, prefix: &str) -> usize {
 
 #[test]
 fn uv_seams_do_not_split_vertices() {
-    let Some(data) = common::shared_data() else {
+    let Some(data) = shared_data_for_tests("io corpus") else {
         return;
     };
     for (rel, vertices) in [
@@ -288,7 +247,7 @@ fn corners(
 fn corpus_files(data: &Path, extension: &str) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = manifest(data)
         .into_iter()
-        .map(|r| data.join(r.path))
+        .map(|r| data.join(&r.path))
         .filter(|p| p.extension().is_some_and(|e| e == extension))
         .collect();
     files.sort();
@@ -297,7 +256,7 @@ fn corpus_files(data: &Path, extension: &str) -> Vec<PathBuf> {
 
 #[test]
 fn obj_reader_agrees_with_tobj_on_every_corpus_obj() {
-    let Some(data) = common::shared_data() else {
+    let Some(data) = shared_data_for_tests("io corpus") else {
         return;
     };
     let options = tobj::LoadOptions {
@@ -339,7 +298,7 @@ fn obj_reader_agrees_with_tobj_on_every_corpus_obj() {
 fn ply_reader_agrees_with_ply_rs_bw_on_every_corpus_ply() {
     use ply_rs_bw::parser::Parser;
     use ply_rs_bw::ply::{DefaultElement, Property};
-    let Some(data) = common::shared_data() else {
+    let Some(data) = shared_data_for_tests("io corpus") else {
         return;
     };
     let number = |p: &Property| match *p {

@@ -660,9 +660,7 @@ fn emq_file() -> Result<EmqFile> {
 
 /// Where the benchmark writes its `.emq` (on the disk of the workspace, not a tmpfs).
 fn emq_path() -> Result<std::path::PathBuf> {
-    let dir = empiquency::corpus::workspace_root()
-        .join("target")
-        .join("tmp");
+    let dir = empiq_corpus::workspace_root().join("target").join("tmp");
     std::fs::create_dir_all(&dir)?;
     Ok(dir.join(format!("xtask-bench-{}.emq", std::process::id())))
 }

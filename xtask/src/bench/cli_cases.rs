@@ -315,7 +315,7 @@ pub fn cli_band_600k(runs: usize) -> Result<Sample> {
 /// a measurement (time, IMF count, extrema per IMF), and the refusal when the
 /// relaxation leaves folds is an error of the case.
 pub fn cli_preset_paper(runs: usize) -> Result<Sample> {
-    let mesh = empiquency::corpus::shared_data_dir().join(super::cases::PAPER_STAND_IN);
+    let mesh = empiq_corpus::shared_data_dir().join(super::cases::PAPER_STAND_IN);
     let dir = scratch("preset-paper")?;
     let result = (|| {
         let mesh = mesh.display().to_string();

@@ -20,7 +20,7 @@ pub const NOISE_SEED: u64 = 0x00E3_B1C0_2026;
 
 /// Reads and validates a shared-corpus mesh (a path below `../shared/data`).
 pub fn corpus_soup(relative: &str) -> Result<TriangleSoup> {
-    let path = empiquency::corpus::shared_data_dir().join(relative);
+    let path = empiq_corpus::shared_data_dir().join(relative);
     Ok(empiquency::io::read_mesh(&path)
         .with_context(|| format!("benchmark mesh {}", path.display()))?
         .soup)

@@ -38,7 +38,7 @@ use std::process::{Command, ExitCode, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, anyhow, bail};
-use empiquency::corpus::workspace_root;
+use empiq_corpus::workspace_root;
 use serde_json::{Value, json};
 
 use crate::args::Args;

@@ -1,4 +1,6 @@
-//! Test corpora: folders of meshes described by a `MANIFEST.tsv`.
+//! Test corpora: folders of meshes described by a `MANIFEST.tsv`. Test support,
+//! not published: it depends on no other crate, so the tests of every layer can
+//! use it without pointing up the stack.
 //!
 //! The shared corpus of real meshes lives outside the repository (at
 //! `../shared/data` from the workspace root) and is never copied into it. Tests,
@@ -36,6 +38,8 @@ pub struct Entry {
     pub expect: Expect,
     /// Why a `reject` mesh is refused (`-` otherwise).
     pub reject_reason: String,
+    /// The free-text notes column ("" when the manifest has none).
+    pub notes: String,
 }
 
 /// A parsed manifest with the folder it describes.
@@ -71,6 +75,7 @@ impl Corpus {
             column("expect")?,
             column("reject_reason")?,
         );
+        let c_notes = header.iter().position(|h| *h == "notes");
         let mut entries = Vec::new();
         for (i, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
             let cells: Vec<&str> = line.split('\t').collect();
@@ -104,6 +109,9 @@ impl Corpus {
                 genus: cell(c_genus)?.to_owned(),
                 expect,
                 reject_reason: cell(c_reason)?.to_owned(),
+                notes: c_notes
+                    .and_then(|c| cells.get(c))
+                    .map_or_else(String::new, |n| (*n).to_owned()),
             });
         }
         Ok(Corpus { root, entries })
@@ -129,12 +137,12 @@ pub fn shared_data_dir() -> PathBuf {
     workspace_root().join("..").join("shared").join("data")
 }
 
-/// The shared corpus, for tests. Absent: prints a notice and returns `None`,
-/// or panics when the environment variable `CI` is `true` (CI always has it).
-pub fn shared_corpus_for_tests(test: &str) -> Option<Corpus> {
+/// The shared corpus folder, for tests. Absent: prints a notice and returns
+/// `None`, or panics when the environment variable `CI` is `true` (CI always has it).
+pub fn shared_data_for_tests(test: &str) -> Option<PathBuf> {
     let dir = shared_data_dir();
     if dir.join("MANIFEST.tsv").exists() {
-        return Some(Corpus::open(&dir).unwrap_or_else(|e| panic!("{e}")));
+        return Some(dir);
     }
     if std::env::var("CI").is_ok_and(|v| v == "true") {
         panic!(
@@ -142,9 +150,19 @@ pub fn shared_corpus_for_tests(test: &str) -> Option<Corpus> {
             dir.display()
         );
     }
-    eprintln!(
+    // Straight to the stderr handle: the test harness captures `eprintln!`,
+    // and a skip that nobody sees would look like a pass.
+    use std::io::Write;
+    let _ = writeln!(
+        std::io::stderr(),
         "notice: {test} skipped: no shared corpus at {}",
         dir.display()
     );
     None
+}
+
+/// The shared corpus with its manifest parsed, for tests (see
+/// [`shared_data_for_tests`]).
+pub fn shared_corpus_for_tests(test: &str) -> Option<Corpus> {
+    shared_data_for_tests(test).map(|dir| Corpus::open(&dir).unwrap_or_else(|e| panic!("{e}")))
 }
