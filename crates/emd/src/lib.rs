@@ -11,6 +11,20 @@
 //! ≤ 1e-12·max|x|), deterministic (bit-identical for any rayon pool size) and
 //! invariant under rotations of mesh and sphere.
 //!
+//! ```
+//! use empiq_emd::{EmdOptions, Signal, decompose};
+//! use empiq_mesh::{SphereMesh, shapes};
+//!
+//! // A bumpy sphere: the planet's vertices, mapped radially onto the unit sphere.
+//! let mesh = SphereMesh::from_soup(shapes::planet(3, 7)).unwrap();
+//! let sphere: Vec<_> = mesh.positions().iter().map(|p| p.normalize()).collect();
+//! let radius = Signal::radius(&mesh, None).unwrap();
+//! let x = &radius.channels[0].values;
+//! let d = decompose(&mesh, &sphere, x, &EmdOptions::default(), &mut |_| {}).unwrap();
+//! assert!(d.imf_count() >= 1);
+//! assert!(d.reconstruction_error <= 1e-12 * x.iter().fold(0.0f64, |m, v| m.max(v.abs())));
+//! ```
+//!
 //! This crate does no IO and defines no wire format; the io crate converts.
 
 mod decompose;

@@ -5,6 +5,19 @@
 //! topology assumed, writers turn a soup back into bytes. Validation into a
 //! closed genus-0 mesh is the caller's next step (`empiq_mesh::SphereMesh::from_soup`).
 //!
+//! ```
+//! use empiq_io::{MeshFormat, read_mesh_from_bytes};
+//!
+//! let obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+//! let tetrahedron = read_mesh_from_bytes(obj, MeshFormat::Obj, "tetra.obj").unwrap();
+//! assert_eq!(tetrahedron.soup.vertex_count(), 4);
+//! assert!(empiq_mesh::SphereMesh::from_soup(tetrahedron.soup).is_ok());
+//!
+//! // Errors name the file and the line.
+//! let broken = read_mesh_from_bytes(b"v 0 0 nan\n", MeshFormat::Obj, "bad.obj").unwrap_err();
+//! assert!(broken.to_string().contains("bad.obj"));
+//! ```
+//!
 //! # Formats
 //!
 //! | format | read | write | notes |

@@ -11,6 +11,23 @@
 //! [`render_grid`], which lays panels out with titles and colour bars and
 //! returns an [`Image`] that encodes to PNG.
 //!
+//! ```
+//! use empiq_mesh::shapes;
+//! use empiq_render::{Colouring, Panel, RenderOptions, render_panel};
+//!
+//! let ico = shapes::icosphere(2);
+//! let height: Vec<f64> = ico.positions.iter().map(|p| p.z).collect();
+//! let panel = Panel::new(
+//!     &ico.positions,
+//!     &ico.triangles,
+//!     Colouring::diverging(&height, None).unwrap(),
+//!     "z",
+//! );
+//! let image = render_panel(&panel, 128, 128, &RenderOptions::default()).unwrap();
+//! assert_eq!((image.width(), image.height()), (128, 128));
+//! assert!(image.encode_png().starts_with(b"\x89PNG"));
+//! ```
+//!
 //! # Conventions
 //!
 //! **Camera.** Orthographic. A [`View`] gives azimuth and elevation in degrees
