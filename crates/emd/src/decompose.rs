@@ -460,12 +460,12 @@ impl Decomposer {
     ) -> Result<Decomposition, EmdError> {
         match self.run_once(x, progress) {
             Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
+                envelope: EnvelopeKind::Biharmonic,
                 detail,
             }) if self.surface_fallback.is_some() => {
                 if self.options.solver == BiharmonicSolver::Coarse {
                     return Err(EmdError::SolverFailed {
-                        envelope: "biharmonic",
+                        envelope: EnvelopeKind::Biharmonic,
                         detail: format!(
                             "{detail}; the coarse solver needs the parameter sphere, so there is \
                              no surface fallback: use --solver auto, or --domain surface with \

@@ -54,8 +54,8 @@ pub enum EmdError {
          {limit} extrema (raise max_dense_extrema or use the biharmonic envelope)"
     )]
     TooManyExtrema {
-        /// Envelope name.
-        envelope: &'static str,
+        /// The envelope engine.
+        envelope: crate::EnvelopeKind,
         /// Number of extrema to interpolate.
         count: usize,
         /// The configured limit.
@@ -81,8 +81,8 @@ pub enum EmdError {
     /// A linear solve failed even after regularisation.
     #[error("the {envelope} envelope solve failed: {detail}")]
     SolverFailed {
-        /// Envelope name.
-        envelope: &'static str,
+        /// The envelope engine.
+        envelope: crate::EnvelopeKind,
         /// What failed.
         detail: String,
     },

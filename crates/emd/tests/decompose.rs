@@ -201,20 +201,20 @@ fn every_envelope_interpolates_exactly_at_its_vertices() {
     for (engine, tolerance) in &mut engines {
         let mut out = vec![f64::NAN; n];
         let fit = engine.fit(&ids, &values, &mut out).unwrap();
-        assert!(!fit.regularised, "{}", engine.name());
-        assert!(out.iter().all(|v| v.is_finite()), "{}", engine.name());
+        assert!(!fit.regularised, "{}", engine.kind());
+        assert!(out.iter().all(|v| v.is_finite()), "{}", engine.kind());
         for (&v, &z) in ids.iter().zip(&values) {
             assert!(
                 (out[v as usize] - z).abs() <= *tolerance * 3.0,
                 "{} at {v}: {} vs {z}",
-                engine.name(),
+                engine.kind(),
                 out[v as usize]
             );
         }
         // Away from the data the envelope is not trivially constant.
         let spread = out.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
             - out.iter().fold(f64::INFINITY, |m, v| m.min(*v));
-        assert!(spread > 0.5, "{}", engine.name());
+        assert!(spread > 0.5, "{}", engine.kind());
     }
 }
 
@@ -431,8 +431,8 @@ impl ExtremaMaking {
 }
 
 impl Envelope for ExtremaMaking {
-    fn name(&self) -> &'static str {
-        "extrema-making"
+    fn kind(&self) -> empiq_emd::EnvelopeKind {
+        empiq_emd::EnvelopeKind::Biharmonic
     }
 
     fn fit(

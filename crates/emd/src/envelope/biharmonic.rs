@@ -54,6 +54,7 @@ use super::green::{self, GreenCache, column_limit};
 use super::{ConstraintSet, Envelope, EnvelopeFit, check_range};
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
+use crate::options::EnvelopeKind;
 use crate::options::LaplacianKind;
 use crate::sparse::Csr;
 
@@ -164,7 +165,7 @@ impl BiharmonicOperator {
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| EmdError::SolverFailed {
-            envelope: "biharmonic",
+            envelope: EnvelopeKind::Biharmonic,
             detail: format!("symbolic Cholesky analysis: {e:?}"),
         })?;
         let pin_entry = col_ptr[0] as usize; // column 0 starts with its diagonal (rows ≥ 0, sorted)
@@ -245,7 +246,7 @@ impl BiharmonicOperator {
             self.numeric_factor(&values, par)
         });
         result.as_deref().map_err(|e| EmdError::SolverFailed {
-            envelope: "biharmonic",
+            envelope: EnvelopeKind::Biharmonic,
             detail: format!("Cholesky of the pinned operator: {e} (is the mesh connected?)"),
         })
     }
@@ -285,7 +286,7 @@ impl BiharmonicOperator {
         let factor =
             self.numeric_factor(&self.entry_q, par)
                 .map_err(|e| EmdError::SolverFailed {
-                    envelope: "biharmonic",
+                    envelope: EnvelopeKind::Biharmonic,
                     detail: format!("Cholesky of the reduced operator: {e}"),
                 })?;
         let llt = faer::sparse::linalg::cholesky::LltRef::new(&self.symbolic, &factor);
@@ -390,7 +391,7 @@ fn assembled_operators(
 pub(super) fn require_constraints(vertices: &[u32]) -> Result<(), EmdError> {
     if vertices.is_empty() {
         return Err(EmdError::SolverFailed {
-            envelope: "biharmonic",
+            envelope: EnvelopeKind::Biharmonic,
             detail: "no vertex to interpolate".to_owned(),
         });
     }
@@ -513,7 +514,7 @@ impl Biharmonic {
                 Default::default(),
             )
             .map_err(|e| EmdError::SolverFailed {
-                envelope: "biharmonic",
+                envelope: EnvelopeKind::Biharmonic,
                 detail: format!("numeric Cholesky: {e:?} (is the mesh connected?)"),
             })?;
         Ok(())
@@ -564,8 +565,8 @@ impl Biharmonic {
 }
 
 impl Envelope for Biharmonic {
-    fn name(&self) -> &'static str {
-        "biharmonic"
+    fn kind(&self) -> EnvelopeKind {
+        EnvelopeKind::Biharmonic
     }
 
     fn fit(

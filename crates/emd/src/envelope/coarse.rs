@@ -61,6 +61,7 @@ use super::biharmonic::require_constraints;
 use super::{BiharmonicOperator, BiharmonicSystem, Envelope, EnvelopeFit, check_range};
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
+use crate::options::EnvelopeKind;
 use crate::options::LaplacianKind;
 use crate::sparse::Csr;
 
@@ -398,8 +399,8 @@ fn vertex_gradients(points: &[Vec3], triangles: &[[u32; 3]], values: &[f64]) -> 
 }
 
 impl Envelope for CoarseBiharmonic {
-    fn name(&self) -> &'static str {
-        "biharmonic"
+    fn kind(&self) -> EnvelopeKind {
+        EnvelopeKind::Biharmonic
     }
 
     fn fit(
@@ -437,7 +438,7 @@ impl CoarseBiharmonic {
         let domain = &*self.domain;
         let local = &self.local;
         let failed = |detail: String| EmdError::SolverFailed {
-            envelope: "biharmonic",
+            envelope: EnvelopeKind::Biharmonic,
             detail: format!("coarse domain: {detail}"),
         };
         let points: Vec<Vec3> = subset.iter().map(|&v| domain.sphere[v as usize]).collect();

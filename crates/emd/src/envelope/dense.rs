@@ -48,11 +48,12 @@ use self::columns::{ColumnCache, EVAL_CHUNK, FillColumn, PointsSoa};
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::acos_fast;
+use crate::options::EnvelopeKind;
 
 /// A radial kernel φ and its polynomial drift, for [`DenseEnvelope`].
 pub trait Kernel: Send + Sync + Copy + Default + 'static {
     /// Envelope name.
-    const NAME: &'static str;
+    const KIND: EnvelopeKind;
     /// Number of drift terms: 1 (constant) or 4 (1, x, y, z).
     const DRIFT: usize;
     /// Size of the largest kernel value on the unit sphere, to scale the nugget.
@@ -69,7 +70,7 @@ pub trait Kernel: Send + Sync + Copy + Default + 'static {
 pub struct GreatCircleKernel;
 
 impl Kernel for GreatCircleKernel {
-    const NAME: &'static str = "kriging-linear";
+    const KIND: EnvelopeKind = EnvelopeKind::KrigingLinear;
     const DRIFT: usize = 1;
     const SCALE: f64 = std::f64::consts::PI;
     const ANTIPODAL_SINGULAR: bool = true;
@@ -84,7 +85,7 @@ impl Kernel for GreatCircleKernel {
 pub struct CubicChordKernel;
 
 impl Kernel for CubicChordKernel {
-    const NAME: &'static str = "rbf-cubic";
+    const KIND: EnvelopeKind = EnvelopeKind::RbfCubic;
     const DRIFT: usize = 4;
     const SCALE: f64 = 8.0;
     const ANTIPODAL_SINGULAR: bool = false;
@@ -460,8 +461,8 @@ pub(crate) fn antipodal_pairs(points: &[[f64; 3]]) -> usize {
 }
 
 impl<K: Kernel> Envelope for DenseEnvelope<K> {
-    fn name(&self) -> &'static str {
-        K::NAME
+    fn kind(&self) -> EnvelopeKind {
+        K::KIND
     }
 
     fn fit(
@@ -474,7 +475,7 @@ impl<K: Kernel> Envelope for DenseEnvelope<K> {
         debug_assert_eq!(out.len(), self.points.len());
         if vertices.len() > self.max_extrema {
             return Err(EmdError::TooManyExtrema {
-                envelope: K::NAME,
+                envelope: K::KIND,
                 count: vertices.len(),
                 limit: self.max_extrema,
             });
@@ -525,7 +526,7 @@ impl<K: Kernel> Envelope for DenseEnvelope<K> {
             }
         }
         Err(EmdError::SolverFailed {
-            envelope: K::NAME,
+            envelope: K::KIND,
             detail: format!(
                 "{} extrema: the system stayed singular with a nugget of {nugget:e}",
                 vertices.len()

@@ -25,6 +25,7 @@ use super::check_range;
 use super::dense::lu_solve;
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
+use crate::options::EnvelopeKind;
 
 /// Memory the column cache of one engine may use (k·V·8 bytes); lowers the limit on
 /// very large meshes (32 columns at a million vertices).
@@ -131,7 +132,7 @@ impl GreenCache {
             Par::Seq,
         ) {
             return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
+                envelope: EnvelopeKind::Biharmonic,
                 detail: format!("singular {m}x{m} Green's-function system"),
             });
         }

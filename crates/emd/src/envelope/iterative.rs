@@ -63,6 +63,7 @@ use super::renumber::Renumbering;
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, chunk_partials, dot};
+use crate::options::EnvelopeKind;
 use crate::options::LaplacianKind;
 use crate::sparse::Csr;
 
@@ -172,7 +173,7 @@ impl IterativeOperator {
                     .laplacian
                     .lock()
                     .map_err(|_| EmdError::SolverFailed {
-                        envelope: "biharmonic",
+                        envelope: EnvelopeKind::Biharmonic,
                         detail: "the Laplacian was poisoned by a panic".to_owned(),
                     })?
                     .take()
@@ -408,7 +409,7 @@ impl LaplaceGreen {
         match self.pcg.iterate(laplace, b_norm) {
             Ok((iterations, r)) => Ok((iterations, if b_norm > 0.0 { r / b_norm } else { 0.0 })),
             Err((iterations, r)) => Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
+                envelope: EnvelopeKind::Biharmonic,
                 detail: format!(
                     "the Laplacian solve of a Green's function stopped at relative \
                      residual {:.3e} after {iterations} iterations",
@@ -594,7 +595,7 @@ impl BiharmonicCg {
     ) -> EmdError {
         self.warm = false;
         EmdError::SolverFailed {
-            envelope: "biharmonic",
+            envelope: EnvelopeKind::Biharmonic,
             detail: format!(
                 "conjugate gradients stopped at relative residual {:.3e} after \
                  {iterations} iterations ({} constraints)",
@@ -686,7 +687,7 @@ impl BiharmonicCg {
         if let Some(i) = out.iter().position(|x| !x.is_finite()) {
             self.warm = false;
             return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
+                envelope: EnvelopeKind::Biharmonic,
                 detail: format!(
                     "conjugate gradients produced a non-finite value at vertex {}",
                     self.op.order.external(i)
@@ -704,8 +705,8 @@ impl BiharmonicCg {
 }
 
 impl Envelope for BiharmonicCg {
-    fn name(&self) -> &'static str {
-        "biharmonic"
+    fn kind(&self) -> EnvelopeKind {
+        EnvelopeKind::Biharmonic
     }
 
     fn fit(

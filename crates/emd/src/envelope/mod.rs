@@ -23,6 +23,7 @@ pub use dense::{
 pub use iterative::{BiharmonicCg, CgReport, ITERATIVE_FEW_CONSTRAINTS, IterativeOperator};
 
 use crate::error::EmdError;
+use crate::options::EnvelopeKind;
 
 /// ‖approximate − reference‖₂ / ‖reference‖₂ (0 when both are zero): how the
 /// envelopes of two engines for the same problem are compared (the iterative
@@ -60,7 +61,7 @@ pub(crate) fn check_range(out: &[f64], values: &[f64]) -> Result<(), EmdError> {
     {
         None => Ok(()),
         Some(i) => Err(EmdError::SolverFailed {
-            envelope: "biharmonic",
+            envelope: EnvelopeKind::Biharmonic,
             detail: format!(
                 "envelope value {} at vertex {i} is far outside the data range [{lo}, {hi}]: the \
                  operator is numerically singular (badly graded mesh)",
@@ -89,8 +90,8 @@ pub struct EnvelopeFit {
 /// `vertices[i]`. Implementations must be deterministic: the same call gives the same
 /// bits whatever the rayon pool size.
 pub trait Envelope: Send {
-    /// The engine's name, as accepted by `--envelope`.
-    fn name(&self) -> &'static str;
+    /// Which engine this is (its name is what `--envelope` accepts).
+    fn kind(&self) -> EnvelopeKind;
 
     /// Interpolates `values` at `vertices` into `out`.
     fn fit(

@@ -52,6 +52,7 @@ use rayon::prelude::*;
 use super::ConstraintSet;
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, dot};
+use crate::options::EnvelopeKind;
 use crate::sparse::Csr;
 
 /// Connection strength threshold θ of the aggregation. 0.06 since the intrinsic
@@ -178,7 +179,7 @@ impl Hierarchy {
         let coarsest = coarse.last().map_or(&operator, |c| &c.base).n_rows();
         if coarsest > MAX_DENSE_COARSEST {
             return Err(EmdError::SolverFailed {
-                envelope: "biharmonic",
+                envelope: EnvelopeKind::Biharmonic,
                 detail: format!(
                     "multigrid coarsening stalled at {coarsest} unknowns (the mesh graph has \
                      too few strong connections); use the direct solver"
@@ -587,7 +588,7 @@ impl ConstrainedCycle {
             a = assemble(1e-10 * scale);
             if !dense_cholesky(&mut a, n) {
                 return Err(EmdError::SolverFailed {
-                    envelope: "biharmonic",
+                    envelope: EnvelopeKind::Biharmonic,
                     detail: format!(
                         "the coarsest multigrid level ({n} unknowns) is not positive definite"
                     ),
