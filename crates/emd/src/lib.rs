@@ -34,8 +34,8 @@ mod extrema;
 mod numeric;
 mod options;
 mod signal;
+mod solver;
 mod solver_plan;
-mod sparse;
 
 pub use decompose::{
     Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, StopReason,

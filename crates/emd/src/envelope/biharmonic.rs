@@ -50,13 +50,13 @@ use faer::{Conj, MatMut, Side};
 use rayon::prelude::*;
 
 use super::dense::par_of;
-use super::green::{self, GreenCache, column_limit};
 use super::{ConstraintSet, Envelope, EnvelopeFit, check_range};
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
 use crate::options::EnvelopeKind;
 use crate::options::LaplacianKind;
-use crate::sparse::Csr;
+use crate::solver::green::{self, GreenCache, column_limit};
+use crate::solver::sparse::Csr;
 
 /// Q = Lᵀ M⁻¹ L of one mesh geometry with its symbolic Cholesky analysis.
 pub struct BiharmonicOperator {

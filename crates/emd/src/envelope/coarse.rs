@@ -63,7 +63,7 @@ use crate::error::EmdError;
 use crate::numeric::CHUNK;
 use crate::options::EnvelopeKind;
 use crate::options::LaplacianKind;
-use crate::sparse::Csr;
+use crate::solver::sparse::Csr;
 
 /// Target size of the background subset. Per fit the solve costs about 0.4 s at this
 /// size; at 14k vertices igea's envelopes were 7.7e-4 from the exact ones (relative

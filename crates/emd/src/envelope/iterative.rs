@@ -11,7 +11,7 @@
 //! multigrid's finest operator) and every product is one pass over it.
 //!
 //! The preconditioner: one V-cycle of the smoothed-aggregation multigrid of
-//! [`super::multilevel`] for Q_FF itself, with aggregates and prolongators taken from
+//! [`crate::solver::multilevel`] for Q_FF itself, with aggregates and prolongators taken from
 //! the Laplacian without its negative weights ([`positive_weight_guide`]; its kernel,
 //! the constants, Q shares), the prolongators' energy in Q then lowered over their
 //! pattern, and the constraints eliminated in the Galerkin coarse operators. Its
@@ -22,7 +22,7 @@
 //! conformal sphere (docs/decisions/012-iterative-multigrid-alternatives.md).
 //!
 //! Numbering: the operator renumbers its unknowns by reverse Cuthill–McKee
-//! ([`super::renumber`]) for the locality of its products and the shape of its
+//! ([`crate::solver::renumber`]) for the locality of its products and the shape of its
 //! aggregates; fits map the constraints in and the envelope out.
 //!
 //! Iteration: conjugate gradients on Q_FF, warm-started from the sifting loop's
@@ -35,7 +35,7 @@
 //! chunks, so the result is bit-identical for any rayon pool size.
 //!
 //! Few constraints (k ≤ [`ITERATIVE_FEW_CONSTRAINTS`], the last IMFs) take the
-//! Green's-function form of [`super::green`], as the direct engine does, because a few
+//! Green's-function form of [`crate::solver::green`], as the direct engine does, because a few
 //! point constraints barely pin a fourth-order operator and conjugate gradients on
 //! Q_FF then take hundreds of iterations. Here nothing of fourth order is solved.
 //! With A = −L (Q = A M⁻¹ A) let ŵ_v be the solution of A w = e_v − e_0 shifted to
@@ -57,15 +57,15 @@ use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
 use super::biharmonic::{BiharmonicSystem, require_constraints};
-use super::green::{self, GreenCache, column_limit};
-use super::multilevel::{ConstrainedCycle, ENERGY_STEPS, Hierarchy, PROLONGATOR_SMOOTHING};
-use super::renumber::Renumbering;
 use super::{Envelope, EnvelopeFit};
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, chunk_partials, dot};
 use crate::options::EnvelopeKind;
 use crate::options::LaplacianKind;
-use crate::sparse::Csr;
+use crate::solver::green::{self, GreenCache, column_limit};
+use crate::solver::multilevel::{ConstrainedCycle, ENERGY_STEPS, Hierarchy, PROLONGATOR_SMOOTHING};
+use crate::solver::renumber::Renumbering;
+use crate::solver::sparse::Csr;
 
 /// Relative residual at which conjugate gradients stop. At 1e-10 the envelope of
 /// igea's 249 maxima was 1.1e-6 (relative L2) from the direct solve; at 1e-12 the
@@ -90,7 +90,7 @@ const LAPLACE_PROLONGATOR_SMOOTHING: usize = 1;
 /// The mesh-dependent part of the iterative engine: the multigrid hierarchy of Q, and
 /// what the Green's-function path needs.
 pub struct IterativeOperator {
-    /// The internal numbering of every vector and matrix below ([`super::renumber`]).
+    /// The internal numbering of every vector and matrix below ([`crate::solver::renumber`]).
     order: Renumbering,
     hierarchy: Hierarchy,
     /// L (libigl sign), until the Laplacian solver is built from it.
@@ -213,7 +213,7 @@ fn in_caller_numbering(order: &Renumbering, error: EmdError) -> EmdError {
 /// of 370 iterations for the radius maxima. Q itself keeps every weight: only the
 /// preconditioner changes, not the solution. (The default intrinsic Delaunay
 /// Laplacian has no negative weights, so there the guide is −L itself.)
-pub(super) fn positive_weight_guide(laplacian: &Csr) -> Csr {
+pub(crate) fn positive_weight_guide(laplacian: &Csr) -> Csr {
     let n = laplacian.n_rows();
     let mut guide = Csr {
         n_cols: laplacian.n_cols,
@@ -754,14 +754,14 @@ impl Envelope for BiharmonicCg {
 }
 
 #[cfg(test)]
-pub(super) mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::envelope::{Biharmonic, BiharmonicOperator, relative_l2_difference};
     use empiq_mesh::shapes;
 
     /// A bumpy sphere (graded cotangent weights) with a deterministic signal; the
     /// multigrid's tests use it too.
-    pub(in crate::envelope) fn bumpy(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<f64>) {
+    pub(crate) fn bumpy(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<f64>) {
         let soup = shapes::icosphere(level);
         let positions: Vec<Vec3> = soup
             .positions

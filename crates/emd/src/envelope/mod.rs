@@ -6,13 +6,10 @@
 //! biharmonic engine that scales be swapped by a flag, compared on the same tests,
 //! and lets engines keep state between sifts (factorisations, scratch buffers).
 
-mod biharmonic;
+pub(crate) mod biharmonic;
 mod coarse;
-mod dense;
-mod green;
-mod iterative;
-pub mod multilevel;
-mod renumber;
+pub(crate) mod dense;
+pub(crate) mod iterative;
 
 pub(crate) use biharmonic::BiharmonicSystem;
 pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS};

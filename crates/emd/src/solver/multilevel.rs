@@ -49,11 +49,11 @@
 
 use rayon::prelude::*;
 
-use super::ConstraintSet;
+use crate::envelope::ConstraintSet;
 use crate::error::EmdError;
 use crate::numeric::{CHUNK, dot};
 use crate::options::EnvelopeKind;
-use crate::sparse::Csr;
+use crate::solver::sparse::Csr;
 
 /// Connection strength threshold θ of the aggregation. 0.06 since the intrinsic
 /// Delaunay Laplacian (two sifts of noisy turbineblade ×1: 60.1 s against 75.1 s

@@ -19,7 +19,7 @@
 use rayon::prelude::*;
 
 use crate::numeric::CHUNK;
-use crate::sparse::Csr;
+use crate::solver::sparse::Csr;
 
 /// A permutation of the vertices and its inverse.
 #[derive(Debug, Clone)]

@@ -16,13 +16,13 @@
 //! a dense LU. Each engine supplies its cached columns, G and the combination its
 //! own way: the direct one caches g_j itself and reads G off it; the iterative one
 //! caches a half-way vector from which G is a Gram matrix and the combination one
-//! more solve (`super::iterative`).
+//! more solve (`crate::envelope::iterative`).
 
 use faer::Par;
 use rayon::prelude::*;
 
-use super::check_range;
-use super::dense::lu_solve;
+use crate::envelope::check_range;
+use crate::envelope::dense::lu_solve;
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
 use crate::options::EnvelopeKind;
