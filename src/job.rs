@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 use empiq_emd::{
     Decomposer, Decomposition, EmdError, EmdOptions, EnvelopeKind, Progress, Signal, SolverChoice,
 };
-use empiq_io::emq::{EmqError, EmqFile, Provenance, SignalDescriptor};
+use empiq_emq::{EmqError, EmqFile, Provenance, SignalDescriptor};
 use empiq_io::{IoError, LoadedMesh, MeshFormat};
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, WeldReport};
 use empiq_sphere::{Method, ParamError, ParamOptions, SphericalParametrization};
@@ -552,7 +552,7 @@ impl Job {
         let provenance = Provenance {
             tool_version: format!("empiq {}", env!("CARGO_PKG_VERSION")),
             input_file: self.loaded.path.as_ref().map(|p| p.display().to_string()),
-            created: empiq_io::emq::creation_time_now(),
+            created: empiq_emq::creation_time_now(),
         };
         let options = &self.decompositions[0].options;
         let mut file = EmqFile::from_parts(
@@ -572,7 +572,7 @@ impl Job {
 
     /// Writes the job as an `.emq` file (atomically).
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), Error> {
-        Ok(empiq_io::emq::write_emq(path, &self.to_emq(None)?)?)
+        Ok(empiq_emq::write_emq(path, &self.to_emq(None)?)?)
     }
 
     /// The mesh rebuilt from every channel's Σ_k g_k·IMF_k + residual·r (g = `gains`), summed

@@ -10,6 +10,7 @@ pub mod job;
 pub use job::{Error, Job, Options, decompose_file};
 
 pub use empiq_emd as emd;
+pub use empiq_emq as emq;
 pub use empiq_io as io;
 pub use empiq_mesh as mesh;
 pub use empiq_render as render;

@@ -41,7 +41,7 @@ fn the_readme_example_runs_and_writes_its_files() {
     // depends on the working directory; the other reads by absolute paths.
     std::env::set_current_dir(&dir).unwrap();
     example::main().unwrap();
-    let emq = empiquency::io::emq::read_emq(dir.join("planet.emq")).unwrap();
+    let emq = empiquency::emq::read_emq(dir.join("planet.emq")).unwrap();
     let k = emq.channels[0].imf_count();
     assert!(
         k >= 2,

@@ -67,7 +67,7 @@ pub fn today() -> String {
     let seconds = SystemTime::now()
         .duration_since(UNIX_EPOCH)
         .map_or(0, |d| d.as_secs()) as i64;
-    let mut stamp = empiquency::io::emq::rfc3339_utc(seconds);
+    let mut stamp = empiquency::emq::rfc3339_utc(seconds);
     stamp.truncate("YYYY-MM-DD".len());
     stamp
 }

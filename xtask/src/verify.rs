@@ -28,7 +28,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use empiq_corpus::{Corpus, Entry, Expect};
 use empiquency::emd::{Decomposition, EmdOptions, Signal, decompose};
-use empiquency::io::emq::{self, EmqFile, Provenance};
+use empiquency::emq::{self, EmqFile, Provenance};
 use empiquency::mesh::{SphereMesh, analyze, geometry::bounding_box_diagonal, weld};
 use empiquency::sphere::{ParamOptions, SphericalParametrization, parametrize};
 use serde_json::{Value, json};

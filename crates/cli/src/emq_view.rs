@@ -3,16 +3,16 @@
 
 use std::path::Path;
 
-use empiq_io::emq::{EmqFile, SignalDescriptor};
+use empiq_emq::{EmqFile, SignalDescriptor};
 use serde_json::{Value, json};
 
 use crate::failure::Failure;
 use crate::output::print_fields;
 
-impl From<empiq_io::emq::EmqError> for Failure {
-    fn from(e: empiq_io::emq::EmqError) -> Self {
+impl From<empiq_emq::EmqError> for Failure {
+    fn from(e: empiq_emq::EmqError) -> Self {
         match e {
-            empiq_io::emq::EmqError::Io { .. } => Failure::other(e),
+            empiq_emq::EmqError::Io { .. } => Failure::other(e),
             _ => Failure::invalid(e),
         }
     }
@@ -26,7 +26,7 @@ pub fn is_emq(path: &Path) -> bool {
 
 /// Reads and validates an `.emq` file.
 pub fn read(path: &Path) -> Result<EmqFile, Failure> {
-    Ok(empiq_io::emq::read_emq(path)?)
+    Ok(empiq_emq::read_emq(path)?)
 }
 
 /// Per IMF, its share of the IMFs' total energy, and the residual's share of

@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use empiq_emd::{BiharmonicSolver, EnvelopeKind, SolverChoice, human_bytes, resolve_solver};
-use empiq_io::emq::{EmqFile, SignalDescriptor};
+use empiq_emq::{EmqFile, SignalDescriptor};
 use empiquency::job::{self, Event, Job, Options};
 
 use crate::commands::Context;

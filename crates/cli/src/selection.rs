@@ -40,7 +40,7 @@ impl Count {
     }
 
     /// The IMF count of channel `index` of `file`, named when there are several channels.
-    pub fn of_channel(file: &empiq_io::emq::EmqFile, index: usize) -> Self {
+    pub fn of_channel(file: &empiq_emq::EmqFile, index: usize) -> Self {
         let channel = &file.channels[index];
         if file.channels.len() == 1 {
             Self::of_file(channel.imf_count())

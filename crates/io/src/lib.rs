@@ -66,7 +66,6 @@
 //! [`write_mesh`]) and replace files atomically (see [`atomic`]).
 
 pub mod atomic;
-pub mod emq;
 mod error;
 mod format;
 mod obj;

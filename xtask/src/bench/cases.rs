@@ -18,7 +18,7 @@ use empiquency::emd::{
     BiharmonicSolver, Decomposition, EmdOptions, Envelope, EnvelopeKind, ExtremaCount,
     ImfDiagnostics, ImfStop, Signal, StopReason, StopRule, decompose, find_extrema,
 };
-use empiquency::io::emq::{self, EmqFile, Provenance};
+use empiquency::emq::{self, EmqFile, Provenance};
 use empiquency::mesh::{SphereMesh, Vec3};
 use empiquency::render::{Colouring, Panel, RenderOptions, render_panel};
 use empiquency::sphere::{

@@ -12,7 +12,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail, ensure};
-use empiquency::io::emq::{self, EmqFile};
+use empiquency::emq::{self, EmqFile};
 use empiquency::io::{WriteOptions, write_mesh};
 use empiquency::mesh::{TriangleSoup, Vec3, shapes};
 use serde_json::{Value, json};

@@ -139,7 +139,7 @@ impl EmdArgs {
 pub fn run(args: &Args, context: &Context) -> Outcome {
     let options = args.emd.job_options(&args.input, &args.param)?;
     let (_, file) = pipeline::run(&args.mesh, &options, &args.emd.signal, context)?;
-    empiq_io::emq::write_emq(&args.output, &file)?;
+    empiq_emq::write_emq(&args.output, &file)?;
     if args.json {
         print_json(&emq_view::summary_json(&file));
     } else if !context.quiet {

@@ -47,7 +47,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let (_, file) = pipeline::run(&input, &Options::default(), &SignalSpec::Radius, context)?;
     let seconds = started.elapsed().as_secs_f64();
     let emq = dir.join("planet.emq");
-    empiq_io::emq::write_emq(&emq, &file)?;
+    empiq_emq::write_emq(&emq, &file)?;
 
     let (reconstructed, _) = weighted_positions(
         &file,

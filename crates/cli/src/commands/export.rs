@@ -15,7 +15,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use empiq_io::emq::EmqFile;
+use empiq_emq::EmqFile;
 use empiq_io::{PlyEncoding, VertexProperty, WriteOptions};
 use empiq_mesh::TriangleSoup;
 use empiq_render::Colormap;

@@ -8,8 +8,8 @@
 
 use std::path::PathBuf;
 
+use empiq_emq::EmqFile;
 use empiq_io::WriteOptions;
-use empiq_io::emq::EmqFile;
 use empiq_mesh::smoothing::{rms_laplacian, smooth_positions, smooth_scalar};
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
 

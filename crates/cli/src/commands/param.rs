@@ -140,7 +140,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let soup = empiq_mesh::TriangleSoup::new(param.positions.clone(), mesh.triangles().to_vec());
     empiq_io::write_mesh(&args.output, &soup, &WriteOptions::default())?;
     if args.json {
-        print_json(&empiq_io::emq::param_report_json(&param.report));
+        print_json(&empiq_emq::param_report_json(&param.report));
     } else if !context.quiet {
         print_fields(&report_fields(&param.report));
         println!("wrote {}", args.output.display());

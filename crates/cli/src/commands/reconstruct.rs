@@ -62,7 +62,7 @@ impl WeightArgs {
 /// Positions rebuilt from each channel's weighted sum, and the notes on the
 /// selection. Each channel reads the selection against its own IMF count.
 pub fn weighted_positions(
-    file: &empiq_io::emq::EmqFile,
+    file: &empiq_emq::EmqFile,
     weights: &WeightArgs,
 ) -> Result<(Vec<empiq_mesh::Vec3>, Vec<String>), Failure> {
     let mut sums = Vec::with_capacity(file.channels.len());

@@ -10,7 +10,7 @@
 
 use std::path::{Path, PathBuf};
 
-use empiq_io::emq::{EmqFile, SignalDescriptor};
+use empiq_emq::{EmqFile, SignalDescriptor};
 use empiq_mesh::Vec3;
 use empiq_render::{Colouring, Image, Panel, RenderOptions, Rgb, View};
 

@@ -16,11 +16,11 @@ use empiq_sphere::{
     Diagnostics, FallbackReason, Method, ParamReport, Quality, SphericalParametrization,
 };
 
-use super::wire::{
+use crate::wire::{
     ChannelMeta, ExtremaMeta, FallbackMeta, ImfMeta, OptionsMeta, ParamDiagnosticsMeta,
     QualityMeta, ReportMeta, SignalMeta, StopMeta, TimingsMeta,
 };
-use super::{ChannelData, EmqError, EmqFile, Provenance, SignalDescriptor};
+use crate::{ChannelData, EmqError, EmqFile, Provenance, SignalDescriptor};
 
 impl EmqFile {
     /// Assembles a file from what a pipeline produced: the mesh, its sphere,

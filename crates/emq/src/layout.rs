@@ -22,7 +22,7 @@ pub const FORMAT_MINOR: u16 = 3;
 /// The lowest minor version that holds `file` (`docs/emq-format.md`): 1.3 added
 /// the `rms-mean` stopping rule, `imf_stop`, `preset` and the channels'
 /// `fallback`; 1.2 the `coarse` solver, whose envelopes are approximate by design.
-pub fn minor_for(file: &super::EmqFile) -> u16 {
+pub fn minor_for(file: &crate::EmqFile) -> u16 {
     let options = &file.options;
     if matches!(options.stop, empiq_emd::StopRule::RmsMean(_))
         || options.imf_stop != empiq_emd::ImfStop::Coarser

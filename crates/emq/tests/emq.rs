@@ -13,7 +13,7 @@ use empiq_emd::{
     BiharmonicSolver, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
     ImfDiagnostics, LaplacianKind, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
 };
-use empiq_io::emq::{
+use empiq_emq::{
     ChannelData, EmqError, EmqFile, FORMAT_MAJOR, FORMAT_MINOR, Provenance, SignalDescriptor,
     decode_emq, encode_emq, mesh_crc32, read_emq, write_emq,
 };
@@ -1296,7 +1296,7 @@ fn the_pipeline_result_survives_the_file() {
     let provenance = Provenance {
         tool_version: "test".to_owned(),
         input_file: Some("planet.obj".to_owned()),
-        created: empiq_io::emq::rfc3339_utc(1_798_761_600),
+        created: empiq_emq::rfc3339_utc(1_798_761_600),
     };
     // A decomposition records the options it ran with (the solver `Auto` resolved
     // to), and the file stores those.

@@ -10,7 +10,7 @@
 //! the JSON metadata and the cross-checks between counts.
 //!
 //! The source is any `Read` of known length: a byte slice for
-//! [`super::decode_emq`], the open file for [`super::read_emq`] (one copy
+//! [`crate::decode_emq`], the open file for [`crate::read_emq`] (one copy
 //! from the OS into the arrays, in cache-sized chunks that are hashed and
 //! checked while hot).
 
@@ -21,14 +21,14 @@ use std::path::PathBuf;
 use crc32fast::Hasher;
 use empiq_mesh::Vec3;
 
-use super::convert::{channel_from_wire, options_from_wire, report_from_wire, signal_from_wire};
-use super::encode::{CHUNK_BYTES, first_non_finite};
-use super::layout::{
+use crate::convert::{channel_from_wire, options_from_wire, report_from_wire, signal_from_wire};
+use crate::encode::{CHUNK_BYTES, first_non_finite};
+use crate::layout::{
     ENTRY_LEN, Entry, FORMAT_MAJOR, HEADER_CRC_COVERS, HEADER_LEN, MAGIC, SECTION_ALIGN,
     SectionKind, field, u16_at, u32_at, u64_at,
 };
-use super::wire::{Meta, SignalMeta};
-use super::{EmqError, EmqFile};
+use crate::wire::{Meta, SignalMeta};
+use crate::{EmqError, EmqFile};
 
 /// A table entry with what the reader learnt about it.
 struct Placed {
@@ -773,7 +773,7 @@ fn assemble(
         param_report: report_from_wire(&meta.sphere.report).map_err(at_meta)?,
         options: options_from_wire(&meta.options).map_err(at_meta)?,
         preset: meta.options.preset.clone(),
-        provenance: super::Provenance {
+        provenance: crate::Provenance {
             tool_version: meta.provenance.tool_version,
             input_file: meta.provenance.input_file,
             created: meta.provenance.created,

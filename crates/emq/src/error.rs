@@ -1,6 +1,6 @@
 //! The error type of the `.emq` reader, writer and conversions.
 //!
-//! Kept apart from the mesh readers' [`crate::IoError`] because an `.emq` has
+//! Kept apart from the mesh readers' [`empiq_io::IoError`] because an `.emq` has
 //! its own vocabulary (sections, checksums, channels) and the messages must
 //! name it: every decoding variant carries the file name and, where a place in
 //! the file is involved, its 0-based byte offset and the section concerned.
@@ -181,13 +181,13 @@ pub enum EmqError {
     /// would not load back.
     #[error("cannot write {target}: {message}")]
     Invalid {
-        /// The file (or "the .emq encoding" for [`crate::emq::encode_emq`]).
+        /// The file (or "the .emq encoding" for [`crate::encode_emq`]).
         target: String,
         /// What is wrong with the data.
         message: String,
     },
 
-    /// [`crate::emq::EmqFile::from_parts`] was given parts that do not fit together.
+    /// [`crate::EmqFile::from_parts`] was given parts that do not fit together.
     #[error("cannot assemble an .emq file: {message}")]
     Parts {
         /// Which parts disagree.

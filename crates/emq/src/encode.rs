@@ -13,10 +13,10 @@ use std::path::Path;
 use crc32fast::Hasher;
 use empiq_mesh::Vec3;
 
-use super::convert::{channel_to_wire, options_to_wire, report_to_wire, signal_to_wire};
-use super::layout::{self, ENTRY_LEN, Entry, HEADER_CRC_COVERS, HEADER_LEN, SectionKind};
-use super::wire::{MeshMeta, Meta, OptionsMeta, ProvenanceMeta, SphereMeta};
-use super::{EmqError, EmqFile, SignalDescriptor, mesh_crc32};
+use crate::convert::{channel_to_wire, options_to_wire, report_to_wire, signal_to_wire};
+use crate::layout::{self, ENTRY_LEN, Entry, HEADER_CRC_COVERS, HEADER_LEN, SectionKind};
+use crate::wire::{MeshMeta, Meta, OptionsMeta, ProvenanceMeta, SphereMeta};
+use crate::{EmqError, EmqFile, SignalDescriptor, mesh_crc32};
 
 /// Bytes per streamed chunk: small enough to stay in L2 between hashing and copying.
 pub(super) const CHUNK_BYTES: usize = 1 << 17;
@@ -55,8 +55,8 @@ pub(super) fn encode(file: &EmqFile) -> Result<Vec<u8>, EmqError> {
 
 pub(super) fn write(path: &Path, file: &EmqFile) -> Result<(), EmqError> {
     let plan = plan(file, &path.display().to_string())?;
-    crate::atomic::write_atomic(path, |w| write_plan(w, &plan)).map_err(|e| match e {
-        crate::IoError::Io { path, source } => EmqError::Io { path, source },
+    empiq_io::atomic::write_atomic(path, |w| write_plan(w, &plan)).map_err(|e| match e {
+        empiq_io::IoError::Io { path, source } => EmqError::Io { path, source },
         other => EmqError::Invalid {
             target: path.display().to_string(),
             message: other.to_string(),

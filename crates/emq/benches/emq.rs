@@ -13,7 +13,7 @@ use std::path::PathBuf;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use empiq_emd::{EmdOptions, ExtremaCount, ImfDiagnostics, StopReason};
-use empiq_io::emq::{
+use empiq_emq::{
     ChannelData, EmqFile, Provenance, SignalDescriptor, decode_emq, encode_emq, read_emq, write_emq,
 };
 use empiq_mesh::shapes::SplitMix64;

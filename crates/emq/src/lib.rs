@@ -22,14 +22,14 @@
 //! Reading validates everything and never panics: magic, version, file
 //! length, every CRC, section placement and shapes against the file size
 //! (before allocating), counts against each other, face indices below V,
-//! every stored f64 finite. Writing is atomic ([`crate::atomic::write_atomic`]).
+//! every stored f64 finite. Writing is atomic ([`empiq_io::atomic::write_atomic`]).
 //!
 //! Versions: a reader of 1.x reads any 1.y (unknown JSON fields and unknown
 //! sections are ignored) and refuses 2.0 and later with a clear message.
 //!
 //! ```
-//! use empiq_io::emq::{EmqFile, decode_emq, encode_emq};
-//! # fn demo(file: &EmqFile) -> Result<(), empiq_io::emq::EmqError> {
+//! use empiq_emq::{EmqFile, decode_emq, encode_emq};
+//! # fn demo(file: &EmqFile) -> Result<(), empiq_emq::EmqError> {
 //! let bytes = encode_emq(file)?;
 //! let back = decode_emq(&bytes, "in-memory.emq")?;
 //! assert_eq!(back.positions, file.positions);
