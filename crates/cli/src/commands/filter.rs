@@ -10,8 +10,9 @@ use std::path::PathBuf;
 
 use empiq_emq::EmqFile;
 use empiq_io::WriteOptions;
-use empiq_mesh::smoothing::{rms_laplacian, smooth_positions, smooth_scalar};
+use empiq_mesh::smoothing::rms_laplacian;
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
+use empiquency::filter::{self, Smoothing};
 
 use super::Context;
 use crate::emq_view;
@@ -102,7 +103,8 @@ impl FilterArgs {
     /// Applies the filter to a decomposition.
     pub fn apply(&self, file: &EmqFile, mesh: &SphereMesh) -> Result<Filtered, Failure> {
         let (iterations, lambda) = self.laplacian;
-        let mut sums = Vec::with_capacity(file.channels.len());
+        let smoothing = Smoothing { iterations, lambda };
+        let mut masks = Vec::with_capacity(file.channels.len());
         let mut smoothed = Vec::with_capacity(file.channels.len());
         let mut notes = Vec::new();
         for (index, channel) in file.channels.iter().enumerate() {
@@ -121,27 +123,11 @@ impl FilterArgs {
                 }
                 None => selection::Selection::finest(DEFAULT_FINEST, count.k),
             };
-            let mut sum = vec![0.0; channel.vertex_count()];
-            for (k, &smooth) in chosen.mask.iter().enumerate() {
-                let imf = channel.imf(k);
-                let part = if smooth {
-                    smooth_scalar(mesh, imf, iterations, lambda)
-                } else {
-                    imf.to_vec()
-                };
-                for (s, p) in sum.iter_mut().zip(&part) {
-                    *s += p;
-                }
-            }
-            for (s, r) in sum.iter_mut().zip(&channel.residual) {
-                *s += r;
-            }
-            sums.push(sum);
             smoothed.push((channel.name.clone(), chosen.numbers()));
+            masks.push(chosen.mask);
         }
-        let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
-        let imf_filtered = file.rebuild_positions(&slices)?;
-        let geometry_filtered = smooth_positions(mesh, mesh.positions(), iterations, lambda);
+        let imf_filtered = filter::smooth_imfs(file, mesh, &masks, smoothing)?;
+        let geometry_filtered = filter::smooth_geometry(mesh, smoothing);
         let mut filtered = Filtered {
             original: mesh.positions().to_vec(),
             imf_filtered,
@@ -178,16 +164,7 @@ fn default_note(file: &EmqFile, filtered: &Filtered) -> String {
     format!("--imfs not given: smoothing IMFs {taken} ({why})")
 }
 
-/// RMS of the vertex displacements between two position lists.
-pub fn rms_distance(a: &[Vec3], b: &[Vec3]) -> f64 {
-    let n = a.len().max(1) as f64;
-    (a.iter()
-        .zip(b)
-        .map(|(p, q)| (p - q).norm_squared())
-        .sum::<f64>()
-        / n)
-        .sqrt()
-}
+pub use empiquency::filter::rms_distance;
 
 /// Runs `empiq filter`.
 pub fn run(args: &Args, context: &Context) -> Outcome {

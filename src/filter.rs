@@ -1,0 +1,116 @@
+//! Feature-preserving smoothing, the paper's filter: Laplacian smoothing of chosen
+//! IMFs only, everything then summed back, so that the coarse shape (the other
+//! IMFs and the residual) is untouched.
+//!
+//! Why in the library: the command line's `filter` and `render --figure filter`,
+//! and any other front end, must smooth the same way; the command line only reads
+//! which IMFs the user chose.
+
+use empiq_emq::EmqFile;
+use empiq_mesh::smoothing::{smooth_positions, smooth_scalar};
+use empiq_mesh::{SphereMesh, Vec3};
+
+use crate::job::Error;
+
+/// `iterations` steps of f ← f + λ·(mean of the 1-ring − f), the paper's
+/// (I − λL)^iterations with the uniform Laplacian; λ in (0, 1].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Smoothing {
+    /// Number of steps.
+    pub iterations: usize,
+    /// Step size λ.
+    pub lambda: f64,
+}
+
+impl Default for Smoothing {
+    /// Ten steps of λ = 0.5, the command line's default.
+    fn default() -> Self {
+        Self {
+            iterations: 10,
+            lambda: 0.5,
+        }
+    }
+}
+
+/// The positions rebuilt from every channel of `file` with the IMFs marked in
+/// `chosen` (one mask per channel, one flag per IMF) smoothed on `mesh` and the
+/// others and the residual as they are.
+pub fn smooth_imfs(
+    file: &EmqFile,
+    mesh: &SphereMesh,
+    chosen: &[Vec<bool>],
+    smoothing: Smoothing,
+) -> Result<Vec<Vec3>, Error> {
+    let refused = |message: String| Error::Refused {
+        path: file
+            .provenance
+            .input_file
+            .clone()
+            .unwrap_or_default()
+            .into(),
+        message,
+    };
+    if !(smoothing.lambda > 0.0 && smoothing.lambda <= 1.0) {
+        return Err(refused(format!(
+            "the smoothing step must be in (0, 1], not {}",
+            smoothing.lambda
+        )));
+    }
+    if chosen.len() != file.channels.len() {
+        return Err(refused(format!(
+            "{} IMF selections for {} channels",
+            chosen.len(),
+            file.channels.len()
+        )));
+    }
+    let mut sums = Vec::with_capacity(file.channels.len());
+    for (channel, mask) in file.channels.iter().zip(chosen) {
+        if mask.len() != channel.imf_count() {
+            return Err(refused(format!(
+                "channel {} has {} IMFs but the selection has {} flags",
+                channel.name,
+                channel.imf_count(),
+                mask.len()
+            )));
+        }
+        let mut sum = vec![0.0; channel.vertex_count()];
+        for (k, &smooth) in mask.iter().enumerate() {
+            let imf = channel.imf(k);
+            let part = if smooth {
+                smooth_scalar(mesh, imf, smoothing.iterations, smoothing.lambda)
+            } else {
+                imf.to_vec()
+            };
+            for (s, p) in sum.iter_mut().zip(&part) {
+                *s += p;
+            }
+        }
+        for (s, r) in sum.iter_mut().zip(&channel.residual) {
+            *s += r;
+        }
+        sums.push(sum);
+    }
+    let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
+    Ok(file.rebuild_positions(&slices)?)
+}
+
+/// The whole geometry smoothed the same way, for comparison with [`smooth_imfs`].
+pub fn smooth_geometry(mesh: &SphereMesh, smoothing: Smoothing) -> Vec<Vec3> {
+    smooth_positions(
+        mesh,
+        mesh.positions(),
+        smoothing.iterations,
+        smoothing.lambda,
+    )
+}
+
+/// √(mean over vertices of |a_v − b_v|²): how far a filter moved the surface.
+pub fn rms_distance(a: &[Vec3], b: &[Vec3]) -> f64 {
+    let n = a.len().max(1) as f64;
+    (a.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).norm_squared())
+        .sum::<f64>()
+        / n)
+        .sqrt()
+}
