@@ -69,7 +69,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let sphere = if std::env::var_os("PROBE_SURFACE").is_some() {
         mesh.positions().to_vec()
     } else {
-        parametrize(&mesh, &ParamOptions::default())?.positions
+        parametrize(&mesh, &ParamOptions::default())?
+            .positions
+            .into_vec()
     };
     let x = Signal::radius(&mesh, None)?.channels.swap_remove(0).values;
     let laplacian: LaplacianKind = match std::env::var("PROBE_LAPLACIAN") {
@@ -83,8 +85,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             laplacian,
             ..Default::default()
         };
+        let unit = empiquency::mesh::SpherePositions::from_directions(&sphere)?;
         let t = Instant::now();
-        let d = empiquency::emd::decompose(&mesh, &sphere, &x, &options, &mut |p| {
+        let d = empiquency::emd::decompose(&mesh, &unit, &x, &options, &mut |p| {
             println!("  IMF {} sift {}: {}/{}", p.imf, p.sift, p.maxima, p.minima);
         })?;
         println!(

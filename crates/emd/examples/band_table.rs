@@ -30,7 +30,7 @@ const RULES: &[&str] = &[
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let mesh = icosphere(5);
-    let sphere = mesh.positions().to_vec();
+    let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
     let band = band_signal(&sphere);
     println!(
         "Band test: level-5 icosphere ({} vertices), x = 1 + 0.05·Y24^12 + 0.2·Y5^2.",

@@ -35,7 +35,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.parse().map_err(|e| format!("{e:?}"))
     })?;
     let mesh = icosphere(level);
-    let sphere = mesh.positions().to_vec();
+    let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
     let band = |name: &str, default: (u32, u32, f64)| -> Result<Vec<f64>, String> {
         let (l, m, a) = match std::env::var(name) {
             Ok(s) => {

@@ -62,7 +62,8 @@ fn main() {
         std::process::exit(2);
     }
     let mesh = SphereMesh::from_soup(read_obj(&args[1])).expect("a genus-0 mesh");
-    let sphere: Vec<Vec3> = read_obj(&args[2]).positions;
+    let sphere = empiq_mesh::SpherePositions::from_directions(&read_obj(&args[2]).positions)
+        .expect("a sphere of finite, non-zero directions");
     let runs: usize = args.get(3).map_or(3, |r| r.parse().expect("RUNS"));
     let envelope: EnvelopeKind = args.get(4).map_or(EnvelopeKind::KrigingLinear, |e| {
         e.parse().expect("ENVELOPE")

@@ -28,7 +28,7 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use empiq_mesh::{SphereMesh, Vec3};
+use empiq_mesh::{SphereMesh, SpherePositions, Vec3};
 use rayon::prelude::*;
 
 use crate::envelope::{
@@ -230,7 +230,7 @@ pub type EnvelopePair = (Box<dyn Envelope>, Box<dyn Envelope>);
 /// Builds the upper and lower engines of `options.envelope` for a mesh and its sphere.
 pub fn envelope_pair(
     mesh: &SphereMesh,
-    sphere: &[Vec3],
+    sphere: &SpherePositions,
     options: &EmdOptions,
 ) -> Result<EnvelopePair, EmdError> {
     Ok(planned_envelope_pair(mesh, sphere, options)?.0)
@@ -362,7 +362,11 @@ struct SiftStats {
 impl Decomposer {
     /// Prepares a decomposer: validates the options and the sphere, builds the 1-ring
     /// graph and the envelope engines (for biharmonic: Q and its symbolic Cholesky).
-    pub fn new(mesh: &SphereMesh, sphere: &[Vec3], options: &EmdOptions) -> Result<Self, EmdError> {
+    pub fn new(
+        mesh: &SphereMesh,
+        sphere: &SpherePositions,
+        options: &EmdOptions,
+    ) -> Result<Self, EmdError> {
         let start = Instant::now();
         options.validate()?;
         let ((upper, lower), choice) = planned_envelope_pair(mesh, sphere, options)?;
@@ -835,7 +839,7 @@ fn orthogonality_index(x: &[f64], imfs: &[f64], residual: &[f64], k: usize) -> f
 /// One-shot decomposition of a per-vertex signal; see [`Decomposer`] to reuse the setup.
 pub fn decompose(
     mesh: &SphereMesh,
-    sphere: &[Vec3],
+    sphere: &SpherePositions,
     signal: &[f64],
     options: &EmdOptions,
     progress: &mut dyn FnMut(&Progress),
@@ -856,7 +860,7 @@ pub fn find_extrema(mesh: &SphereMesh, h: &[f64]) -> Result<crate::Extrema, EmdE
 /// Decomposes a signal's channels with one shared setup.
 pub fn decompose_signal(
     mesh: &SphereMesh,
-    sphere: &[Vec3],
+    sphere: &SpherePositions,
     signal: &Signal,
     options: &EmdOptions,
     progress: &mut dyn FnMut(&Progress),

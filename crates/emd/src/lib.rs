@@ -13,11 +13,12 @@
 //!
 //! ```
 //! use empiq_emd::{EmdOptions, Signal, decompose};
-//! use empiq_mesh::{SphereMesh, shapes};
+//! use empiq_mesh::{SphereMesh, SpherePositions, shapes};
 //!
-//! // A bumpy sphere: the planet's vertices, mapped radially onto the unit sphere.
+//! // A bumpy sphere: the planet's vertices, mapped radially onto the unit sphere
+//! // (a star-shaped mesh needs no parametrisation; `empiq-sphere` maps any other).
 //! let mesh = SphereMesh::from_soup(shapes::planet(3, 7)).unwrap();
-//! let sphere: Vec<_> = mesh.positions().iter().map(|p| p.normalize()).collect();
+//! let sphere = SpherePositions::from_directions(mesh.positions()).unwrap();
 //! let radius = Signal::radius(&mesh, None).unwrap();
 //! let x = &radius.channels[0].values;
 //! let d = decompose(&mesh, &sphere, x, &EmdOptions::default(), &mut |_| {}).unwrap();

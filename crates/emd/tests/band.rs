@@ -35,7 +35,7 @@ fn harmonics_of_different_degree_are_orthogonal_on_the_icosphere() {
 fn default_options_separate_the_fine_band() {
     let mesh = icosphere(5);
     assert_eq!(mesh.vertex_count(), 10_242);
-    let sphere = mesh.positions().to_vec();
+    let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
     let band = band_signal(&sphere);
     let d = decompose(
         &mesh,

@@ -23,7 +23,12 @@ fn quiet() -> impl FnMut(&empiq_emd::Progress) {
     |_| {}
 }
 
-fn run(mesh: &empiq_mesh::SphereMesh, sphere: &[Vec3], x: &[f64], o: &EmdOptions) -> Decomposition {
+fn run(
+    mesh: &empiq_mesh::SphereMesh,
+    sphere: &empiq_mesh::SpherePositions,
+    x: &[f64],
+    o: &EmdOptions,
+) -> Decomposition {
     decompose(mesh, sphere, x, o, &mut quiet()).expect("decomposition succeeds")
 }
 
@@ -42,7 +47,7 @@ proptest! {
     #[test]
     fn decomposition_is_lossless(level in 1u32..=3, seed in any::<u64>(), scale_exp in -6i32..8, offset in -5.0f64..5.0) {
         let mesh = icosphere(level);
-        let sphere = mesh.positions().to_vec();
+        let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
         let scale = 10f64.powi(scale_exp);
         let x: Vec<f64> = noise(seed, mesh.vertex_count()).iter().map(|v| scale * (v + offset)).collect();
         let d = run(&mesh, &sphere, &x, &EmdOptions::default());
@@ -137,7 +142,8 @@ fn rotation_and_scale_invariance() {
     let (mesh, sphere) = bumpy_sphere(4, 0.04);
     let rot = rotation();
     let rotated = with_positions(&mesh, mesh.positions().iter().map(|p| rot * p).collect());
-    let rotated_sphere: Vec<Vec3> = sphere.iter().map(|p| rot * p).collect();
+    let rotated_sphere =
+        empiq_mesh::SpherePositions::new(sphere.iter().map(|p| rot * p).collect()).unwrap();
     let s = 3.0;
     let scaled = with_positions(&mesh, mesh.positions().iter().map(|p| s * p).collect());
     let radius =
@@ -257,7 +263,7 @@ fn biharmonic_paths_agree() {
 #[test]
 fn kriging_on_antipodal_extrema_is_regularised_and_finite() {
     let mesh = icosphere(2);
-    let sphere = mesh.positions().to_vec();
+    let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
     let antipode = |v: usize| {
         sphere
             .iter()
@@ -284,7 +290,8 @@ fn kriging_on_antipodal_extrema_is_regularised_and_finite() {
         max_imfs: 3,
         ..Default::default()
     };
-    let d = run(&mesh4, mesh4.positions(), &band.signal, &o);
+    let sphere4 = empiq_mesh::SpherePositions::new(mesh4.positions().to_vec()).unwrap();
+    let d = run(&mesh4, &sphere4, &band.signal, &o);
     assert!(d.imfs.iter().all(|v| v.is_finite()));
     assert!(
         d.diagnostics.iter().any(|g| g.regularised),
@@ -356,11 +363,7 @@ fn radius_and_xyz_signals_rebuild_the_mesh() {
     // Through a decomposition: Σ IMFs + residual, then positions.
     let d = run(
         &mesh,
-        &mesh
-            .positions()
-            .iter()
-            .map(|p| p.normalize())
-            .collect::<Vec<_>>(),
+        &empiq_mesh::SpherePositions::from_directions(mesh.positions()).unwrap(),
         &radius.channels[0].values,
         &EmdOptions::default(),
     );
@@ -397,7 +400,7 @@ fn radius_and_xyz_signals_rebuild_the_mesh() {
 #[test]
 fn a_constant_signal_is_its_own_residual() {
     let mesh = icosphere(3);
-    let sphere = mesh.positions().to_vec();
+    let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
     for envelope in EnvelopeKind::ALL {
         let o = EmdOptions {
             envelope,
@@ -587,7 +590,7 @@ fn the_mean_scaled_rms_rule_does_not_depend_on_units() {
 #[test]
 fn bad_input_is_rejected_with_the_offending_index() {
     let mesh = icosphere(2);
-    let sphere = mesh.positions().to_vec();
+    let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
     let n = mesh.vertex_count();
     let o = EmdOptions::default();
     let e = decompose(&mesh, &sphere, &vec![0.0; n - 1], &o, &mut quiet()).unwrap_err();
@@ -598,10 +601,11 @@ fn bad_input_is_rejected_with_the_offending_index() {
     x[17] = f64::NAN;
     let e = decompose(&mesh, &sphere, &x, &o, &mut quiet()).unwrap_err();
     assert!(matches!(e, EmdError::NonFinite { index: 17, .. }), "{e}");
-    let mut bad_sphere = sphere.clone();
+    // A sphere with a zero vector cannot be made, so it never reaches a decomposition.
+    let mut bad_sphere = sphere.to_vec();
     bad_sphere[3] = Vec3::zeros();
-    let e = decompose(&mesh, &bad_sphere, &vec![0.5; n], &o, &mut quiet()).unwrap_err();
-    assert!(matches!(e, EmdError::NotADirection { index: 3, .. }), "{e}");
+    let e = empiq_mesh::SpherePositions::from_directions(&bad_sphere).unwrap_err();
+    assert_eq!(e, empiq_mesh::SpherePositionsError::Zero { vertex: 3 });
     let tight = EmdOptions {
         envelope: EnvelopeKind::RbfCubic,
         max_dense_extrema: 3,

@@ -11,7 +11,7 @@ use empiq_emd::{
     ImfDiagnostics, ImfStop, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry,
     StopReason, StopRule,
 };
-use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
+use empiq_mesh::{SphereMesh, SpherePositions, TriangleSoup, Vec3};
 use empiq_sphere::{
     Diagnostics, FallbackReason, Method, ParamReport, Quality, SphericalParametrization,
 };
@@ -100,7 +100,7 @@ impl EmqFile {
         Ok(EmqFile {
             positions: mesh.positions().to_vec(),
             triangles: mesh.triangles().to_vec(),
-            sphere: sphere.positions.clone(),
+            sphere: sphere.positions.to_vec(),
             param_report: sphere.report.clone(),
             signal: signal_descriptor,
             channels,
@@ -119,12 +119,13 @@ impl EmqFile {
         .map_err(EmqError::Mesh)
     }
 
-    /// The sphere as a parametrisation (positions and report).
-    pub fn to_parametrization(&self) -> SphericalParametrization {
-        SphericalParametrization {
-            positions: self.sphere.clone(),
+    /// The sphere as a parametrisation (positions and report); fails when the
+    /// stored sphere is not one finite unit vector per vertex.
+    pub fn to_parametrization(&self) -> Result<SphericalParametrization, EmqError> {
+        Ok(SphericalParametrization {
+            positions: SpherePositions::new(self.sphere.clone()).map_err(EmqError::Sphere)?,
             report: self.param_report.clone(),
-        }
+        })
     }
 
     /// The signal as emd sees it: each channel's values are Σ IMFs + residual

@@ -198,6 +198,10 @@ pub enum EmqError {
     #[error("the mesh stored in the .emq file is not usable: {0}")]
     Mesh(#[source] ValidationError),
 
+    /// The stored sphere is not one finite unit vector per vertex.
+    #[error("the sphere stored in the .emq file is not usable: {0}")]
+    Sphere(#[source] empiq_mesh::SpherePositionsError),
+
     /// Positions were asked for with unsuitable channel values.
     #[error("cannot rebuild positions: {message}")]
     Rebuild {

@@ -1315,7 +1315,7 @@ fn the_pipeline_result_survives_the_file() {
     assert_bit_identical(&file, &back);
 
     assert_eq!(back.to_sphere_mesh().unwrap().triangles(), mesh.triangles());
-    assert_eq!(back.to_parametrization(), sphere);
+    assert_eq!(back.to_parametrization().unwrap(), sphere);
     assert_eq!(back.to_signal().geometry, signal.geometry);
     for (c, d) in decompositions.iter().enumerate() {
         let again: Decomposition = back.channels[c].to_decomposition(&back.options);

@@ -23,6 +23,7 @@ pub mod laplacian;
 pub mod shapes;
 pub mod smoothing;
 mod soup;
+mod sphere_positions;
 pub mod sums;
 mod validate;
 mod weld;
@@ -31,6 +32,7 @@ pub use halfedge::{HalfEdgeTopology, Outgoing};
 pub use ids::{EdgeId, FaceId, HalfedgeId, VertexId};
 pub use laplacian::{cotangent_laplacian, lumped_mass, uniform_laplacian};
 pub use soup::{TriangleSoup, Vec3};
+pub use sphere_positions::{SpherePositions, SpherePositionsError, UNIT_TOLERANCE};
 pub use validate::{
     Examples, MAX_EXAMPLES, NonManifoldEdge, OrientationConflict, PositionsError, Problem,
     SphereMesh, TopologyReport, ValidationError, Warning, analyze,

@@ -46,7 +46,7 @@ mod tutte;
 use std::sync::OnceLock;
 use std::time::Instant;
 
-use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
+use empiq_mesh::{SphereMesh, SpherePositions, SpherePositionsError, TriangleSoup, Vec3};
 
 use crate::conformal::SouthStep;
 use crate::linear::{PatternCholesky, SolveFailure};
@@ -321,7 +321,7 @@ pub struct ParamReport {
 #[derive(Clone, Debug, PartialEq)]
 pub struct SphericalParametrization {
     /// Unit vectors, `positions[v]` for vertex `v`.
-    pub positions: Vec<Vec3>,
+    pub positions: SpherePositions,
     /// How the map was made and how good it is.
     pub report: ParamReport,
 }
@@ -337,6 +337,10 @@ pub enum ParamError {
         /// What is wrong with it.
         reason: String,
     },
+    /// A map produced something that is not a unit vector per vertex (a numerical
+    /// failure; the maps normalise every vertex).
+    #[error("the map is not a unit sphere: {0}")]
+    NotASphere(SpherePositionsError),
     /// `Method::External` without `ParamOptions::external_sphere`.
     #[error("method `external` needs a sphere mesh (ParamOptions::external_sphere)")]
     MissingExternalSphere,
@@ -540,7 +544,7 @@ impl SphericalParametrizer {
             iterations,
             seconds,
         };
-        Ok(run.finish(positions, &self.triangles, sphere, diagnostics))
+        run.finish(positions, &self.triangles, sphere, diagnostics)
     }
 
     fn balance(&self, sphere: &mut [Vec3], options: &ParamOptions, diagnostics: &mut Diagnostics) {
@@ -727,7 +731,7 @@ pub fn parametrize_external(
         converged: true,
         ..Diagnostics::default()
     };
-    Ok(run.finish(mesh.positions(), mesh.triangles(), positions, diagnostics))
+    run.finish(mesh.positions(), mesh.triangles(), positions, diagnostics)
 }
 
 /// The method-independent part of a report.
@@ -746,11 +750,12 @@ impl Run {
         triangles: &[[u32; 3]],
         sphere: Vec<Vec3>,
         mut diagnostics: Diagnostics,
-    ) -> SphericalParametrization {
+    ) -> Result<SphericalParametrization, ParamError> {
         diagnostics.spread = relax::spread(&sphere);
         let quality = quality::measure(surface, triangles, &sphere);
-        SphericalParametrization {
-            positions: sphere,
+        let positions = SpherePositions::new(sphere).map_err(ParamError::NotASphere)?;
+        Ok(SphericalParametrization {
+            positions,
             report: ParamReport {
                 requested: self.requested,
                 method: self.method,
@@ -759,7 +764,7 @@ impl Run {
                 quality,
                 diagnostics,
             },
-        }
+        })
     }
 }
 

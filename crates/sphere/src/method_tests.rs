@@ -155,7 +155,7 @@ fn results_are_bit_identical_across_thread_counts() {
                 .install(|| parametrize(&mesh, &options).unwrap().positions)
         };
         let (one, two) = (run(1), run(2));
-        let same = one.iter().zip(&two).all(|(a, b)| {
+        let same = one.iter().zip(two.iter()).all(|(a, b)| {
             a.iter()
                 .zip(b.iter())
                 .all(|(x, y)| x.to_bits() == y.to_bits())

@@ -14,7 +14,7 @@
 //! assert!((empiq_testkit::rms(&fine) - 1.0).abs() < 1e-12);
 //! ```
 
-use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, shapes};
+use empiq_mesh::{SphereMesh, SpherePositions, TriangleSoup, Vec3, shapes};
 
 /// A validated icosphere of the given level (level 5 = 10,242 vertices).
 pub fn icosphere(level: u32) -> SphereMesh {
@@ -33,7 +33,7 @@ pub fn with_positions(mesh: &SphereMesh, positions: Vec<Vec3>) -> SphereMesh {
 /// An icosphere with smooth radial bumps and a small smooth tangential shear, so that
 /// no two vertices are antipodal and the radius is generic (no ties). Returns the bumpy
 /// mesh and its sphere (the normalised positions).
-pub fn bumpy_sphere(level: u32, amplitude: f64) -> (SphereMesh, Vec<Vec3>) {
+pub fn bumpy_sphere(level: u32, amplitude: f64) -> (SphereMesh, SpherePositions) {
     let base = icosphere(level);
     let positions: Vec<Vec3> = base
         .positions()
@@ -52,19 +52,19 @@ pub fn bumpy_sphere(level: u32, amplitude: f64) -> (SphereMesh, Vec<Vec3>) {
             r * u
         })
         .collect();
-    let sphere = positions.iter().map(|p| p.normalize()).collect();
+    let sphere = SpherePositions::from_directions(&positions).expect("finite, non-zero radii");
     (with_positions(&base, positions), sphere)
 }
 
 /// A 10k-class proxy of a scanned head (david: 10,671 vertices, 78 radius maxima at
 /// the first sift): the bumpy sphere of `level` with a finer ripple of relative
 /// amplitude `ripple`, which sets how many extrema the first IMF has.
-pub fn detailed_sphere(level: u32, ripple: f64) -> (SphereMesh, Vec<Vec3>) {
+pub fn detailed_sphere(level: u32, ripple: f64) -> (SphereMesh, SpherePositions) {
     let (mesh, sphere) = bumpy_sphere(level, 0.04);
     let positions = mesh
         .positions()
         .iter()
-        .zip(&sphere)
+        .zip(sphere.iter())
         .map(|(p, u)| {
             p * (1.0
                 + ripple

@@ -19,7 +19,7 @@ use empiquency::emd::{
     ImfDiagnostics, ImfStop, Signal, StopReason, StopRule, decompose, find_extrema,
 };
 use empiquency::emq::{self, EmqFile, Provenance};
-use empiquency::mesh::{SphereMesh, Vec3};
+use empiquency::mesh::{SphereMesh, SpherePositions, Vec3};
 use empiquency::render::{Colouring, Panel, RenderOptions, render_panel};
 use empiquency::sphere::{
     Method, ParamOptions, ParamReport, SphericalParametrization, parametrize,
@@ -507,7 +507,7 @@ fn param_1m(runs: usize) -> Result<Sample> {
 }
 
 /// The mesh, its default sphere and its radius signal: the set-up of the decomposition cases.
-fn decomposition_input(mesh: SphereMesh) -> Result<(SphereMesh, Vec<Vec3>, Vec<f64>)> {
+fn decomposition_input(mesh: SphereMesh) -> Result<(SphereMesh, SpherePositions, Vec<f64>)> {
     let sphere = parametrize(&mesh, &ParamOptions::default())?.positions;
     let mut signal = Signal::radius(&mesh, None)?;
     let x = signal.channels.swap_remove(0).values;
@@ -594,7 +594,7 @@ fn emq_file() -> Result<EmqFile> {
     };
     let quality = empiquency::sphere::evaluate(&mesh, &directions)?;
     let map = SphericalParametrization {
-        positions: directions,
+        positions: SpherePositions::new(directions)?,
         report: ParamReport {
             requested: Method::External,
             method: Method::External,

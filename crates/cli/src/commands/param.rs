@@ -137,7 +137,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let (mesh, _) = args.input.read_sphere_mesh(&args.mesh)?;
     let param = empiq_sphere::parametrize(&mesh, &options)
         .map_err(|e| Failure::invalid(format!("{}: {e}", args.mesh.display())))?;
-    let soup = empiq_mesh::TriangleSoup::new(param.positions.clone(), mesh.triangles().to_vec());
+    let soup = empiq_mesh::TriangleSoup::new(param.positions.to_vec(), mesh.triangles().to_vec());
     empiq_io::write_mesh(&args.output, &soup, &WriteOptions::default())?;
     if args.json {
         print_json(&empiq_emq::param_report_json(&param.report));
