@@ -31,9 +31,10 @@ use std::time::Instant;
 use empiq_mesh::{SphereMesh, SpherePositions, Vec3};
 use rayon::prelude::*;
 
+use crate::envelope::coarse::BACKGROUND;
 use crate::envelope::{
-    BACKGROUND, Biharmonic, BiharmonicCg, BiharmonicOperator, BiharmonicSystem, CoarseBiharmonic,
-    CoarseDomain, CubicChordKernel, DenseEnvelope, Envelope, GreatCircleKernel, IterativeOperator,
+    Biharmonic, BiharmonicCg, BiharmonicOperator, BiharmonicSystem, CoarseBiharmonic, CoarseDomain,
+    CubicChordKernel, DenseEnvelope, Envelope, GreatCircleKernel, IterativeOperator,
 };
 use crate::error::EmdError;
 use crate::extrema::{Adjacency, ExtremaCount};

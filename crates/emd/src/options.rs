@@ -134,8 +134,8 @@ pub enum BiharmonicSolver {
     /// O(V) memory and time per iteration.
     Iterative,
     /// Approximate by design: the same energy on the spherical Delaunay triangulation
-    /// of the extrema and a fixed background subset of about
-    /// [`crate::envelope::BACKGROUND`] vertices, carried to the others by a
+    /// of the extrema and a fixed background subset of
+    /// about 50,000 (`BACKGROUND`) vertices, carried to the others by a
     /// quadratic-exact blend (sphere domain only). Exact at the extrema; elsewhere within 3e-2 of the exact
     /// envelope, relative L2 (3e-4 for igea's radius, 1–2e-2 for its noise-scale
     /// remainder; docs/SOLVERS.md).

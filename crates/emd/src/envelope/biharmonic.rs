@@ -476,7 +476,7 @@ impl Biharmonic {
     }
 
     /// Sets the largest constraint count that takes the cached-Green's-function path
-    /// (default [`FEW_CONSTRAINTS`], less on meshes too large for the column cache; 0
+    /// (default `FEW_CONSTRAINTS`, 64, less on meshes too large for the column cache; 0
     /// always refactors). Both paths solve the same problem.
     pub fn with_few_constraints(mut self, limit: usize) -> Self {
         self.few_limit = limit;

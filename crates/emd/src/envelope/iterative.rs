@@ -538,7 +538,7 @@ impl BiharmonicCg {
     }
 
     /// Sets the largest constraint count that takes the Green's-function path
-    /// (default [`ITERATIVE_FEW_CONSTRAINTS`], less on meshes too large for the column cache;
+    /// (default `ITERATIVE_FEW_CONSTRAINTS`, 24, less on meshes too large for the column cache;
     /// 0: always conjugate gradients on Q_FF). Both paths solve the same problem.
     pub fn with_few_constraints(mut self, limit: usize) -> Self {
         self.few_limit = limit;

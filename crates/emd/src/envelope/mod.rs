@@ -7,17 +7,22 @@
 //! and lets engines keep state between sifts (factorisations, scratch buffers).
 
 pub(crate) mod biharmonic;
-mod coarse;
+pub(crate) mod coarse;
 pub(crate) mod dense;
 pub(crate) mod iterative;
 
 pub(crate) use biharmonic::BiharmonicSystem;
-pub use biharmonic::{Biharmonic, BiharmonicOperator, FEW_CONSTRAINTS};
-pub use coarse::{BACKGROUND, CoarseBiharmonic, CoarseDomain};
+pub use biharmonic::{Biharmonic, BiharmonicOperator};
+pub use coarse::{CoarseBiharmonic, CoarseDomain};
 pub use dense::{
     CubicChordKernel, DenseEnvelope, GreatCircleKernel, Kernel, KrigingLinear, RbfCubic,
 };
-pub use iterative::{BiharmonicCg, CgReport, ITERATIVE_FEW_CONSTRAINTS, IterativeOperator};
+pub use iterative::{BiharmonicCg, CgReport, IterativeOperator};
+/// Tuning constants for the project's benchmarks and probes, behind the
+/// `internals` feature: not part of the stable API.
+#[cfg(feature = "internals")]
+#[doc(hidden)]
+pub use {coarse::BACKGROUND, iterative::ITERATIVE_FEW_CONSTRAINTS};
 
 use crate::error::EmdError;
 use crate::options::EnvelopeKind;
