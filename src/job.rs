@@ -584,19 +584,7 @@ impl Job {
         let sums: Vec<Vec<f64>> = self
             .decompositions
             .iter()
-            .map(|d| {
-                let n = d.vertex_count;
-                let mut sum = vec![0.0; n];
-                for (k, &gain) in gains.iter().enumerate().take(d.imf_count()) {
-                    for (s, c) in sum.iter_mut().zip(&d.imfs[k * n..(k + 1) * n]) {
-                        *s += gain * c;
-                    }
-                }
-                for (s, r) in sum.iter_mut().zip(&d.residual) {
-                    *s += residual * r;
-                }
-                sum
-            })
+            .map(|d| d.weighted_sum(gains, residual))
             .collect();
         let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
         let positions = self

@@ -160,6 +160,36 @@ impl Decomposition {
         }
         x
     }
+
+    /// Σ_k gains[k] · IMF_k + residual_gain · residual ([`weighted_sum`]); IMFs
+    /// past the last gain are left out.
+    pub fn weighted_sum(&self, gains: &[f64], residual_gain: f64) -> Vec<f64> {
+        let k = gains.len().min(self.imf_count());
+        weighted_sum(
+            &self.imfs[..k * self.vertex_count],
+            &self.residual,
+            &gains[..k],
+            residual_gain,
+        )
+    }
+}
+
+/// Σ_k gains[k] · IMF_k + residual_gain · residual over IMFs stored one after the
+/// other in `imfs` (each as long as `residual`), summed in IMF order then the
+/// residual. Gain 0 drops a term exactly and gain 1 keeps it exactly, so every
+/// selection, weighting and reconstruction is this one sum.
+pub fn weighted_sum(imfs: &[f64], residual: &[f64], gains: &[f64], residual_gain: f64) -> Vec<f64> {
+    let n = residual.len();
+    let mut sum = vec![0.0; n];
+    for (imf, &gain) in imfs.chunks_exact(n.max(1)).zip(gains) {
+        for (s, c) in sum.iter_mut().zip(imf) {
+            *s += gain * c;
+        }
+    }
+    for (s, r) in sum.iter_mut().zip(residual) {
+        *s += residual_gain * r;
+    }
+    sum
 }
 
 /// What the progress callback sees once per sift.

@@ -193,16 +193,12 @@ impl ChannelData {
                 ),
             });
         }
-        let mut sum = vec![0.0; self.vertex_count()];
-        for (i, &gain) in imf_gains.iter().enumerate() {
-            for (s, c) in sum.iter_mut().zip(self.imf(i)) {
-                *s += gain * c;
-            }
-        }
-        for (s, r) in sum.iter_mut().zip(&self.residual) {
-            *s += residual_gain * r;
-        }
-        Ok(sum)
+        Ok(empiq_emd::weighted_sum(
+            &self.imfs,
+            &self.residual,
+            imf_gains,
+            residual_gain,
+        ))
     }
 }
 
