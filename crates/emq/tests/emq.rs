@@ -7,8 +7,9 @@
 //! from `docs/emq-format.md` alone ([`spec`]), which checks the spec against
 //! the implementation and lets us make files of newer versions.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
+use empiq_corpus::workspace_root;
 use empiq_emd::{
     BiharmonicSolver, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
     ImfDiagnostics, LaplacianKind, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
@@ -370,14 +371,6 @@ fn scratch_dir(tag: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
-}
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .find(|d| d.join("Cargo.lock").exists())
-        .expect("the workspace root holds Cargo.lock")
-        .to_path_buf()
 }
 
 // ---- a second writer, from the spec alone ------------------------------------

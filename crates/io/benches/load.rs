@@ -20,10 +20,7 @@ use empiq_io::read_mesh;
 use empiq_mesh::SphereMesh;
 
 fn shared_data() -> Option<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .find(|d| d.join("Cargo.lock").exists())?;
-    let data = root.join("../shared/data");
+    let data = empiq_corpus::shared_data_dir();
     data.is_dir().then_some(data)
 }
 
