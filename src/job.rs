@@ -182,6 +182,8 @@ pub enum Event<'a> {
     Ready {
         /// Vertices of the validated mesh.
         vertices: usize,
+        /// Channels of the signal.
+        channels: usize,
         /// For a dense envelope (Kriging, RBF): the most extrema of any channel's
         /// signal, which sets its first matrix; `None` for the biharmonic one.
         dense_extrema: Option<usize>,
@@ -192,9 +194,11 @@ pub enum Event<'a> {
     Solver(SolverChoice),
     /// A sift is about to run.
     Sift(&'a Progress),
-    /// Something the user should know that does not stop the job (a folded
-    /// sphere, a fallback to another domain).
+    /// Something suspect that does not stop the job (a folded sphere).
     Warning(String),
+    /// A choice the job made that the user should know of (a fallback to another
+    /// domain, also recorded in the result).
+    Note(String),
 }
 
 /// Why the job failed. Every variant names the file and, where the layer gives
@@ -428,6 +432,7 @@ pub fn decompose_file(
     let dense_extrema = refuse_oversized_dense_envelopes(path, &mesh, &signal, &options.emd)?;
     observe(&Event::Ready {
         vertices: mesh.vertex_count(),
+        channels: signal.channels.len(),
         dense_extrema,
     });
 
@@ -470,7 +475,7 @@ pub fn decompose_file(
         .decompose_signal(&signal, &mut |p| observe(&Event::Sift(p)))
         .map_err(decompose_failed)?;
     if let Some(fallback) = decompositions.iter().find_map(|d| d.fallback.as_deref()) {
-        observe(&Event::Warning(fallback.to_owned()));
+        observe(&Event::Note(fallback.to_owned()));
     }
     Ok(Job {
         mesh,

@@ -32,11 +32,15 @@ pub fn run(
     let mut observe = |event: &Event| match event {
         Event::Ready {
             vertices,
+            channels,
             dense_extrema,
         } => {
             long_run = *vertices >= LONG_RUN_VERTICES && !context.quiet;
             if long_run {
-                eprintln!("{}", estimate(*vertices, *dense_extrema, options));
+                eprintln!(
+                    "{}",
+                    estimate(*vertices, *channels, *dense_extrema, options)
+                );
             }
         }
         Event::Phase(name) => progress.phase(name),
@@ -57,6 +61,11 @@ pub fn run(
         }
         Event::Warning(text) => {
             if !context.quiet {
+                progress.println(&format!("warning: {text}"));
+            }
+        }
+        Event::Note(text) => {
+            if !context.quiet {
                 progress.println(&format!("note: {text}"));
             }
         }
@@ -73,7 +82,7 @@ pub fn run(
 }
 
 /// A line about what the run will cost, from the library's models.
-fn estimate(v: usize, dense_extrema: Option<usize>, options: &Options) -> String {
+fn estimate(v: usize, channels: usize, dense_extrema: Option<usize>, options: &Options) -> String {
     let emd = &options.emd;
     let (envelope, memory) = match emd.envelope {
         // The direct solver's need is known once its analysis ran (`solver_line`).
@@ -108,8 +117,8 @@ fn estimate(v: usize, dense_extrema: Option<usize>, options: &Options) -> String
         ),
     };
     format!(
-        "estimate: {v} vertices, {envelope}; {memory}; the time per sift is reported once the \
-         first sift ends"
+        "estimate: {v} vertices, {channels} channel(s), {envelope}; {memory}; the time per sift \
+         is reported once the first sift ends"
     )
 }
 
