@@ -282,7 +282,7 @@ mod tests {
             format!("Measured this {}{}.", NARRATIVE[0].0, NARRATIVE[0].1),
             "See issue 21 for the figures.".to_owned(),
             "Done in #21.".to_owned(),
-            "The data is in /work/shared/data.".to_owned(),
+            format!("The data is in {}shared/data.", MACHINE_PATHS[0]),
         ];
         for line in &bad {
             assert_eq!(text_findings(file, line).len(), 1, "{line}");
