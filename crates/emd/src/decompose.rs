@@ -161,7 +161,7 @@ impl Decomposition {
         x
     }
 
-    /// Σ_k gains[k] · IMF_k + residual_gain · residual ([`weighted_sum`]); IMFs
+    /// Σ_k g_k · IMF_k (g = `gains`) + residual_gain · residual ([`weighted_sum`]); IMFs
     /// past the last gain are left out.
     pub fn weighted_sum(&self, gains: &[f64], residual_gain: f64) -> Vec<f64> {
         let k = gains.len().min(self.imf_count());
@@ -174,7 +174,7 @@ impl Decomposition {
     }
 }
 
-/// Σ_k gains[k] · IMF_k + residual_gain · residual over IMFs stored one after the
+/// Σ_k g_k · IMF_k (g = `gains`) + residual_gain · residual over IMFs stored one after the
 /// other in `imfs` (each as long as `residual`), summed in IMF order then the
 /// residual. Gain 0 drops a term exactly and gain 1 keeps it exactly, so every
 /// selection, weighting and reconstruction is this one sum.
