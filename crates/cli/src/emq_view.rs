@@ -156,8 +156,15 @@ pub fn print_summary(file: &EmqFile) {
         (
             "sphere",
             format!(
-                "{}, {} flipped, angle distortion mean {:.3}°",
-                r.method, r.quality.flipped_triangles, r.quality.mean_angle_distortion_deg
+                "{}{}, {} flipped, angle distortion mean {:.3}°",
+                r.method,
+                if r.diagnostics.on_sphere {
+                    " (the mesh lies on a sphere: its own map)"
+                } else {
+                    ""
+                },
+                r.quality.flipped_triangles,
+                r.quality.mean_angle_distortion_deg
             ),
         ),
         ("signal", signal),

@@ -17,14 +17,17 @@ pub const MAGIC: [u8; 8] = [0x89, b'E', b'M', b'Q', b'\r', b'\n', 0x1a, b'\n'];
 pub const FORMAT_MAJOR: u16 = 1;
 /// The highest minor format version this build writes (it reads every 1.x). It
 /// writes the lowest minor that holds a file's contents (`minor_for`).
-pub const FORMAT_MINOR: u16 = 3;
+pub const FORMAT_MINOR: u16 = 4;
 
-/// The lowest minor version that holds `file` (`docs/emq-format.md`): 1.3 added
+/// The lowest minor version that holds `file` (`docs/emq-format.md`): 1.4 added
+/// the parametrisation's `on_sphere` (a mesh that was its own sphere); 1.3 added
 /// the `rms-mean` stopping rule, `imf_stop`, `preset` and the channels'
 /// `fallback`; 1.2 the `coarse` solver, whose envelopes are approximate by design.
 pub fn minor_for(file: &crate::EmqFile) -> u16 {
     let options = &file.options;
-    if matches!(options.stop, empiq_emd::StopRule::RmsMean(_))
+    if file.param_report.diagnostics.on_sphere {
+        4
+    } else if matches!(options.stop, empiq_emd::StopRule::RmsMean(_))
         || options.imf_stop != empiq_emd::ImfStop::Coarser
         || file.preset.is_some()
         || file.channels.iter().any(|c| c.fallback.is_some())

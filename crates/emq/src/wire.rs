@@ -116,6 +116,9 @@ pub struct ParamDiagnosticsMeta {
     pub south_fixed_vertices: Option<u64>,
     /// Why the south-pole step was skipped.
     pub south_step_skipped: Option<String>,
+    /// The mesh already lay on a sphere and was its own map (1.4).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub on_sphere: bool,
     /// The face used as the boundary triangle.
     pub big_face: Option<u64>,
     /// Faces folded in the plane.

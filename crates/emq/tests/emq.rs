@@ -96,6 +96,7 @@ fn report(method: Method) -> ParamReport {
             fallback_rejected: false,
             south_fixed_vertices: Some(2),
             south_step_skipped: None,
+            on_sphere: false,
             big_face: Some(7),
             planar_folds: 0,
             mobius_maps: 4,
@@ -561,7 +562,7 @@ fn the_layout_matches_the_spec() {
     let (major, minor, sections) = spec::split(&bytes);
     // The lowest minor that holds the contents: 1.1 unless the coarse solver ran.
     assert_eq!((major, minor), (FORMAT_MAJOR, 1));
-    assert_eq!(FORMAT_MINOR, 3);
+    assert_eq!(FORMAT_MINOR, 4);
     let kinds: Vec<(u32, u32, u32, u32, u64)> = sections
         .iter()
         .map(|s| (s.kind, s.channel, s.dtype, s.columns, s.rows))
@@ -1043,6 +1044,22 @@ fn the_1_3_additions_are_written_as_1_3_and_read_back() {
         );
         assert_eq!(back.options, file.options, "{name}");
     }
+}
+
+/// A sphere that was the mesh's own map is recorded (1.4) and reads back; files
+/// without it keep their lower minor and do not carry the field.
+#[test]
+fn a_mesh_that_was_its_own_sphere_is_written_as_1_4_and_reads_back() {
+    let mut file = golden_content();
+    file.param_report.diagnostics.on_sphere = true;
+    let bytes = encode_emq(&file).unwrap();
+    let (major, minor, _) = spec::split(&bytes);
+    assert_eq!((major, minor), (1, 4));
+    let back = decode_emq(&bytes, "own-sphere.emq").unwrap();
+    assert!(back.param_report.diagnostics.on_sphere);
+    assert_bit_identical(&file, &back);
+    let plain = encode_emq(&golden_content()).unwrap();
+    assert!(!String::from_utf8_lossy(&plain).contains("on_sphere"));
 }
 
 #[test]

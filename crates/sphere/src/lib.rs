@@ -5,7 +5,8 @@
 //! unit vector per vertex (same vertex order) and says how good the map is.
 //!
 //! Methods (see [`Method`]): `conformal` (FLASH after Choi, Lam & Lui 2015,
-//! the default, with a Tutte fallback), `relax` (the damped Laplacian
+//! the default, with a Tutte fallback; a mesh that already lies on a sphere
+//! is taken as it is), `relax` (the damped Laplacian
 //! relaxation of the mesh-EMD paper), `tutte` (fold-free Tutte embedding
 //! through stereographic projection) and `external` (a sphere mesh the user
 //! supplies). All report through one [`ParamReport`]; [`evaluate`] measures
@@ -56,6 +57,10 @@ pub use crate::quality::Quality;
 
 /// Möbius balancing stops when the vertex centroid is this close to the origin.
 const BALANCE_TOLERANCE: f64 = 1e-9;
+/// A mesh is taken as its own sphere (see `own_sphere`) when its vertices'
+/// distances from their centroid differ by at most this share of the largest
+/// (six significant digits, as text formats commonly store them).
+const ON_SPHERE_TOLERANCE: f64 = 1e-6;
 /// At most this many Newton steps of Möbius balancing.
 const BALANCE_MAX_MAPS: usize = 50;
 
@@ -63,7 +68,9 @@ const BALANCE_MAX_MAPS: usize = 50;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Method {
     /// FLASH spherical conformal map (Choi, Lam & Lui 2015); falls back to
-    /// [`Method::Tutte`] when its result is not finite or has flips.
+    /// [`Method::Tutte`] when its result is not finite or has flips. A mesh
+    /// that already lies on a sphere is its own conformal map and is only
+    /// scaled onto the unit sphere ([`Diagnostics::on_sphere`]).
     #[default]
     Conformal,
     /// Damped Laplacian relaxation on the sphere (the mesh-EMD paper's scheme).
@@ -281,6 +288,9 @@ pub struct Diagnostics {
     pub south_fixed_vertices: Option<usize>,
     /// `conformal`: why the south-pole step was skipped, if it was.
     pub south_step_skipped: Option<String>,
+    /// `conformal`: the mesh already lay on a sphere, so its own vertices,
+    /// scaled onto the unit sphere, are the map and nothing was solved.
+    pub on_sphere: bool,
     /// `conformal`/`tutte`: the face used as the big (boundary) triangle.
     pub big_face: Option<usize>,
     /// `tutte` (also as fallback): faces folded in the plane (0 by Tutte's theorem).
@@ -456,7 +466,7 @@ impl SphericalParametrizer {
         {
             return Err(ParamError::ConnectivityChanged { face });
         }
-        self.run(mesh.positions(), options)
+        self.run(mesh.positions(), options, OwnSphere::Take)
     }
 
     fn problem<'a>(&'a self, positions: &'a [Vec3], options: &ParamOptions) -> Problem<'a> {
@@ -480,11 +490,12 @@ impl SphericalParametrizer {
         &self,
         positions: &[Vec3],
         options: &ParamOptions,
+        own: OwnSphere,
     ) -> Result<SphericalParametrization, ParamError> {
         options.validate()?;
         let start = Instant::now();
         let (sphere, iterations, mut diagnostics, method) = match options.method {
-            Method::Conformal => self.conformal(positions, options)?,
+            Method::Conformal => self.conformal(positions, options, own)?,
             Method::Tutte => {
                 let mut diagnostics = Diagnostics::default();
                 let sphere = self
@@ -573,11 +584,19 @@ impl SphericalParametrizer {
         &self,
         positions: &[Vec3],
         options: &ParamOptions,
+        own: OwnSphere,
     ) -> Result<(Vec<Vec3>, usize, Diagnostics, Method), ParamError> {
         let mut diagnostics = Diagnostics {
             converged: true,
             ..Diagnostics::default()
         };
+        if let OwnSphere::Take = own
+            && let Some(mut sphere) = own_sphere(positions, &self.triangles)
+        {
+            diagnostics.on_sphere = true;
+            self.balance(&mut sphere, options, &mut diagnostics);
+            return Ok((sphere, 0, diagnostics, Method::Conformal));
+        }
         let mut solves = 0;
         // First the plain cotangent map; if it has flips, again with negative
         // weights raised to a positive floor (fold-free north step).
@@ -654,6 +673,34 @@ impl SphericalParametrizer {
     }
 }
 
+/// A mesh whose vertices lie on a sphere about their centroid, to
+/// [`ON_SPHERE_TOLERANCE`] of its radius, with no face flipped by the radial
+/// projection, is its own conformal map: its vertices scaled onto the unit
+/// sphere keep every angle of the mesh (zero angle distortion), where FLASH
+/// would solve two systems to come within rounding of the same points. Such
+/// meshes are common inputs for a values signal (a geodesic grid, a
+/// registration sphere). `None` for every other mesh.
+fn own_sphere(positions: &[Vec3], triangles: &[[u32; 3]]) -> Option<Vec<Vec3>> {
+    let n = positions.len();
+    if n < 4 {
+        return None;
+    }
+    let centre = positions.iter().fold(Vec3::zeros(), |sum, p| sum + p) / n as f64;
+    let radii: Vec<f64> = positions.iter().map(|p| (p - centre).norm()).collect();
+    let (low, high) = radii.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &r| {
+        (lo.min(r), hi.max(r))
+    });
+    if !(low > 0.0 && high.is_finite() && high - low <= ON_SPHERE_TOLERANCE * high) {
+        return None;
+    }
+    let sphere: Vec<Vec3> = positions
+        .iter()
+        .zip(&radii)
+        .map(|(p, r)| (p - centre) / *r)
+        .collect();
+    (quality::count_flips(&sphere, triangles) == 0).then_some(sphere)
+}
+
 /// Normalises and checks a user-supplied sphere against the mesh.
 fn external_positions(
     vertex_count: usize,
@@ -710,7 +757,26 @@ pub fn parametrize(
     mesh: &SphereMesh,
     options: &ParamOptions,
 ) -> Result<SphericalParametrization, ParamError> {
-    SphericalParametrizer::new(mesh)?.run(mesh.positions(), options)
+    SphericalParametrizer::new(mesh)?.run(mesh.positions(), options, OwnSphere::Take)
+}
+
+/// Whether the conformal method may take a mesh that lies on a sphere as its
+/// own map (always, outside the tests of FLASH itself).
+#[derive(Clone, Copy)]
+enum OwnSphere {
+    Take,
+    #[cfg(test)]
+    Solve,
+}
+
+/// The conformal method with FLASH solved even on a mesh that lies on a
+/// sphere, for the tests of the solver itself.
+#[cfg(test)]
+pub(crate) fn parametrize_solving(
+    mesh: &SphereMesh,
+    options: &ParamOptions,
+) -> Result<SphericalParametrization, ParamError> {
+    SphericalParametrizer::new(mesh)?.run(mesh.positions(), options, OwnSphere::Solve)
 }
 
 /// Uses a sphere mesh the user made (e.g. FreeSurfer's `?h.sphere`): same

@@ -3,7 +3,7 @@
 
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, shapes};
 
-use crate::test_shapes::{bumpy, dumbbell, ellipsoid, horseshoe};
+use crate::test_shapes::{bumpy, deformed, dumbbell, ellipsoid, horseshoe};
 use crate::{
     Method, ParamError, ParamOptions, RelaxStart, SphericalParametrizer, Sweep, evaluate,
     parametrize,
@@ -39,7 +39,7 @@ fn conformal_maps_icosphere_onto_itself_up_to_rotation() {
     // (whose fixed cap is only 32 vertices there).
     for level in [4, 5] {
         let mesh = icosphere_mesh(level);
-        let map = parametrize(&mesh, &ParamOptions::default()).unwrap();
+        let map = crate::parametrize_solving(&mesh, &ParamOptions::default()).unwrap();
         let q = &map.report.quality;
         assert_eq!(map.report.method, Method::Conformal, "{:?}", map.report);
         assert_eq!(q.flipped_triangles, 0);
@@ -56,6 +56,36 @@ fn conformal_maps_icosphere_onto_itself_up_to_rotation() {
 }
 
 #[test]
+fn a_mesh_on_a_sphere_is_its_own_conformal_map() {
+    // An icosphere of radius 2 about (1, -2, 3): scaled onto the unit sphere,
+    // unchanged otherwise, with nothing solved.
+    let mut soup = shapes::icosphere(4);
+    let centre = Vec3::new(1.0, -2.0, 3.0);
+    let unit: Vec<Vec3> = soup.positions.iter().map(|p| p.normalize()).collect();
+    for (p, u) in soup.positions.iter_mut().zip(&unit) {
+        *p = centre + 2.0 * u;
+    }
+    let mesh = SphereMesh::from_soup(soup).unwrap();
+    let map = parametrize(&mesh, &ParamOptions::default()).unwrap();
+    let r = &map.report;
+    assert!(r.diagnostics.on_sphere, "{r:?}");
+    assert_eq!((r.method, r.iterations), (Method::Conformal, 0));
+    assert_eq!(r.quality.flipped_triangles, 0);
+    let moved = map
+        .positions
+        .iter()
+        .zip(&unit)
+        .map(|(p, u)| (p - u).norm())
+        .fold(0.0, f64::max);
+    assert!(moved < 1e-12, "moved by {moved}");
+    // A mesh off the sphere by more than the tolerance is solved as before.
+    let bumped = deformed(4, |p| p * (1.0 + 1e-4 * p.x));
+    let map = parametrize(&bumped, &ParamOptions::default()).unwrap();
+    assert!(!map.report.diagnostics.on_sphere);
+    assert!(map.report.iterations > 0, "{:?}", map.report);
+}
+
+#[test]
 fn conformal_and_tutte_have_no_flips_on_procedural_shapes() {
     let meshes = [
         ("icosphere", icosphere_mesh(4)),
@@ -69,7 +99,7 @@ fn conformal_and_tutte_have_no_flips_on_procedural_shapes() {
     ];
     for (name, mesh) in &meshes {
         for method in [Method::Conformal, Method::Tutte] {
-            let map = parametrize(mesh, &ParamOptions::with_method(method)).unwrap();
+            let map = crate::parametrize_solving(mesh, &ParamOptions::with_method(method)).unwrap();
             let r = &map.report;
             assert_eq!(r.quality.flipped_triangles, 0, "{name} {method}: {r:?}");
             assert!(r.quality.centroid_distance < 1e-6, "{name} {method}: {r:?}");

@@ -261,7 +261,7 @@ pub fn all() -> Vec<Case> {
             time_limit_seconds: 900,
             ..case(
                 "band-600k",
-                "`empiq decompose` default options, level-8 icosphere (655,362 V) with a Y60 fine band and a Y7 coarse band; then with --max-memory 2G",
+                "`empiq decompose --signal values:` default options, the unit level-8 icosphere (655,362 V) carrying 1 + 0.02·Y60^20 + 0.2·Y7^3; then with --max-memory 2G",
                 Some(8.0),
                 Some(2 * GB),
                 "IMF 1 against the fine band: corr ≥ 0.975; identical output under --max-memory 2G",

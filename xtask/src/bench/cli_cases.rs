@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, Result, bail, ensure};
 use empiquency::emq::{self, EmqFile};
 use empiquency::io::{WriteOptions, write_mesh};
-use empiquency::mesh::{TriangleSoup, Vec3, shapes};
+use empiquency::mesh::{TriangleSoup, shapes};
 use serde_json::{Value, json};
 
 use super::cases::Sample;
@@ -203,42 +203,58 @@ pub fn cli_scale_1m(runs: usize) -> Result<Sample> {
     Ok(s)
 }
 
-/// The band sphere of the scaling cases: an icosphere of level 8 (655,362
-/// vertices) displaced radially by r = 1 + 0.02·Ŷ60^30 + 0.2·Ŷ7^3, each band
-/// at RMS 1 on the vertices, and its fine band.
-fn band_sphere() -> (TriangleSoup, Vec<f64>) {
+/// The band sphere of the scaling cases: the unit icosphere of level 8 (655,362
+/// vertices) and the signal x = 1 + 0.02·Ŷ60^20 + 0.2·Ŷ7^3 on it (each band at RMS
+/// 1 on the vertices), and its fine band. The mesh is the sphere, so the default
+/// conformal map is the identity up to rounding and the score measures the
+/// decomposition, not the parametrisation. Ŷ60^20 rather than Ŷ60^30, which is
+/// evanescent in polar caps of 13% of the sphere, where every solver leaks the
+/// coarse band into IMF 1 (docs/decisions/010).
+fn band_sphere() -> (TriangleSoup, Vec<f64>, Vec<f64>) {
     let mut soup = shapes::icosphere(8);
-    let points: Vec<Vec3> = soup.positions.iter().map(|p| p.normalize()).collect();
+    for p in &mut soup.positions {
+        *p = p.normalize();
+    }
+    let points = &soup.positions;
     let fine: Vec<f64> =
-        empiq_testkit::normalised_band(&points, |p| empiq_testkit::real_harmonic(60, 30, p))
+        empiq_testkit::normalised_band(points, |p| empiq_testkit::real_harmonic(60, 20, p))
             .into_iter()
             .map(|x| 0.02 * x)
             .collect();
-    let coarse = empiq_testkit::normalised_band(&points, |p| empiq_testkit::real_harmonic(7, 3, p));
-    for ((p, u), (f, c)) in soup
-        .positions
-        .iter_mut()
-        .zip(&points)
-        .zip(fine.iter().zip(&coarse))
-    {
-        *p = u * (1.0 + f + 0.2 * c);
-    }
-    (soup, fine)
+    let coarse = empiq_testkit::normalised_band(points, |p| empiq_testkit::real_harmonic(7, 3, p));
+    let signal = fine
+        .iter()
+        .zip(&coarse)
+        .map(|(f, c)| 1.0 + f + 0.2 * c)
+        .collect();
+    (soup, signal, fine)
 }
 
-/// The band sphere decomposed with default options: IMF 1 against the fine band
-/// (correlation ≥ 0.975, RMS within 25%); then again under `--max-memory 2G`,
-/// which must succeed with bit-identical IMFs and residual.
+/// The band sphere decomposed with default options (`--signal values:`): IMF 1
+/// against the fine band (correlation ≥ 0.975, RMS within 25%); then again under
+/// `--max-memory 2G`, which must succeed with bit-identical IMFs and residual.
 pub fn cli_band_600k(runs: usize) -> Result<Sample> {
-    let (soup, fine) = band_sphere();
+    let (soup, signal, fine) = band_sphere();
     let dir = scratch("band-600k")?;
     let result = (|| {
         let mesh = write_ply(&dir, "band.ply", &soup)?;
         drop(soup);
+        let values = dir.join("band.txt");
+        let text: String = signal.iter().map(|x| format!("{x:e}\n")).collect();
+        std::fs::write(&values, text)?;
         let mesh = mesh.display().to_string();
+        let signal = format!("values:{}", values.display());
         let (mut s, _) = repeat_empiq(
             &dir,
-            &["decompose", &mesh, "-o", "default.emq", "--quiet"],
+            &[
+                "decompose",
+                &mesh,
+                "--signal",
+                &signal,
+                "-o",
+                "default.emq",
+                "--quiet",
+            ],
             runs,
         )?;
         let file = emq::read_emq(dir.join("default.emq"))?;
@@ -263,6 +279,8 @@ pub fn cli_band_600k(runs: usize) -> Result<Sample> {
             &[
                 "decompose",
                 &mesh,
+                "--signal",
+                &signal,
                 "-o",
                 "limited.emq",
                 "--quiet",
