@@ -4,7 +4,6 @@
 use std::path::Path;
 
 use empiq_emq::{EmqFile, SignalDescriptor};
-use serde_json::{Value, json};
 
 use crate::failure::Failure;
 use crate::output::print_fields;
@@ -27,109 +26,6 @@ pub fn is_emq(path: &Path) -> bool {
 /// Reads and validates an `.emq` file.
 pub fn read(path: &Path) -> Result<EmqFile, Failure> {
     Ok(empiq_emq::read_emq(path)?)
-}
-
-/// Per IMF, its share of the IMFs' total energy, and the residual's share of
-/// the whole signal's energy, in percent. (The residual of a radius signal
-/// carries nearly all the energy, so shares among the IMFs are the informative ones.)
-fn energy_shares(file: &EmqFile, channel: usize) -> (Vec<f64>, f64) {
-    let c = &file.channels[channel];
-    let residual: f64 = c.residual.iter().map(|r| r * r).sum();
-    let imfs: f64 = c.diagnostics.iter().map(|d| d.energy).sum();
-    let percent = |part: f64, whole: f64| {
-        if whole > 0.0 {
-            100.0 * part / whole
-        } else {
-            0.0
-        }
-    };
-    (
-        c.diagnostics
-            .iter()
-            .map(|d| percent(d.energy, imfs))
-            .collect(),
-        percent(residual, imfs + residual),
-    )
-}
-
-/// The summary printed by `decompose --json` and `info FILE.emq --json`.
-pub fn summary_json(file: &EmqFile) -> Value {
-    let r = &file.param_report;
-    let channels: Vec<Value> = (0..file.channels.len())
-        .map(|i| {
-            let c = &file.channels[i];
-            let (shares, residual_share) = energy_shares(file, i);
-            let imfs: Vec<Value> = c
-                .diagnostics
-                .iter()
-                .zip(&shares)
-                .map(|(d, share)| {
-                    json!({
-                        "sifts": d.sifts,
-                        "stop_reason": d.stop.to_string(),
-                        "maxima_first_sift": d.first_sift.maxima,
-                        "minima_first_sift": d.first_sift.minima,
-                        "maxima_last_sift": d.last_sift.maxima,
-                        "minima_last_sift": d.last_sift.minima,
-                        "rms": d.rms,
-                        "energy": d.energy,
-                        "energy_share_of_imfs_percent": share,
-                        "regularised": d.regularised,
-                    })
-                })
-                .collect();
-            json!({
-                "name": c.name,
-                "imf_count": c.imf_count(),
-                "imfs": imfs,
-                "residual_energy_share_of_signal_percent": residual_share,
-                "orthogonality_index": c.orthogonality_index,
-                "reconstruction_error": c.reconstruction_error,
-                "signal_max_abs": c.signal_max_abs,
-                "seconds": c.timings.map(|t| t.total),
-                "fallback": c.fallback,
-            })
-        })
-        .collect();
-    let signal = match &file.signal {
-        SignalDescriptor::Radius { centre, .. } => {
-            json!({"kind": "radius", "centre": [centre.x, centre.y, centre.z]})
-        }
-        SignalDescriptor::Property { name } => json!({"kind": "property", "name": name}),
-        other => json!({"kind": other.kind_name()}),
-    };
-    let o = &file.options;
-    json!({
-        "vertices": file.vertex_count(),
-        "faces": file.face_count(),
-        "parametrization": {
-            "method": r.method.to_string(),
-            "flipped_triangles": r.quality.flipped_triangles,
-            "mean_angle_distortion_deg": r.quality.mean_angle_distortion_deg,
-            "max_angle_distortion_deg": r.quality.max_angle_distortion_deg,
-            "mean_log_area_ratio": r.quality.mean_log_area_ratio,
-            "seconds": r.seconds,
-        },
-        "signal": signal,
-        "channels": channels,
-        "options": {
-            "envelope": o.envelope.to_string(),
-            "domain": o.domain.to_string(),
-            "laplacian": o.laplacian.to_string(),
-            "solver": o.solver.to_string(),
-            "stop": o.stop.to_string(),
-            "max_sifts": o.max_sifts,
-            "max_imfs": o.max_imfs,
-            "imf_stop": o.imf_stop.to_string(),
-            "preset": file.preset,
-        },
-        "provenance": {
-            "tool_version": file.provenance.tool_version,
-            "input_file": file.provenance.input_file,
-            "mesh_crc32": format!("{:08x}", file.mesh_crc32()),
-            "created": file.provenance.created,
-        },
-    })
 }
 
 /// Prints the mesh, signal, options, provenance and the IMF table.
@@ -198,7 +94,7 @@ pub fn print_summary(file: &EmqFile) {
         ),
     ]);
     for (i, c) in file.channels.iter().enumerate() {
-        let (shares, residual_share) = energy_shares(file, i);
+        let (shares, residual_share) = empiq_emq::energy_shares(file, i);
         println!();
         println!(
             "channel {:?}: {} IMFs, orthogonality index {:.3e}, reconstruction error {:.2e} (max |x| {:.4e})",

@@ -41,6 +41,7 @@ mod decode;
 mod encode;
 mod error;
 mod layout;
+mod summary;
 mod time;
 mod wire;
 
@@ -52,6 +53,7 @@ use empiq_sphere::ParamReport;
 
 pub use error::EmqError;
 pub use layout::{FORMAT_MAJOR, FORMAT_MINOR, MAGIC};
+pub use summary::{energy_shares, summary_json};
 pub use time::{creation_time_now, rfc3339_utc};
 
 /// Everything an `.emq` file holds, decoded.

@@ -141,7 +141,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let (_, file) = pipeline::run(&args.mesh, &options, &args.emd.signal, context)?;
     empiq_emq::write_emq(&args.output, &file)?;
     if args.json {
-        print_json(&emq_view::summary_json(&file));
+        print_json(&empiq_emq::summary_json(&file));
     } else if !context.quiet {
         emq_view::print_summary(&file);
         println!("wrote {}", args.output.display());

@@ -175,7 +175,7 @@ pub fn run(args: &Args, _context: &Context) -> Outcome {
     if crate::emq_view::is_emq(&args.mesh) {
         let file = crate::emq_view::read(&args.mesh)?;
         if args.json {
-            print_json(&crate::emq_view::summary_json(&file));
+            print_json(&empiq_emq::summary_json(&file));
         } else {
             crate::emq_view::print_summary(&file);
         }
