@@ -422,12 +422,50 @@ pub fn decompose_file(
     observer: Option<&mut dyn FnMut(&Event)>,
 ) -> Result<Job, Error> {
     let path = path.as_ref();
+    let ReadMesh { mesh, loaded, .. } = read_mesh(path, &options.read)?;
+    decompose_loaded(path, mesh, loaded, options, observer)
+}
+
+/// Runs the job on a mesh in memory (a front end's arrays): validate,
+/// parametrise, build the signal, decompose, as [`decompose_file`] does after
+/// reading. `name` stands for the file in error messages and is not recorded as
+/// an input file. The soup carries no vertex properties, so `prop:` signals are
+/// refused; [`Options::read`] does not apply.
+pub fn decompose_soup(
+    soup: TriangleSoup,
+    name: &str,
+    options: &Options,
+    observer: Option<&mut dyn FnMut(&Event)>,
+) -> Result<Job, Error> {
+    let path = Path::new(name);
+    let mesh = SphereMesh::from_soup(soup.clone()).map_err(|source| Error::Mesh {
+        path: path.to_path_buf(),
+        source,
+        hint: "",
+    })?;
+    let loaded = LoadedMesh {
+        soup,
+        vertex_properties: Vec::new(),
+        colors: None,
+        format: MeshFormat::Ply,
+        path: None,
+    };
+    decompose_loaded(path, mesh, loaded, options, observer)
+}
+
+/// The job after reading: `path` names the input in errors.
+fn decompose_loaded(
+    path: &Path,
+    mesh: SphereMesh,
+    loaded: LoadedMesh,
+    options: &Options,
+    observer: Option<&mut dyn FnMut(&Event)>,
+) -> Result<Job, Error> {
     let mut quiet = |_: &Event| {};
     let observe: &mut dyn FnMut(&Event) = match observer {
         Some(o) => o,
         None => &mut quiet,
     };
-    let ReadMesh { mesh, loaded, .. } = read_mesh(path, &options.read)?;
     let signal = build_signal(path, &mesh, &loaded, &options.signal, options.centre)?;
     let dense_extrema = refuse_oversized_dense_envelopes(path, &mesh, &signal, &options.emd)?;
     observe(&Event::Ready {

@@ -81,3 +81,28 @@ fn the_paper_preset_sets_its_method_and_sifting() {
     assert_eq!("paper".parse::<Preset>(), Ok(Preset::Paper));
     assert!("mozart".parse::<Preset>().is_err());
 }
+
+#[test]
+fn a_mesh_in_memory_decomposes_to_the_same_bits_as_its_file() {
+    let path = data("planet-small.obj");
+    let from_file = decompose_file(&path, &Options::default(), None).unwrap();
+    let soup = empiquency::io::read_mesh(&path).unwrap().soup;
+    let in_memory =
+        empiquency::job::decompose_soup(soup.clone(), "arrays", &Options::default(), None).unwrap();
+    let bits = |job: &empiquency::job::Job| -> Vec<u64> {
+        let d = &job.decompositions[0];
+        d.imfs
+            .iter()
+            .chain(&d.residual)
+            .map(|x| x.to_bits())
+            .collect()
+    };
+    assert_eq!(bits(&from_file), bits(&in_memory));
+    // Its errors name the stand-in for the file.
+    let mut broken = soup;
+    broken.triangles.pop();
+    let err =
+        empiquency::job::decompose_soup(broken, "arrays", &Options::default(), None).unwrap_err();
+    assert!(matches!(err, Error::Mesh { .. }), "{err}");
+    assert!(err.to_string().starts_with("arrays: "), "{err}");
+}
