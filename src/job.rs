@@ -18,7 +18,10 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use empiq_emd::{
     Decomposer, Decomposition, EmdError, EmdOptions, EnvelopeKind, Progress, Signal, SolverChoice,
@@ -174,6 +177,10 @@ pub fn default_memory_limit() -> u64 {
         .map_or(4 << 30, |kb| kb * 1024 / 2)
 }
 
+/// Receives the job's [`Event`]s; [`ControlFlow::Break`] stops the job with
+/// [`Error::Cancelled`].
+pub type Observer<'a> = &'a mut dyn FnMut(&Event) -> ControlFlow<()>;
+
 /// What the job reports as it goes, for a progress display.
 #[derive(Debug)]
 pub enum Event<'a> {
@@ -250,6 +257,9 @@ pub enum Error {
     /// Assembling, writing or reading the `.emq` file failed.
     #[error(transparent)]
     Emq(#[from] EmqError),
+    /// The observer asked the job to stop (an interrupt).
+    #[error("cancelled")]
+    Cancelled,
 }
 
 impl Error {
@@ -258,7 +268,7 @@ impl Error {
     pub fn is_invalid_input(&self) -> bool {
         !matches!(
             self,
-            Error::Read(IoError::Io { .. }) | Error::Emq(EmqError::Io { .. })
+            Error::Read(IoError::Io { .. }) | Error::Emq(EmqError::Io { .. }) | Error::Cancelled
         )
     }
 }
@@ -415,11 +425,13 @@ pub struct Job {
 }
 
 /// Runs the whole job on a mesh file: read, validate, parametrise, build the
-/// signal, decompose. `observer` receives [`Event`]s as it goes.
+/// signal, decompose. `observer` receives [`Event`]s as it goes; returning
+/// [`ControlFlow::Break`] stops the job with [`Error::Cancelled`] (before the
+/// next step, or before the next sift).
 pub fn decompose_file(
     path: impl AsRef<Path>,
     options: &Options,
-    observer: Option<&mut dyn FnMut(&Event)>,
+    observer: Option<Observer<'_>>,
 ) -> Result<Job, Error> {
     let path = path.as_ref();
     let ReadMesh { mesh, loaded, .. } = read_mesh(path, &options.read)?;
@@ -435,7 +447,7 @@ pub fn decompose_soup(
     soup: TriangleSoup,
     name: &str,
     options: &Options,
-    observer: Option<&mut dyn FnMut(&Event)>,
+    observer: Option<Observer<'_>>,
 ) -> Result<Job, Error> {
     let path = Path::new(name);
     let mesh = SphereMesh::from_soup(soup.clone()).map_err(|source| Error::Mesh {
@@ -459,12 +471,24 @@ fn decompose_loaded(
     mesh: SphereMesh,
     loaded: LoadedMesh,
     options: &Options,
-    observer: Option<&mut dyn FnMut(&Event)>,
+    observer: Option<Observer<'_>>,
 ) -> Result<Job, Error> {
-    let mut quiet = |_: &Event| {};
-    let observe: &mut dyn FnMut(&Event) = match observer {
+    let mut quiet = |_: &Event| ControlFlow::Continue(());
+    let observer: Observer<'_> = match observer {
         Some(o) => o,
         None => &mut quiet,
+    };
+    // Events between the steps stop the job at once; a sift's sets the flag the
+    // decomposer reads before it runs.
+    let cancel = Arc::new(AtomicBool::new(false));
+    let mut observe = |event: &Event| -> Result<(), Error> {
+        match observer(event) {
+            ControlFlow::Continue(()) => Ok(()),
+            ControlFlow::Break(()) => {
+                cancel.store(true, Ordering::Relaxed);
+                Err(Error::Cancelled)
+            }
+        }
     };
     let signal = build_signal(path, &mesh, &loaded, &options.signal, options.centre)?;
     let dense_extrema = refuse_oversized_dense_envelopes(path, &mesh, &signal, &options.emd)?;
@@ -472,9 +496,9 @@ fn decompose_loaded(
         vertices: mesh.vertex_count(),
         channels: signal.channels.len(),
         dense_extrema,
-    });
+    })?;
 
-    observe(&Event::Phase("parametrising onto the sphere"));
+    observe(&Event::Phase("parametrising onto the sphere"))?;
     let param =
         empiq_sphere::parametrize(&mesh, &options.param).map_err(|source| Error::Param {
             path: path.to_path_buf(),
@@ -496,24 +520,31 @@ fn decompose_loaded(
         observe(&Event::Warning(format!(
             "the parameter sphere has {flips} flipped triangles ({} method)",
             param.report.method
-        )));
+        )))?;
     }
 
-    observe(&Event::Phase("preparing the envelopes"));
-    let decompose_failed = |source| Error::Decompose {
-        path: path.to_path_buf(),
-        source,
+    observe(&Event::Phase("preparing the envelopes"))?;
+    let decompose_failed = |source| match source {
+        EmdError::Cancelled => Error::Cancelled,
+        source => Error::Decompose {
+            path: path.to_path_buf(),
+            source,
+        },
     };
     let mut decomposer =
         Decomposer::new(&mesh, &param.positions, &options.emd).map_err(decompose_failed)?;
     if let Some(choice) = decomposer.solver_choice() {
-        observe(&Event::Solver(choice));
+        observe(&Event::Solver(choice))?;
     }
+    decomposer.set_cancel_flag(cancel.clone());
     let decompositions = decomposer
-        .decompose_signal(&signal, &mut |p| observe(&Event::Sift(p)))
+        .decompose_signal(&signal, &mut |p| {
+            // A refusal raises the flag; the decomposer stops before the sift.
+            let _ = observe(&Event::Sift(p));
+        })
         .map_err(decompose_failed)?;
     if let Some(fallback) = decompositions.iter().find_map(|d| d.fallback.as_deref()) {
-        observe(&Event::Note(fallback.to_owned()));
+        observe(&Event::Note(fallback.to_owned()))?;
     }
     Ok(Job {
         mesh,

@@ -2,6 +2,7 @@
 //! error type that says what failed and whether the input is at fault, and a
 //! result that saves and reconstructs.
 
+use std::ops::ControlFlow;
 use std::path::Path;
 
 use empiquency::job::{Error, Event, Options, Preset, SignalSource, decompose_file};
@@ -20,11 +21,14 @@ fn the_job_decomposes_reports_progress_and_reconstructs_the_input() {
     let job = decompose_file(
         data("planet-small.obj"),
         &Options::default(),
-        Some(&mut |e: &Event| match e {
-            Event::Phase(p) => phases.push(*p),
-            Event::Sift(_) => sifts += 1,
-            Event::Ready { vertices, .. } => ready = Some(*vertices),
-            _ => {}
+        Some(&mut |e: &Event| {
+            match e {
+                Event::Phase(p) => phases.push(*p),
+                Event::Sift(_) => sifts += 1,
+                Event::Ready { vertices, .. } => ready = Some(*vertices),
+                _ => {}
+            }
+            ControlFlow::Continue(())
         }),
     )
     .unwrap();
@@ -105,4 +109,43 @@ fn a_mesh_in_memory_decomposes_to_the_same_bits_as_its_file() {
         empiquency::job::decompose_soup(broken, "arrays", &Options::default(), None).unwrap_err();
     assert!(matches!(err, Error::Mesh { .. }), "{err}");
     assert!(err.to_string().starts_with("arrays: "), "{err}");
+}
+
+#[test]
+fn an_observer_can_stop_the_job_before_a_sift_or_a_step() {
+    // Stopped at the third sift: the decomposer ends before running it.
+    let mut sifts = 0;
+    let err = decompose_file(
+        data("planet-small.obj"),
+        &Options::default(),
+        Some(&mut |e: &Event| {
+            if let Event::Sift(_) = e {
+                sifts += 1;
+                if sifts == 3 {
+                    return ControlFlow::Break(());
+                }
+            }
+            ControlFlow::Continue(())
+        }),
+    )
+    .unwrap_err();
+    assert!(matches!(err, Error::Cancelled), "{err}");
+    assert_eq!(sifts, 3);
+    assert!(!err.is_invalid_input());
+    // Stopped at the first phase: nothing is parametrised.
+    let mut phases = 0;
+    let err = decompose_file(
+        data("planet-small.obj"),
+        &Options::default(),
+        Some(&mut |e: &Event| {
+            if let Event::Phase(_) = e {
+                phases += 1;
+                return ControlFlow::Break(());
+            }
+            ControlFlow::Continue(())
+        }),
+    )
+    .unwrap_err();
+    assert!(matches!(err, Error::Cancelled), "{err}");
+    assert_eq!(phases, 1);
 }

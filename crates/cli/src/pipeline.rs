@@ -4,6 +4,7 @@
 //! Before long runs it prints what the run will cost, from the library's
 //! predictions, and then the measured time of the first sift.
 
+use std::ops::ControlFlow;
 use std::path::Path;
 
 use empiq_emd::{BiharmonicSolver, EnvelopeKind, SolverChoice, human_bytes, resolve_solver};
@@ -29,7 +30,7 @@ pub fn run(
     let progress = SiftProgress::new(context.quiet);
     let mut long_run = false;
     let mut first_sift_reported = false;
-    let mut observe = |event: &Event| match event {
+    let mut show = |event: &Event| match event {
         Event::Ready {
             vertices,
             channels,
@@ -69,6 +70,11 @@ pub fn run(
                 progress.println(&format!("note: {text}"));
             }
         }
+    };
+    // The command line never stops a job early (Ctrl-C ends the process).
+    let mut observe = |event: &Event| {
+        show(event);
+        ControlFlow::Continue(())
     };
     let result = job::decompose_file(mesh_path, options, Some(&mut observe));
     progress.finish();

@@ -26,6 +26,7 @@
 //! are deterministic by contract; so output bits do not depend on the rayon pool.
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use empiq_mesh::{SphereMesh, SpherePositions, Vec3};
@@ -230,6 +231,9 @@ pub struct Decomposer {
     /// The biharmonic solver the engines use and how it was chosen (biharmonic
     /// envelopes built by [`Decomposer::new`]); results record its solver.
     solver_choice: Option<SolverChoice>,
+    /// Raised by another thread to stop the decomposition at its next sift
+    /// ([`Decomposer::set_cancel_flag`]).
+    cancel: Option<Arc<AtomicBool>>,
 }
 
 /// Normalised copies of the sphere positions, checked finite and nonzero.
@@ -434,6 +438,7 @@ impl Decomposer {
             domain_used: options.domain,
             fallback: None,
             solver_choice: None,
+            cancel: None,
         })
     }
 
@@ -453,6 +458,14 @@ impl Decomposer {
     fn solver_used(&self) -> BiharmonicSolver {
         self.solver_choice
             .map_or(self.options.solver, |choice| choice.solver)
+    }
+
+    /// A flag that stops the decomposition when raised: it is read before every
+    /// sift, which then ends with [`EmdError::Cancelled`] (an interrupt from a
+    /// front end, such as Ctrl-C in Python). Raising it never changes a result
+    /// that is returned.
+    pub fn set_cancel_flag(&mut self, flag: Arc<AtomicBool>) {
+        self.cancel = Some(flag);
     }
 
     /// Decomposes every channel of a signal, in order.
@@ -629,6 +642,14 @@ impl Decomposer {
                         0.0
                     },
                 });
+
+                if self
+                    .cancel
+                    .as_ref()
+                    .is_some_and(|flag| flag.load(Ordering::Relaxed))
+                {
+                    return Err(EmdError::Cancelled);
+                }
 
                 let t = Instant::now();
                 max_values.clear();

@@ -10,6 +10,9 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum EmdError {
+    /// The caller raised the cancel flag ([`crate::Decomposer::set_cancel_flag`]).
+    #[error("the decomposition was cancelled")]
+    Cancelled,
     /// Two inputs that must describe the same vertices have different lengths.
     #[error("{what} has {found} entries but the mesh has {expected} vertices")]
     LengthMismatch {
