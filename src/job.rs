@@ -114,6 +114,46 @@ pub enum SignalSource {
     Property(String),
 }
 
+/// `radius`, `xyz`, `values:FILE` or `prop:NAME`, as `--signal` takes it.
+impl std::str::FromStr for SignalSource {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "radius" => Ok(SignalSource::Radius),
+            "xyz" => Ok(SignalSource::Xyz),
+            _ => {
+                if let Some(file) = s.strip_prefix("values:").filter(|f| !f.is_empty()) {
+                    Ok(SignalSource::ValuesFile(PathBuf::from(file)))
+                } else if let Some(name) = s.strip_prefix("prop:").filter(|n| !n.is_empty()) {
+                    Ok(SignalSource::Property(name.to_owned()))
+                } else {
+                    Err(format!(
+                        "unknown signal {s:?}: expected radius, xyz, values:FILE or prop:NAME"
+                    ))
+                }
+            }
+        }
+    }
+}
+
+/// Parses `x,y,z` (finite numbers), as `--centre` takes it.
+pub fn parse_centre(s: &str) -> Result<Vec3, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(format!("expected x,y,z, got {s:?}"));
+    }
+    let mut c = [0.0; 3];
+    for (slot, part) in c.iter_mut().zip(&parts) {
+        *slot = part
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("{part:?} is not a finite number"))?;
+    }
+    Ok(Vec3::new(c[0], c[1], c[2]))
+}
+
 /// Everything the job takes. `Options::default()` is the command line's default.
 #[derive(Clone, Debug)]
 pub struct Options {

@@ -149,3 +149,26 @@ fn an_observer_can_stop_the_job_before_a_sift_or_a_step() {
     assert!(matches!(err, Error::Cancelled), "{err}");
     assert_eq!(phases, 1);
 }
+
+#[test]
+fn signals_and_centres_parse_as_the_command_line_takes_them() {
+    use std::path::PathBuf;
+    assert_eq!("radius".parse(), Ok(SignalSource::Radius));
+    assert_eq!("xyz".parse(), Ok(SignalSource::Xyz));
+    assert_eq!(
+        "values:h.txt".parse(),
+        Ok(SignalSource::ValuesFile(PathBuf::from("h.txt")))
+    );
+    assert_eq!(
+        "prop:quality".parse(),
+        Ok(SignalSource::Property("quality".to_owned()))
+    );
+    for bad in ["values:", "prop:", "curvature", ""] {
+        let err = bad.parse::<SignalSource>().unwrap_err();
+        assert!(err.contains("expected radius, xyz"), "{bad:?}: {err}");
+    }
+    let c = empiquency::job::parse_centre("1, -2.5,3e1").unwrap();
+    assert_eq!((c.x, c.y, c.z), (1.0, -2.5, 30.0));
+    assert!(empiquency::job::parse_centre("1,2").is_err());
+    assert!(empiquency::job::parse_centre("1,nan,2").is_err());
+}

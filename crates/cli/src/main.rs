@@ -9,7 +9,6 @@ mod output;
 mod pipeline;
 mod progress;
 mod selection;
-mod signal_spec;
 
 use clap::{Parser, Subcommand};
 

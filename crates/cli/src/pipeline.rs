@@ -9,12 +9,11 @@ use std::path::Path;
 
 use empiq_emd::{BiharmonicSolver, EnvelopeKind, SolverChoice, human_bytes, resolve_solver};
 use empiq_emq::{EmqFile, SignalDescriptor};
-use empiquency::job::{self, Event, Job, Options};
+use empiquency::job::{self, Event, Job, Options, SignalSource};
 
 use crate::commands::Context;
 use crate::failure::Failure;
 use crate::progress::SiftProgress;
-use crate::signal_spec::SignalSpec;
 
 /// Runs above this many vertices print their estimate first.
 const LONG_RUN_VERTICES: usize = 100_000;
@@ -24,7 +23,7 @@ const LONG_RUN_VERTICES: usize = 100_000;
 pub fn run(
     mesh_path: &Path,
     options: &Options,
-    spec: &SignalSpec,
+    spec: &SignalSource,
     context: &Context,
 ) -> Result<(Job, EmqFile), Failure> {
     let progress = SiftProgress::new(context.quiet);
@@ -80,7 +79,7 @@ pub fn run(
     progress.finish();
     let job = result?;
     let descriptor = match spec {
-        SignalSpec::Property(name) => Some(SignalDescriptor::Property { name: name.clone() }),
+        SignalSource::Property(name) => Some(SignalDescriptor::Property { name: name.clone() }),
         _ => None,
     };
     let file = job.to_emq(descriptor)?;
@@ -149,32 +148,6 @@ fn approximate(solver: BiharmonicSolver) -> &'static str {
     }
 }
 
-/// Parses a byte count with an optional K, M, G or T suffix (powers of 1024).
-pub fn parse_bytes(s: &str) -> Result<u64, String> {
-    let s = s.trim();
-    let (digits, shift) = match s.char_indices().last() {
-        Some((i, c)) if c.is_ascii_alphabetic() => {
-            let shift = match c.to_ascii_uppercase() {
-                'K' => 10,
-                'M' => 20,
-                'G' => 30,
-                'T' => 40,
-                _ => return Err(format!("unknown size suffix in {s:?} (use K, M, G or T)")),
-            };
-            (&s[..i], shift)
-        }
-        _ => (s, 0),
-    };
-    let value: f64 = digits
-        .trim()
-        .parse()
-        .map_err(|_| format!("{s:?} is not a size like 512M or 8G"))?;
-    if !(value.is_finite() && value > 0.0) {
-        return Err(format!("{s:?} is not a positive size"));
-    }
-    Ok((value * (1u64 << shift) as f64) as u64)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -197,14 +170,5 @@ mod tests {
             iterative,
             "envelopes: iterative solver, about 1.5 GiB (limit 2.0 GiB)"
         );
-    }
-
-    #[test]
-    fn sizes_parse_with_suffixes() {
-        assert_eq!(parse_bytes("512"), Ok(512));
-        assert_eq!(parse_bytes("2K"), Ok(2048));
-        assert_eq!(parse_bytes("1.5g"), Ok(3 << 29));
-        assert!(parse_bytes("12Q").is_err());
-        assert!(parse_bytes("-3M").is_err());
     }
 }

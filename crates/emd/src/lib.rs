@@ -53,5 +53,5 @@ pub use options::{
 pub use signal::{Channel, Signal, SignalGeometry};
 pub use solver_plan::{
     DIRECT_MAX_VERTICES, SolverChoice, dense_envelope_bytes, dense_extrema_within, human_bytes,
-    modelled_bytes, resolve_solver,
+    modelled_bytes, parse_bytes, resolve_solver,
 };

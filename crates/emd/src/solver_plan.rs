@@ -128,6 +128,33 @@ pub fn human_bytes(bytes: u64) -> String {
     }
 }
 
+/// Parses a byte count with an optional K, M, G or T suffix (powers of 1024),
+/// as `--max-memory` takes it: `512`, `2K`, `1.5g`, `8G`.
+pub fn parse_bytes(s: &str) -> Result<u64, String> {
+    let s = s.trim();
+    let (digits, shift) = match s.char_indices().last() {
+        Some((i, c)) if c.is_ascii_alphabetic() => {
+            let shift = match c.to_ascii_uppercase() {
+                'K' => 10,
+                'M' => 20,
+                'G' => 30,
+                'T' => 40,
+                _ => return Err(format!("unknown size suffix in {s:?} (use K, M, G or T)")),
+            };
+            (&s[..i], shift)
+        }
+        _ => (s, 0),
+    };
+    let value: f64 = digits
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?} is not a size like 512M or 8G"))?;
+    if !(value.is_finite() && value > 0.0) {
+        return Err(format!("{s:?} is not a positive size"));
+    }
+    Ok((value * (1u64 << shift) as f64) as u64)
+}
+
 /// Bytes of a dense envelope system (Kriging, RBF) for `n` extrema: `8 (n + 4)²`.
 pub fn dense_envelope_bytes(n: usize) -> u64 {
     let m = n as u64 + 4;
@@ -144,6 +171,15 @@ pub fn dense_extrema_within(budget: u64) -> usize {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn sizes_parse_with_suffixes() {
+        assert_eq!(super::parse_bytes("512"), Ok(512));
+        assert_eq!(super::parse_bytes("2K"), Ok(2048));
+        assert_eq!(super::parse_bytes("1.5g"), Ok(3 << 29));
+        assert!(super::parse_bytes("12Q").is_err());
+        assert!(super::parse_bytes("-3M").is_err());
+    }
+
     use super::*;
 
     #[test]

@@ -7,7 +7,7 @@ use empiq_emd::{
     BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, ImfStop, LaplacianKind, StopRule,
 };
 use empiq_mesh::Vec3;
-use empiquency::job::{self, Options, Preset};
+use empiquency::job::{self, Options, Preset, SignalSource};
 
 use super::Context;
 use super::param::ParamArgs;
@@ -16,7 +16,6 @@ use crate::failure::Outcome;
 use crate::load::MeshInput;
 use crate::output::print_json;
 use crate::pipeline;
-use crate::signal_spec::{SignalSpec, parse_centre};
 
 /// Decompose a mesh's radius (or another per-vertex signal) into IMFs and a residual.
 #[derive(clap::Args)]
@@ -48,9 +47,9 @@ pub struct EmdArgs {
     pub preset: Option<Preset>,
     /// radius (distance from the centre), xyz, values:FILE (one number per line) or prop:NAME (PLY vertex property).
     #[arg(long, default_value = "radius")]
-    pub signal: SignalSpec,
+    pub signal: SignalSource,
     /// The centre for the radius signal, x,y,z (default: the area-weighted surface centroid).
-    #[arg(long, value_parser = parse_centre, allow_hyphen_values = true)]
+    #[arg(long, value_parser = job::parse_centre, allow_hyphen_values = true)]
     pub centre: Option<Vec3>,
     /// biharmonic (default, sparse, scales), kriging-linear (the paper's), rbf-cubic.
     #[arg(long)]
@@ -80,7 +79,7 @@ pub struct EmdArgs {
     /// a run whose biharmonic solver or dense envelope is predicted to need more is refused
     /// before it starts, with the options that would fit; a run that fits gives the same
     /// output whatever the limit.
-    #[arg(long, value_parser = pipeline::parse_bytes)]
+    #[arg(long, value_parser = empiq_emd::parse_bytes)]
     pub max_memory: Option<u64>,
 }
 
@@ -127,7 +126,7 @@ impl EmdArgs {
         Ok(Options {
             read: input.options(),
             param: param.options_with(self.preset)?,
-            signal: self.signal.source(),
+            signal: self.signal.clone(),
             centre: self.centre,
             emd: self.options(),
             preset: self.preset,

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use empiq_io::WriteOptions;
 use empiq_mesh::{TriangleSoup, Vec3};
-use empiquency::job::Options;
+use empiquency::job::{Options, SignalSource};
 
 use super::Context;
 use super::filter::{FilterArgs, rms_distance};
@@ -16,7 +16,6 @@ use crate::failure::{Failure, Outcome};
 use crate::load::MeshInput;
 use crate::output::print_fields;
 use crate::pipeline;
-use crate::signal_spec::SignalSpec;
 
 /// Run the whole workflow on the bundled planet mesh and write every output.
 #[derive(clap::Args)]
@@ -44,7 +43,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     empiq_io::write_mesh(&input, &soup, &WriteOptions::default())?;
 
     let started = std::time::Instant::now();
-    let (_, file) = pipeline::run(&input, &Options::default(), &SignalSpec::Radius, context)?;
+    let (_, file) = pipeline::run(&input, &Options::default(), &SignalSource::Radius, context)?;
     let seconds = started.elapsed().as_secs_f64();
     let emq = dir.join("planet.emq");
     empiq_emq::write_emq(&emq, &file)?;
