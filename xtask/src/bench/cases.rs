@@ -31,7 +31,7 @@ use super::meshes::{corpus_soup, subdivided, validated, with_noise};
 const GB: u64 = 1_000_000_000;
 
 pub(super) const IGEA: &str = "genus0/common-3d-test-models/igea_triangles.ply";
-const LION: &str = "genus0/spherical-conformal-map/lion.obj";
+pub(super) const LION: &str = "genus0/spherical-conformal-map/lion.obj";
 const BRAIN: &str = "genus0/spherical-conformal-map/brain.obj";
 const DAVID: &str = "genus0/spherical-conformal-map/david.obj";
 pub(super) const TURBINE: &str = "genus0/vtk-data/turbineblade.ply";
@@ -220,6 +220,24 @@ pub fn all() -> Vec<Case> {
             "near disk speed: ≤ 2 × fs::read of the same file",
             5,
             emq_read,
+        ),
+        case(
+            "python-overhead-lion",
+            "lion (50,002 V) decomposed with default options in a Python process (load_mesh, decompose, save) against `empiq decompose`, alternately",
+            None,
+            None,
+            "≤ 5% over empiq's median; the same IMFs",
+            3,
+            super::python_cases::python_overhead_lion,
+        ),
+        case(
+            "python-zero-copy-1.6m",
+            "`emq.load` of the 12-IMF turbineblade ×2 `.emq` (≈1.59M V), then all of `d.imfs` read, in a Python process",
+            None,
+            None,
+            "d.imfs is a view of the result: resident set grows < 10% of the IMFs' bytes",
+            1,
+            super::python_cases::python_zero_copy,
         ),
         case(
             "render-lion",
@@ -585,7 +603,7 @@ const EMQ_IMFS: usize = 12;
 /// A 12-IMF radius `.emq` of turbineblade ×2 (≈1.59M vertices). The sphere is
 /// the central projection (evaluated, not parametrised: this measures IO) and
 /// the IMFs are fixed-seed random values; the layout does not care.
-fn emq_file() -> Result<EmqFile> {
+pub(super) fn emq_file() -> Result<EmqFile> {
     let mesh = validated(subdivided(corpus_soup(TURBINE)?, 2))?;
     let signal = Signal::radius(&mesh, None)?;
     let directions = match &signal.geometry {

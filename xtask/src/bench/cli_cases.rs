@@ -53,17 +53,23 @@ fn peak_of(pid: u32) -> Option<u64> {
 /// Runs `empiq ARGS` in `dir`, sampling its peak memory every 20 ms; fails with
 /// its stderr when it exits non-zero.
 pub fn run_empiq(dir: &Path, args: &[&str]) -> Result<Run> {
+    run_program(&empiq_binary()?, "empiq", dir, args)
+}
+
+/// Runs `program ARGS` in `dir` as [`run_empiq`] does; `name` names it in
+/// messages.
+pub fn run_program(program: &Path, name: &str, dir: &Path, args: &[&str]) -> Result<Run> {
     let out_path = dir.join("stdout.txt");
     let err_path = dir.join("stderr.txt");
     let start = Instant::now();
-    let mut child = Command::new(empiq_binary()?)
+    let mut child = Command::new(program)
         .args(args)
         .current_dir(dir)
         .stdin(Stdio::null())
         .stdout(std::fs::File::create(&out_path)?)
         .stderr(std::fs::File::create(&err_path)?)
         .spawn()
-        .context("starting empiq")?;
+        .with_context(|| format!("starting {name}"))?;
     let mut peak = 0;
     let status = loop {
         if let Some(p) = peak_of(child.id()) {
@@ -76,12 +82,12 @@ pub fn run_empiq(dir: &Path, args: &[&str]) -> Result<Run> {
     };
     let seconds = start.elapsed().as_secs_f64();
     super::report_progress(&format!(
-        "empiq {} ended after {seconds:.1} s ({status})",
+        "{name} {} ended after {seconds:.1} s ({status})",
         args.first().copied().unwrap_or("")
     ));
     if !status.success() {
         bail!(
-            "empiq {} failed ({status}): {}",
+            "{name} {} failed ({status}): {}",
             args.join(" "),
             std::fs::read_to_string(&err_path)
                 .unwrap_or_default()
@@ -96,7 +102,7 @@ pub fn run_empiq(dir: &Path, args: &[&str]) -> Result<Run> {
 }
 
 /// A fresh scratch folder for one case.
-fn scratch(case: &str) -> Result<PathBuf> {
+pub(super) fn scratch(case: &str) -> Result<PathBuf> {
     let dir = std::env::temp_dir().join(format!("empiq-bench-{case}-{}", std::process::id()));
     std::fs::create_dir_all(&dir)?;
     Ok(dir)

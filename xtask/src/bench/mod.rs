@@ -28,6 +28,7 @@
 mod cases;
 mod cli_cases;
 mod meshes;
+mod python_cases;
 mod record;
 
 use std::collections::BTreeMap;
