@@ -12,6 +12,10 @@ use empiq_mesh::{SphereMesh, Vec3};
 
 use crate::job::Error;
 
+/// How many of the finest IMFs are smoothed when no selection is given (the
+/// paper's feature-preserving filter smooths the first six).
+pub const DEFAULT_FINEST: usize = 6;
+
 /// `iterations` steps of f ← f + λ·(mean of the 1-ring − f), the paper's
 /// (I − λL)^iterations with the uniform Laplacian; λ in (0, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -7,6 +7,7 @@
 pub mod bundled;
 pub mod filter;
 pub mod job;
+pub mod selection;
 
 pub use job::{Error, Job, Options, decompose_file};
 

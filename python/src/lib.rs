@@ -22,6 +22,7 @@ use facade::emq::{self, EmqFile};
 use facade::filter::{Smoothing, smooth_imfs};
 use facade::job::{self, Event, Options, Preset, SignalSource};
 use facade::mesh::{SphereMesh, TriangleSoup, Vec3};
+use facade::selection;
 use facade::{emd, io, sphere};
 use numpy::ndarray::{Array2, ArrayView1, ArrayView2};
 use numpy::{
@@ -591,66 +592,38 @@ fn channel_views<'py>(owner: &Bound<'py, Decomposition>, c: usize) -> PyResult<C
     Ok((imfs, residual))
 }
 
-/// Per channel, the gains of its IMFs: 1 for the chosen ones (all when
-/// `imfs` is `None`), 0 for the others, then `gains` ({imf: gain} or one
-/// gain per IMF) on top. IMF numbers start at 1.
-fn channel_gains(
-    k: usize,
-    owner: &str,
-    imfs: Option<&[usize]>,
-    gains: Option<&GainsArg>,
-) -> PyResult<Vec<f64>> {
-    let beyond = |i: usize| {
-        option_error(format!(
-            "IMF {i} does not exist: {owner} has {k} IMFs (numbered from 1)"
-        ))
-    };
-    let mut out = match imfs {
-        None => vec![1.0; k],
-        Some(list) => {
-            let mut g = vec![0.0; k];
-            for &i in list {
-                if i == 0 || i > k {
-                    return Err(beyond(i));
-                }
-                g[i - 1] = 1.0;
-            }
-            g
-        }
-    };
-    match gains {
-        None => {}
-        Some(GainsArg::Map(map)) => {
-            for &(i, gain) in map {
-                if i == 0 || i > k {
-                    return Err(beyond(i));
-                }
-                out[i - 1] = gain;
-            }
-        }
-        Some(GainsArg::List(list)) => {
-            if list.len() != k {
-                return Err(option_error(format!(
-                    "{} gains for {owner}, which has {k} IMFs: give one per IMF, or a dict {{imf: gain}}",
-                    list.len()
-                )));
-            }
-            for (o, g) in out.iter_mut().zip(list) {
-                *o *= g;
-            }
-        }
-    }
-    Ok(out)
+/// The `imfs` argument: IMF numbers from 1, or a selection in the command
+/// line's syntax (`"2.."`, `"1-3,5"`).
+enum ImfsArg {
+    Numbers(Vec<usize>),
+    Text(String),
 }
 
-/// `gains`: a dict {imf: gain} or a sequence of one gain per IMF.
+fn imfs_arg(imfs: Option<&Bound<'_, PyAny>>) -> PyResult<Option<ImfsArg>> {
+    let Some(x) = imfs else { return Ok(None) };
+    if let Ok(text) = x.extract::<String>() {
+        return Ok(Some(ImfsArg::Text(text)));
+    }
+    x.extract::<Vec<usize>>()
+        .map(|v| Some(ImfsArg::Numbers(v)))
+        .map_err(|_| {
+            option_error("imfs must be IMF numbers from 1 (a list) or a selection such as \"2..\"")
+        })
+}
+
+/// `gains`: a dict {imf: gain}, one gain per IMF, or the command line's
+/// `"1=2,2=1.5"`.
 enum GainsArg {
     Map(Vec<(usize, f64)>),
     List(Vec<f64>),
+    Text(String),
 }
 
 fn gains_arg(gains: Option<&Bound<'_, PyAny>>) -> PyResult<Option<GainsArg>> {
     let Some(g) = gains else { return Ok(None) };
+    if let Ok(text) = g.extract::<String>() {
+        return Ok(Some(GainsArg::Text(text)));
+    }
     if let Ok(dict) = g.downcast::<PyDict>() {
         let mut pairs = Vec::new();
         for (key, value) in dict.iter() {
@@ -661,16 +634,86 @@ fn gains_arg(gains: Option<&Bound<'_, PyAny>>) -> PyResult<Option<GainsArg>> {
     }
     g.extract::<Vec<f64>>()
         .map(|v| Some(GainsArg::List(v)))
-        .map_err(|_| option_error("gains must be a dict {imf: gain} or one gain per IMF"))
+        .map_err(|_| {
+            option_error("gains must be a dict {imf: gain}, one gain per IMF, or \"1=2,2=1.5\"")
+        })
 }
 
-/// The owner of a channel in messages: "the decomposition" or "channel x".
-fn owner_name(file: &EmqFile, c: usize) -> String {
-    if file.channels.len() == 1 {
-        "the decomposition".to_owned()
-    } else {
-        format!("channel {}", file.channels[c].name)
+/// Per channel (`count`), the gains of its IMFs: 1 for the chosen ones (all
+/// when `imfs` is `None`), 0 for the others, then `gains` on top. A selection
+/// in text is read as the command line reads it, and its notes (a clamped
+/// range) become Python warnings.
+fn channel_gains(
+    py: Python<'_>,
+    count: &selection::Count,
+    imfs: Option<&ImfsArg>,
+    gains: Option<&GainsArg>,
+) -> PyResult<Vec<f64>> {
+    let k = count.k;
+    let beyond = |i: usize| {
+        option_error(format!(
+            "IMF {i} does not exist: {} (numbered from 1)",
+            count.has()
+        ))
+    };
+    let mut notes = Vec::new();
+    let mut out = match imfs {
+        None => vec![1.0; k],
+        Some(ImfsArg::Numbers(list)) => {
+            let mut g = vec![0.0; k];
+            for &i in list {
+                if i == 0 || i > k {
+                    return Err(beyond(i));
+                }
+                g[i - 1] = 1.0;
+            }
+            g
+        }
+        Some(ImfsArg::Text(text)) => {
+            let chosen = selection::parse_selection("imfs", text, count).map_err(option_error)?;
+            notes.extend(chosen.notes);
+            chosen
+                .mask
+                .iter()
+                .map(|&on| f64::from(u8::from(on)))
+                .collect()
+        }
+    };
+    match gains {
+        None => {}
+        Some(GainsArg::Map(map)) => {
+            for &(i, gain) in map {
+                if i == 0 || i > k {
+                    return Err(beyond(i));
+                }
+                out[i - 1] *= gain;
+            }
+        }
+        Some(GainsArg::List(list)) => {
+            if list.len() != k {
+                return Err(option_error(format!(
+                    "{} gains, but {}: give one per IMF, or a dict {{imf: gain}}",
+                    list.len(),
+                    count.has()
+                )));
+            }
+            for (o, g) in out.iter_mut().zip(list) {
+                *o *= g;
+            }
+        }
+        Some(GainsArg::Text(text)) => {
+            let (g, n) = selection::parse_gains(text, count).map_err(option_error)?;
+            notes.extend(n);
+            for (o, g) in out.iter_mut().zip(g) {
+                *o *= g;
+            }
+        }
     }
+    let warn = py.import("warnings")?;
+    for note in notes {
+        warn.call_method1("warn", (note,))?;
+    }
+    Ok(out)
 }
 
 #[pymethods]
@@ -755,20 +798,17 @@ impl Decomposition {
     fn reconstruct<'py>(
         &self,
         py: Python<'py>,
-        imfs: Option<Vec<usize>>,
+        imfs: Option<&Bound<'py, PyAny>>,
         gains: Option<&Bound<'py, PyAny>>,
         residual: f64,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let imfs = imfs_arg(imfs)?;
         let gains = gains_arg(gains)?;
         let file = &self.file;
         let mut sums = Vec::with_capacity(file.channels.len());
         for (c, channel) in file.channels.iter().enumerate() {
-            let g = channel_gains(
-                channel.imf_count(),
-                &owner_name(file, c),
-                imfs.as_deref(),
-                gains.as_ref(),
-            )?;
+            let count = selection::Count::of_channel(file, c);
+            let g = channel_gains(py, &count, imfs.as_ref(), gains.as_ref())?;
             sums.push(channel.weighted_sum(&g, residual).map_err(emq_error)?);
         }
         let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
@@ -786,10 +826,11 @@ impl Decomposition {
     fn filter<'py>(
         &self,
         py: Python<'py>,
-        imfs: Option<Vec<usize>>,
+        imfs: Option<&Bound<'py, PyAny>>,
         laplacian: usize,
         lam: f64,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let imfs = imfs_arg(imfs)?;
         let file = &self.file;
         let mesh = self
             .mesh
@@ -797,14 +838,14 @@ impl Decomposition {
             .as_ref()
             .map_err(|e| EmqError::new_err(e.clone()))?;
         let mut chosen = Vec::with_capacity(file.channels.len());
-        for (c, channel) in file.channels.iter().enumerate() {
-            let k = channel.imf_count();
+        for c in 0..file.channels.len() {
+            let count = selection::Count::of_channel(file, c);
             let mask = match &imfs {
-                None => (0..k).map(|i| i < 6).collect(),
-                Some(list) => {
-                    let g = channel_gains(k, &owner_name(file, c), Some(list), None)?;
-                    g.iter().map(|&x| x == 1.0).collect()
-                }
+                None => selection::Selection::finest(facade::filter::DEFAULT_FINEST, count.k).mask,
+                Some(arg) => channel_gains(py, &count, Some(arg), None)?
+                    .iter()
+                    .map(|&g| g == 1.0)
+                    .collect(),
             };
             chosen.push(mask);
         }

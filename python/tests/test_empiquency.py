@@ -278,3 +278,17 @@ def test_the_type_stubs_are_installed_and_cover_the_functions():
     for name in ["load_mesh", "check", "parametrize", "decompose", "load", "Decomposition", "MeshError", "EmqError"]:
         assert name in stub, name
         assert getattr(emq, name).__doc__, name
+
+
+def test_selections_in_the_command_lines_syntax_read_as_it_reads_them(planet_small):
+    V, F = emq.load_mesh(planet_small)
+    d = emq.decompose(V, F)
+    k = d.imfs.shape[0]
+    assert np.array_equal(d.reconstruct(imfs="2.."), d.reconstruct(imfs=list(range(2, k + 1))))
+    assert np.array_equal(d.reconstruct(gains="1=2"), d.reconstruct(gains={1: 2.0}))
+    with pytest.warns(UserWarning, match=f"so 1-{k + 5} means"):
+        clamped = d.reconstruct(imfs=f"1-{k + 5}")
+    assert np.array_equal(clamped, d.reconstruct())
+    with pytest.raises(emq.OptionError, match="numbered from 1"):
+        d.reconstruct(imfs="0")
+    assert np.array_equal(d.filter(imfs="1"), d.filter(imfs=[1]))

@@ -60,3 +60,9 @@ impl From<empiquency::Error> for Failure {
 
 /// What every subcommand returns: an exit code, or a failure to report.
 pub type Outcome = Result<i32, Failure>;
+
+impl From<empiquency::selection::SelectionError> for Failure {
+    fn from(e: empiquency::selection::SelectionError) -> Self {
+        Failure::invalid(e)
+    }
+}

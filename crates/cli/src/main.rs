@@ -8,7 +8,6 @@ mod load;
 mod output;
 mod pipeline;
 mod progress;
-mod selection;
 
 use clap::{Parser, Subcommand};
 

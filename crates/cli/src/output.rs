@@ -17,3 +17,12 @@ pub fn print_fields(fields: &[(&str, String)]) {
         println!("{key:<width$}  {value}");
     }
 }
+
+/// Prints notes on stderr as `empiq: note: ...`, unless `quiet`.
+pub fn print_notes(notes: &[String], quiet: bool) {
+    if !quiet {
+        for note in notes {
+            eprintln!("empiq: note: {note}");
+        }
+    }
+}

@@ -23,7 +23,7 @@ use empiq_render::Colormap;
 use super::Context;
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
-use crate::selection;
+use empiquency::selection;
 
 /// Export the IMFs and residual as a coloured PLY, a NumPy .npy or a CSV.
 #[derive(clap::Args)]
@@ -234,7 +234,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
             )));
         }
     };
-    selection::print_notes(&notes, context.quiet);
+    crate::output::print_notes(&notes, context.quiet);
     if !context.quiet {
         println!("wrote {}", args.output.display());
     }

@@ -6,6 +6,7 @@
 //! Without `--imfs` the finest IMFs that exist, up to six, are smoothed, and a
 //! note says which; an explicit `--imfs` follows the rules of [`selection`].
 
+use empiquency::filter::DEFAULT_FINEST;
 use std::path::PathBuf;
 
 use empiq_emq::EmqFile;
@@ -18,7 +19,7 @@ use super::Context;
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
 use crate::output::{print_fields, print_json};
-use crate::selection;
+use empiquency::selection;
 
 /// Smooth chosen IMFs with a Laplacian filter and rebuild the mesh.
 #[derive(clap::Args)]
@@ -81,9 +82,6 @@ pub struct Filtered {
     /// How the selection was read: the default taken, ranges clamped, nothing selected.
     pub notes: Vec<String>,
 }
-
-/// How many of the finest IMFs are smoothed when `--imfs` is not given.
-pub const DEFAULT_FINEST: usize = 6;
 
 impl Filtered {
     /// The smoothed IMFs in the command line's syntax: `1-3`, or `x 1-3, y 1-2` for several channels.
@@ -171,7 +169,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let file = emq_view::read(&args.input)?;
     let mesh = file.to_sphere_mesh()?;
     let filtered = args.filter.apply(&file, &mesh)?;
-    selection::print_notes(&filtered.notes, context.quiet);
+    crate::output::print_notes(&filtered.notes, context.quiet);
     let write = |path: &PathBuf, positions: &[Vec3]| -> Result<(), Failure> {
         let soup = TriangleSoup::new(positions.to_vec(), file.triangles.clone());
         Ok(empiq_io::write_mesh(path, &soup, &WriteOptions::default())?)

@@ -9,7 +9,7 @@ use empiq_mesh::TriangleSoup;
 use super::Context;
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
-use crate::selection;
+use empiquency::selection;
 
 /// Rebuild a mesh from chosen or weighted IMFs of a decomposition.
 #[derive(clap::Args)]
@@ -80,7 +80,7 @@ pub fn weighted_positions(
 pub fn run(args: &Args, context: &Context) -> Outcome {
     let file = emq_view::read(&args.input)?;
     let (positions, notes) = weighted_positions(&file, &args.weights)?;
-    selection::print_notes(&notes, context.quiet);
+    crate::output::print_notes(&notes, context.quiet);
     let soup = TriangleSoup::new(positions, file.triangles.clone());
     empiq_io::write_mesh(&args.output, &soup, &WriteOptions::default())?;
     if !context.quiet {

@@ -196,7 +196,7 @@ fn max_imf_count(file: &EmqFile) -> usize {
 /// "the file has 3 IMFs (1 to 3)", or for several channels the most any has.
 fn has_imfs(file: &EmqFile) -> String {
     if file.channels.len() == 1 {
-        return crate::selection::Count::of_file(file.channels[0].imf_count()).has();
+        return empiquency::selection::Count::of_file(file.channels[0].imf_count()).has();
     }
     match max_imf_count(file) {
         0 => "no channel has IMFs (only residuals)".to_owned(),
@@ -459,7 +459,7 @@ fn file_name(path: &Path) -> String {
 pub fn run(args: &Args, context: &Context) -> Outcome {
     let image = if emq_view::is_emq(&args.input) {
         let (image, notes) = render_emq(&emq_view::read(&args.input)?, args)?;
-        crate::selection::print_notes(&notes, context.quiet);
+        crate::output::print_notes(&notes, context.quiet);
         image
     } else {
         render_mesh_file(args)?

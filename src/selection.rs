@@ -16,10 +16,16 @@
 //!   with a note;
 //! - 0, a word, or a range written backwards (`4..2`) is an error whatever k is.
 //!
-//! Notes are returned to the command, which prints them on stderr (not with
-//! `-q`) and puts them in its `--json` output where it has one.
+//! Notes are returned to the caller: the command line prints them on stderr
+//! (not with `-q`) and puts them in its `--json` output where it has one; the
+//! Python package turns them into warnings.
 
-use crate::failure::Failure;
+/// A selection that cannot be read whatever the file (0, a word, a backwards
+/// range) or that names an IMF the file does not have; the message quotes the
+/// option as written.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct SelectionError(pub String);
 
 /// How many IMFs a selection is read against, and whose they are.
 #[derive(Clone, Debug)]
@@ -126,22 +132,26 @@ pub fn describe(numbers: &[usize]) -> String {
 }
 
 /// Parses the selection `text`, given to `option` (for messages), over the IMFs of `count`.
-pub fn parse_selection(option: &str, text: &str, count: &Count) -> Result<Selection, Failure> {
+pub fn parse_selection(
+    option: &str,
+    text: &str,
+    count: &Count,
+) -> Result<Selection, SelectionError> {
     parse_labelled(&format!("{option} {text}"), text, count)
 }
 
 /// [`parse_selection`] with the messages prefixed by `label` (the option as written).
-fn parse_labelled(label: &str, text: &str, count: &Count) -> Result<Selection, Failure> {
+fn parse_labelled(label: &str, text: &str, count: &Count) -> Result<Selection, SelectionError> {
     let k = count.k;
     let mut mask = vec![false; k];
     let mut notes = Vec::new();
-    let bad = |why: String| Failure::invalid(format!("{label}: {why}"));
+    let bad = |why: String| SelectionError(format!("{label}: {why}"));
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let range = part
             .split_once("..")
             .or_else(|| part.split_once('-'))
             .map(|(a, b)| (a.trim(), b.trim()));
-        let number = |s: &str| -> Result<usize, Failure> {
+        let number = |s: &str| -> Result<usize, SelectionError> {
             match s.parse::<usize>() {
                 Ok(0) => Err(bad("IMFs are numbered from 1".into())),
                 Ok(n) => Ok(n),
@@ -194,12 +204,12 @@ fn parse_labelled(label: &str, text: &str, count: &Count) -> Result<Selection, F
 }
 
 /// Parses `K=G,K=G` into per-IMF gains (default 1), with the notes of its selections.
-pub fn parse_gains(text: &str, count: &Count) -> Result<(Vec<f64>, Vec<String>), Failure> {
+pub fn parse_gains(text: &str, count: &Count) -> Result<(Vec<f64>, Vec<String>), SelectionError> {
     let mut gains = vec![1.0; count.k];
     let mut notes = Vec::new();
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let (index, gain) = part.split_once('=').ok_or_else(|| {
-            Failure::invalid(format!("--gain {part}: expected IMF=GAIN, e.g. 2=1.5"))
+            SelectionError(format!("--gain {part}: expected IMF=GAIN, e.g. 2=1.5"))
         })?;
         let selection = parse_labelled(&format!("--gain {part}"), index, count)?;
         let gain: f64 = gain
@@ -208,7 +218,7 @@ pub fn parse_gains(text: &str, count: &Count) -> Result<(Vec<f64>, Vec<String>),
             .ok()
             .filter(|g: &f64| g.is_finite())
             .ok_or_else(|| {
-                Failure::invalid(format!("--gain {part}: {gain:?} is not a finite number"))
+                SelectionError(format!("--gain {part}: {gain:?} is not a finite number"))
             })?;
         for (g, on) in gains.iter_mut().zip(selection.mask) {
             if on {
@@ -237,7 +247,7 @@ pub fn weights(
     gain: Option<&str>,
     residual: bool,
     count: &Count,
-) -> Result<Weights, Failure> {
+) -> Result<Weights, SelectionError> {
     let k = count.k;
     let mut notes = Vec::new();
     let keep = match imfs {
@@ -283,28 +293,19 @@ pub fn weights(
     })
 }
 
-/// Prints notes on stderr as `empiq: note: ...`, unless `quiet`.
-pub fn print_notes(notes: &[String], quiet: bool) {
-    if !quiet {
-        for note in notes {
-            eprintln!("empiq: note: {note}");
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn sel(text: &str, k: usize) -> Vec<usize> {
         parse_selection("--imfs", text, &Count::of_file(k))
-            .unwrap_or_else(|f| panic!("{}", f.message))
+            .unwrap_or_else(|f| panic!("{}", f.0))
             .numbers()
     }
 
     fn notes(text: &str, k: usize) -> Vec<String> {
         parse_selection("--imfs", text, &Count::of_file(k))
-            .unwrap_or_else(|f| panic!("{}", f.message))
+            .unwrap_or_else(|f| panic!("{}", f.0))
             .notes
     }
 
@@ -359,13 +360,8 @@ mod tests {
             ("2", 1, "has 1 IMF"),
         ] {
             let err = parse_selection("--imfs", text, &Count::of_file(k)).expect_err(text);
-            assert!(err.message.contains(why), "{text}: {}", err.message);
-            assert!(
-                err.message.starts_with(&format!("--imfs {text}:")),
-                "{}",
-                err.message
-            );
-            assert_eq!(err.code, 2);
+            assert!(err.0.contains(why), "{text}: {}", err.0);
+            assert!(err.0.starts_with(&format!("--imfs {text}:")), "{}", err.0);
         }
         assert_eq!(sel("3", 3), vec![3]);
     }
@@ -382,8 +378,7 @@ mod tests {
                 ("2..y", "not an IMF"),
             ] {
                 let err = parse_selection("--imfs", text, &Count::of_file(k)).expect_err(text);
-                assert!(err.message.contains(why), "{text}: {}", err.message);
-                assert_eq!(err.code, 2);
+                assert!(err.0.contains(why), "{text}: {}", err.0);
             }
         }
     }
@@ -397,11 +392,7 @@ mod tests {
         let s = parse_selection("--imfs", "1-6", &count).unwrap();
         assert!(s.notes[0].contains("channel y has 2 IMFs"), "{:?}", s.notes);
         let err = parse_selection("--drop", "3", &count).unwrap_err();
-        assert!(
-            err.message.contains("channel y has 2 IMFs"),
-            "{}",
-            err.message
-        );
+        assert!(err.0.contains("channel y has 2 IMFs"), "{}", err.0);
     }
 
     #[test]
@@ -421,11 +412,10 @@ mod tests {
         let three = Count::of_file(3);
         let err = weights(None, None, Some("5=2"), true, &three).unwrap_err();
         assert!(
-            err.message.contains("--gain 5=2") && err.message.contains("has 3 IMFs"),
+            err.0.contains("--gain 5=2") && err.0.contains("has 3 IMFs"),
             "{}",
-            err.message
+            err.0
         );
-        assert_eq!(err.code, 2);
         let w = weights(None, None, Some("2-9=2"), true, &three).unwrap();
         assert_eq!(w.gains, vec![1.0, 2.0, 2.0]);
         assert_eq!(w.notes.len(), 1, "{:?}", w.notes);
