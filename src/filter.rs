@@ -11,6 +11,7 @@ use empiq_mesh::smoothing::{smooth_positions, smooth_scalar};
 use empiq_mesh::{SphereMesh, Vec3};
 
 use crate::job::Error;
+use crate::selection::{self, Count, Selection};
 
 /// How many of the finest IMFs are smoothed when no selection is given (the
 /// paper's feature-preserving filter smooths the first six).
@@ -117,4 +118,102 @@ pub fn rms_distance(a: &[Vec3], b: &[Vec3]) -> f64 {
         .sum::<f64>()
         / n)
         .sqrt()
+}
+
+/// The filter applied to a decomposition: the chosen IMFs smoothed and summed
+/// back, the whole geometry smoothed the same way for comparison, and how the
+/// selection was read.
+pub struct Filtered {
+    /// The mesh as stored in the file.
+    pub original: Vec<Vec3>,
+    /// Chosen IMFs smoothed, summed back.
+    pub imf_filtered: Vec<Vec3>,
+    /// The same operator on the whole geometry.
+    pub geometry_filtered: Vec<Vec3>,
+    /// Per channel, its name and the IMFs smoothed (1-based).
+    pub smoothed: Vec<(String, Vec<usize>)>,
+    /// How the selection was read: the default taken, ranges clamped, nothing selected.
+    pub notes: Vec<String>,
+}
+
+impl Filtered {
+    /// The smoothed IMFs in the command line's syntax: `1-3`, or `x 1-3, y 1-2` for several channels.
+    pub fn describe(&self) -> String {
+        match self.smoothed.as_slice() {
+            [(_, numbers)] => selection::describe(numbers),
+            all => all
+                .iter()
+                .map(|(name, numbers)| format!("{name} {}", selection::describe(numbers)))
+                .collect::<Vec<_>>()
+                .join(", "),
+        }
+    }
+}
+
+/// Smooths the IMFs `imfs` selects in every channel (the command line's
+/// syntax, `--imfs`; `None`: the finest [`DEFAULT_FINEST`] that exist, with a
+/// note saying which) of `file`, whose validated mesh is `mesh`.
+pub fn apply(
+    file: &EmqFile,
+    mesh: &SphereMesh,
+    imfs: Option<&str>,
+    smoothing: Smoothing,
+) -> Result<Filtered, Error> {
+    let mut masks = Vec::with_capacity(file.channels.len());
+    let mut smoothed = Vec::with_capacity(file.channels.len());
+    let mut notes = Vec::new();
+    for (index, channel) in file.channels.iter().enumerate() {
+        let count = Count::of_channel(file, index);
+        let chosen = match imfs {
+            Some(text) => {
+                let chosen = selection::parse_selection("--imfs", text, &count)?;
+                notes.extend(chosen.notes.iter().cloned());
+                if chosen.is_empty() {
+                    notes.push(format!(
+                        "no IMF of {} is selected: it is not smoothed",
+                        count.owner
+                    ));
+                }
+                chosen
+            }
+            None => Selection::finest(DEFAULT_FINEST, count.k),
+        };
+        smoothed.push((channel.name.clone(), chosen.numbers()));
+        masks.push(chosen.mask);
+    }
+    let imf_filtered = smooth_imfs(file, mesh, &masks, smoothing)?;
+    let geometry_filtered = smooth_geometry(mesh, smoothing);
+    let mut filtered = Filtered {
+        original: mesh.positions().to_vec(),
+        imf_filtered,
+        geometry_filtered,
+        smoothed,
+        notes,
+    };
+    if imfs.is_none() {
+        filtered.notes.insert(0, default_note(file, &filtered));
+    }
+    Ok(filtered)
+}
+
+/// The note on the IMFs the default took.
+fn default_note(file: &EmqFile, filtered: &Filtered) -> String {
+    let counts: Vec<usize> = file.channels.iter().map(|c| c.imf_count()).collect();
+    let taken = filtered.describe();
+    if counts.iter().all(|&k| k == 0) {
+        let has = if counts.len() == 1 {
+            "the file has no IMFs (only a residual)"
+        } else {
+            "no channel has IMFs (only residuals)"
+        };
+        return format!("--imfs not given: {has}, so nothing is smoothed");
+    }
+    let why = if counts.len() > 1 {
+        format!("the finest up to {DEFAULT_FINEST} in each channel")
+    } else if counts[0] >= DEFAULT_FINEST {
+        format!("the default, the finest {DEFAULT_FINEST}")
+    } else {
+        format!("all the file has; the default is the finest {DEFAULT_FINEST}")
+    };
+    format!("--imfs not given: smoothing IMFs {taken} ({why})")
 }

@@ -300,6 +300,9 @@ pub enum Error {
     /// The observer asked the job to stop (an interrupt).
     #[error("cancelled")]
     Cancelled,
+    /// An IMF selection that cannot be read, or that names a missing IMF.
+    #[error(transparent)]
+    Selection(#[from] crate::selection::SelectionError),
 }
 
 impl Error {

@@ -10,12 +10,11 @@ use empiquency::job::{Options, SignalSource};
 use super::Context;
 use super::filter::{FilterArgs, rms_distance};
 use super::reconstruct::{WeightArgs, weighted_positions};
-use super::render::{Args as RenderArgs, Figure, Surface, render_emq};
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
-use crate::load::MeshInput;
 use crate::output::print_fields;
 use crate::pipeline;
+use empiquency::figures::{self, Figure, FigureOptions};
 
 /// Run the whole workflow on the bundled planet mesh and write every output.
 #[derive(clap::Args)]
@@ -90,34 +89,28 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         &file.triangles,
     )?;
 
-    let mut figures = Vec::new();
+    let mut written = Vec::new();
     for (name, figure) in [
         ("imfs.png", Figure::Imfs),
         ("progressive.png", Figure::Progressive),
         ("filter.png", Figure::Filter),
     ] {
-        let render = RenderArgs {
-            input: emq.clone(),
-            output: dir.join(name),
+        let output = dir.join(name);
+        let options = FigureOptions {
             figure,
-            index: 1,
-            on: Surface::Mesh,
             size: Some(if figure == Figure::Imfs {
                 (400, 400)
             } else {
                 (320, 320)
             }),
-            view: empiq_render::View::default(),
-            colormap: "rdbu".into(),
-            error_to: None,
-            filter: filter.clone(),
-            mesh_input: MeshInput::default(),
+            filter_imfs: filter.imfs.clone(),
+            ..FigureOptions::default()
         };
-        let (image, _) = render_emq(&file, &render)?;
+        let (image, _) = figures::render_figure(&file, &options)?;
         image
-            .write_png(&render.output)
-            .map_err(|e| Failure::other(format!("{}: {e}", render.output.display())))?;
-        figures.push(render.output);
+            .write_png(&output)
+            .map_err(|e| Failure::other(format!("{}: {e}", output.display())))?;
+        written.push(output);
     }
 
     if !context.quiet {
@@ -153,7 +146,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         ] {
             println!("  {}", dir.join(name).display());
         }
-        for f in &figures {
+        for f in &written {
             println!("  {}", f.display());
         }
     }

@@ -4,9 +4,9 @@
 //! other IMFs and the residual) is untouched.
 //!
 //! Without `--imfs` the finest IMFs that exist, up to six, are smoothed, and a
-//! note says which; an explicit `--imfs` follows the rules of [`selection`].
+//! note says which; an explicit `--imfs` follows the rules of
+//! `empiquency::selection`.
 
-use empiquency::filter::DEFAULT_FINEST;
 use std::path::PathBuf;
 
 use empiq_emq::EmqFile;
@@ -19,7 +19,6 @@ use super::Context;
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
 use crate::output::{print_fields, print_json};
-use empiquency::selection;
 
 /// Smooth chosen IMFs with a Laplacian filter and rebuild the mesh.
 #[derive(clap::Args)]
@@ -69,97 +68,15 @@ fn parse_laplacian(s: &str) -> Result<(usize, f64), String> {
     Ok((iters, lambda))
 }
 
-/// The filtered mesh, the geometry-smoothed mesh, and their measurements.
-pub struct Filtered {
-    /// The mesh as stored in the file.
-    pub original: Vec<Vec3>,
-    /// Chosen IMFs smoothed, summed back.
-    pub imf_filtered: Vec<Vec3>,
-    /// The same operator on the whole geometry.
-    pub geometry_filtered: Vec<Vec3>,
-    /// Per channel, its name and the IMFs smoothed (1-based).
-    pub smoothed: Vec<(String, Vec<usize>)>,
-    /// How the selection was read: the default taken, ranges clamped, nothing selected.
-    pub notes: Vec<String>,
-}
-
-impl Filtered {
-    /// The smoothed IMFs in the command line's syntax: `1-3`, or `x 1-3, y 1-2` for several channels.
-    pub fn describe(&self) -> String {
-        match self.smoothed.as_slice() {
-            [(_, numbers)] => selection::describe(numbers),
-            all => all
-                .iter()
-                .map(|(name, numbers)| format!("{name} {}", selection::describe(numbers)))
-                .collect::<Vec<_>>()
-                .join(", "),
-        }
-    }
-}
+pub use empiquency::filter::Filtered;
 
 impl FilterArgs {
     /// Applies the filter to a decomposition.
     pub fn apply(&self, file: &EmqFile, mesh: &SphereMesh) -> Result<Filtered, Failure> {
         let (iterations, lambda) = self.laplacian;
         let smoothing = Smoothing { iterations, lambda };
-        let mut masks = Vec::with_capacity(file.channels.len());
-        let mut smoothed = Vec::with_capacity(file.channels.len());
-        let mut notes = Vec::new();
-        for (index, channel) in file.channels.iter().enumerate() {
-            let count = selection::Count::of_channel(file, index);
-            let chosen = match &self.imfs {
-                Some(text) => {
-                    let chosen = selection::parse_selection("--imfs", text, &count)?;
-                    notes.extend(chosen.notes.iter().cloned());
-                    if chosen.is_empty() {
-                        notes.push(format!(
-                            "no IMF of {} is selected: it is not smoothed",
-                            count.owner
-                        ));
-                    }
-                    chosen
-                }
-                None => selection::Selection::finest(DEFAULT_FINEST, count.k),
-            };
-            smoothed.push((channel.name.clone(), chosen.numbers()));
-            masks.push(chosen.mask);
-        }
-        let imf_filtered = filter::smooth_imfs(file, mesh, &masks, smoothing)?;
-        let geometry_filtered = filter::smooth_geometry(mesh, smoothing);
-        let mut filtered = Filtered {
-            original: mesh.positions().to_vec(),
-            imf_filtered,
-            geometry_filtered,
-            smoothed,
-            notes,
-        };
-        if self.imfs.is_none() {
-            filtered.notes.insert(0, default_note(file, &filtered));
-        }
-        Ok(filtered)
+        Ok(filter::apply(file, mesh, self.imfs.as_deref(), smoothing)?)
     }
-}
-
-/// The note on the IMFs the default took.
-fn default_note(file: &EmqFile, filtered: &Filtered) -> String {
-    let counts: Vec<usize> = file.channels.iter().map(|c| c.imf_count()).collect();
-    let taken = filtered.describe();
-    if counts.iter().all(|&k| k == 0) {
-        let has = if counts.len() == 1 {
-            "the file has no IMFs (only a residual)"
-        } else {
-            "no channel has IMFs (only residuals)"
-        };
-        return format!("--imfs not given: {has}, so nothing is smoothed");
-    }
-    let why = if counts.len() > 1 {
-        format!("the finest up to {DEFAULT_FINEST} in each channel")
-    } else if counts[0] >= DEFAULT_FINEST {
-        format!("the default, the finest {DEFAULT_FINEST}")
-    } else {
-        format!("all the file has; the default is the finest {DEFAULT_FINEST}")
-    };
-    format!("--imfs not given: smoothing IMFs {taken} ({why})")
 }
 
 pub use empiquency::filter::rms_distance;
