@@ -115,9 +115,7 @@ fn estimate(v: usize, channels: usize, dense_extrema: Option<usize>, options: &O
             format!("{other} envelope"),
             format!(
                 "about {} of memory",
-                human_bytes(
-                    empiq_emd::dense_envelope_bytes(dense_extrema.unwrap_or(0)) + 64 * v as u64
-                )
+                human_bytes(empiq_emd::dense_run_bytes(dense_extrema.unwrap_or(0), v))
             ),
         ),
     };

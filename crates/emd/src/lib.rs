@@ -52,6 +52,6 @@ pub use options::{
 };
 pub use signal::{Channel, Signal, SignalGeometry};
 pub use solver_plan::{
-    DIRECT_MAX_VERTICES, SolverChoice, dense_envelope_bytes, dense_extrema_within, human_bytes,
-    modelled_bytes, parse_bytes, resolve_solver,
+    DIRECT_MAX_VERTICES, SolverChoice, dense_envelope_bytes, dense_extrema_within, dense_run_bytes,
+    human_bytes, modelled_bytes, parse_bytes, resolve_solver,
 };

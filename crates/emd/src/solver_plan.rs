@@ -155,6 +155,13 @@ pub fn parse_bytes(s: &str) -> Result<u64, String> {
     Ok((value * (1u64 << shift) as f64) as u64)
 }
 
+/// Bytes a decomposition with a dense envelope (Kriging, RBF) needs for `n`
+/// extrema on `vertices` vertices: its system ([`dense_envelope_bytes`]) plus
+/// about 64 bytes per vertex of signals, envelopes and adjacency.
+pub fn dense_run_bytes(n: usize, vertices: usize) -> u64 {
+    dense_envelope_bytes(n) + 64 * vertices as u64
+}
+
 /// Bytes of a dense envelope system (Kriging, RBF) for `n` extrema: `8 (n + 4)²`.
 pub fn dense_envelope_bytes(n: usize) -> u64 {
     let m = n as u64 + 4;
