@@ -5,6 +5,7 @@
 //! folder holds the end-to-end tests.
 
 pub mod bundled;
+pub mod export;
 pub mod figures;
 pub mod filter;
 pub mod job;

@@ -935,3 +935,187 @@ fn the_npy_exports_are_locked_bit_for_bit() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The positions of a glTF's mesh after its morph targets at `weight` each:
+/// base + Σ weight·target.
+fn gltf_morphed(bytes: &[u8], weight: f32) -> (Vec<[f32; 3]>, usize, gltf::Gltf) {
+    let file = gltf::Gltf::from_slice(bytes).expect("a valid glTF");
+    let blob = file.blob.clone().expect("a .glb has its binary chunk");
+    let mesh = file.meshes().next().expect("one mesh");
+    let primitive = mesh.primitives().next().expect("one primitive");
+    let reader = primitive.reader(|_| Some(&blob));
+    let mut positions: Vec<[f32; 3]> = reader.read_positions().expect("POSITION").collect();
+    let mut targets = 0;
+    for (moved, _, _) in reader.read_morph_targets() {
+        targets += 1;
+        for (p, d) in positions.iter_mut().zip(moved.expect("a POSITION target")) {
+            for axis in 0..3 {
+                p[axis] += weight * d[axis];
+            }
+        }
+    }
+    (positions, targets, file)
+}
+
+#[test]
+fn the_gltf_export_holds_the_residual_and_one_morph_target_per_imf() {
+    let Some(david) = shared("genus0/spherical-conformal-map/david.obj") else {
+        return;
+    };
+    let dir = temp_dir("gltf");
+    let emq = dir.join("david.emq");
+    let glb = dir.join("david.glb");
+    let gltf_json = dir.join("david.gltf");
+    expect(0, &["decompose", &david, "-o", emq.to_str().unwrap(), "-q"]);
+    expect(
+        0,
+        &[
+            "export",
+            emq.to_str().unwrap(),
+            "-o",
+            glb.to_str().unwrap(),
+            "--color-imf",
+            "2",
+        ],
+    );
+    expect(
+        0,
+        &[
+            "export",
+            emq.to_str().unwrap(),
+            "-o",
+            gltf_json.to_str().unwrap(),
+        ],
+    );
+    let input = obj_positions(Path::new(&david));
+    let info: serde_json::Value =
+        serde_json::from_slice(&expect(0, &["info", emq.to_str().unwrap(), "--json"]).stdout)
+            .unwrap();
+    let k = info["channels"][0]["imf_count"].as_u64().unwrap() as usize;
+    assert!(k >= 2, "{k} IMFs");
+    let bytes = std::fs::read(&glb).unwrap();
+    // Every weight 1 gives the input back to float32 precision; all 0, the residual.
+    let (full, targets, file) = gltf_morphed(&bytes, 1.0);
+    assert_eq!(targets, k);
+    let (lo, hi) = input
+        .iter()
+        .fold(([f64::MAX; 3], [f64::MIN; 3]), |(mut lo, mut hi), p| {
+            for a in 0..3 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+            (lo, hi)
+        });
+    let diagonal = (0..3).map(|a| (hi[a] - lo[a]).powi(2)).sum::<f64>().sqrt();
+    let full: Vec<[f64; 3]> = full.iter().map(|p| p.map(f64::from)).collect();
+    let error = max_distance(&full, &input);
+    assert!(error < 1e-6 * diagonal, "weights 1: {error} of {diagonal}");
+    let (residual, _, _) = gltf_morphed(&bytes, 0.0);
+    let residual: Vec<[f64; 3]> = residual.iter().map(|p| p.map(f64::from)).collect();
+    assert!(max_distance(&residual, &input) > 1e-4 * diagonal);
+    let mesh = file.meshes().next().unwrap();
+    assert_eq!(mesh.weights().unwrap(), vec![1.0; k].as_slice());
+    let primitive = mesh.primitives().next().unwrap();
+    let names: Vec<String> = primitive
+        .attributes()
+        .map(|(semantic, _)| semantic.to_string())
+        .collect();
+    for name in ["POSITION", "NORMAL", "COLOR_0", "_IMF1", "_RESIDUAL"] {
+        assert!(names.iter().any(|n| n == name), "{name} in {names:?}");
+    }
+    assert!(names.iter().any(|n| *n == format!("_IMF{k}")), "{names:?}");
+    let indices = primitive.indices().unwrap();
+    assert_eq!(indices.data_type(), gltf::accessor::DataType::U16);
+    assert_eq!(indices.count(), 3 * 21_338);
+    // The JSON form embeds the same buffer.
+    let text = std::fs::read_to_string(&gltf_json).unwrap();
+    assert!(text.contains("data:application/octet-stream;base64,"));
+    gltf::Gltf::from_slice(text.as_bytes()).expect("a valid .gltf");
+    // On the sphere: unit positions and no morph targets.
+    let sphere = dir.join("sphere.glb");
+    expect(
+        0,
+        &[
+            "export",
+            emq.to_str().unwrap(),
+            "-o",
+            sphere.to_str().unwrap(),
+            "--on",
+            "sphere",
+        ],
+    );
+    let (on_sphere, targets, _) = gltf_morphed(&std::fs::read(&sphere).unwrap(), 1.0);
+    assert_eq!(targets, 0);
+    assert!(
+        on_sphere
+            .iter()
+            .all(|p| ((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt() - 1.0).abs() < 1e-6)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_gltf_export_of_xyz_and_of_values_signals() {
+    let dir = temp_dir("gltf-signals");
+    let planet = data("planet-small.obj");
+    let xyz = dir.join("xyz.emq");
+    expect(
+        0,
+        &[
+            "decompose",
+            &planet,
+            "-o",
+            xyz.to_str().unwrap(),
+            "--signal",
+            "xyz",
+            "-q",
+        ],
+    );
+    let glb = dir.join("xyz.glb");
+    expect(
+        0,
+        &["export", xyz.to_str().unwrap(), "-o", glb.to_str().unwrap()],
+    );
+    let (full, targets, file) = gltf_morphed(&std::fs::read(&glb).unwrap(), 1.0);
+    assert!(targets >= 1);
+    let full: Vec<[f64; 3]> = full.iter().map(|p| p.map(f64::from)).collect();
+    assert!(max_distance(&full, &obj_positions(Path::new(&planet))) < 1e-6);
+    let primitive = file.meshes().next().unwrap().primitives().next().unwrap();
+    let names: Vec<String> = primitive.attributes().map(|(s, _)| s.to_string()).collect();
+    // Each channel has its own IMF count (here x may have none).
+    for name in ["_X_RESIDUAL", "_Y_RESIDUAL", "_Z_RESIDUAL"] {
+        assert!(names.iter().any(|n| n == name), "{name} in {names:?}");
+    }
+    assert!(names.iter().any(|n| n.ends_with("_IMF1")), "{names:?}");
+    // A values signal has no geometric displacement: no morph targets.
+    let values = dir.join("height.txt");
+    let heights: String = obj_positions(Path::new(&planet))
+        .iter()
+        .map(|p| format!("{}\n", p[2]))
+        .collect();
+    std::fs::write(&values, heights).unwrap();
+    let emq = dir.join("values.emq");
+    let signal = format!("values:{}", values.display());
+    expect(
+        0,
+        &[
+            "decompose",
+            &planet,
+            "-o",
+            emq.to_str().unwrap(),
+            "--signal",
+            &signal,
+            "-q",
+        ],
+    );
+    let glb = dir.join("values.glb");
+    expect(
+        0,
+        &["export", emq.to_str().unwrap(), "-o", glb.to_str().unwrap()],
+    );
+    let (positions, targets, _) = gltf_morphed(&std::fs::read(&glb).unwrap(), 1.0);
+    assert_eq!(targets, 0);
+    let positions: Vec<[f64; 3]> = positions.iter().map(|p| p.map(f64::from)).collect();
+    assert!(max_distance(&positions, &obj_positions(Path::new(&planet))) < 1e-6);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

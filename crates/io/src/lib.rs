@@ -68,6 +68,7 @@
 pub mod atomic;
 mod error;
 mod format;
+pub mod gltf;
 mod obj;
 mod off;
 mod ply;

@@ -6,6 +6,9 @@
 //! - `.npy`: a float64 matrix of shape (k+1, V), rows imf1..imfk then the
 //!   residual (shape (C, k+1, V) for C channels), in NumPy's format 1.0.
 //! - `.csv`: one row per vertex, columns imf1..imfk,residual.
+//! - `.glb` / `.gltf`: glTF 2.0, the residual mesh with one morph target per
+//!   IMF (`empiquency::export`), colours of one IMF and the values as custom
+//!   attributes; float32, so positions keep about 6e-8 of the bounding box.
 //!
 //! A file with no IMFs (k = 0, e.g. a constant radius) exports its residual
 //! alone: a `(1, V)` array, a `residual` column, and PLY colours of the
@@ -18,28 +21,26 @@ use std::path::{Path, PathBuf};
 use empiq_emq::EmqFile;
 use empiq_io::{PlyEncoding, VertexProperty, WriteOptions};
 use empiq_mesh::TriangleSoup;
-use empiq_render::Colormap;
 
 use super::Context;
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
-use empiquency::selection;
 
-/// Export the IMFs and residual as a coloured PLY, a NumPy .npy or a CSV.
+/// Export the IMFs and residual as a coloured PLY, a glTF with one morph target per IMF, a NumPy .npy or a CSV.
 #[derive(clap::Args)]
 #[command(
-    after_help = "Examples:\n  empiq export bunny.emq -o bunny-imfs.ply --color-imf 2\n  empiq export bunny.emq -o sphere.ply --on sphere\n  empiq export bunny.emq -o imfs.npy\n  empiq export bunny.emq -o imfs.csv"
+    after_help = "Examples:\n  empiq export bunny.emq -o bunny-imfs.ply --color-imf 2\n  empiq export bunny.emq -o sphere.ply --on sphere\n  empiq export bunny.emq -o bunny.glb\n  empiq export bunny.emq -o imfs.npy\n  empiq export bunny.emq -o imfs.csv"
 )]
 pub struct Args {
     /// The .emq file.
     pub input: PathBuf,
-    /// The file to write: .ply, .npy or .csv.
+    /// The file to write: .ply, .glb, .gltf, .npy or .csv.
     #[arg(short, long)]
     pub output: PathBuf,
-    /// PLY: the geometry to write, the mesh or its parameter sphere.
+    /// PLY and glTF: the geometry to write, the mesh or its parameter sphere (no morph targets).
     #[arg(long, default_value = "mesh", value_parser = ["mesh", "sphere"])]
     pub on: String,
-    /// PLY: which IMF (from 1) the vertex colours show [default: 1, or the residual if there are no IMFs].
+    /// PLY and glTF: which IMF (from 1) the vertex colours show [default: 1, or the residual if there are no IMFs].
     #[arg(long, value_name = "K")]
     pub color_imf: Option<usize>,
     /// PLY: write ASCII instead of binary.
@@ -67,61 +68,8 @@ fn columns(file: &EmqFile) -> Vec<(String, Vec<f64>)> {
     out
 }
 
-/// Per-vertex colours: IMF `K` of the first channel through the diverging
-/// map (symmetric about 0), or its residual through viridis over its range.
-fn colours(
-    file: &EmqFile,
-    color_imf: Option<usize>,
-) -> Result<(Vec<[u8; 3]>, Vec<String>), Failure> {
-    let channel = &file.channels[0];
-    let count = selection::Count::of_channel(file, 0);
-    let rgb = |c: empiq_render::Rgb| [c.r, c.g, c.b];
-    let imf = match color_imf {
-        Some(0) => return Err(Failure::invalid("--color-imf 0: IMFs are numbered from 1")),
-        Some(k) if k > count.k => {
-            return Err(Failure::invalid(format!(
-                "--color-imf {k}: there is no IMF {k}: {}",
-                count.has()
-            )));
-        }
-        Some(k) => k,
-        None if count.k == 0 => {
-            let values = &channel.residual;
-            let (lo, hi) = values
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                    (lo.min(v), hi.max(v))
-                });
-            let colours = values
-                .iter()
-                .map(|v| {
-                    let t = if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
-                    rgb(Colormap::Viridis.sample(t))
-                })
-                .collect();
-            let note = format!("{}: the colours show the residual", count.has());
-            return Ok((colours, vec![note]));
-        }
-        None => 1,
-    };
-    let values = channel.imf(imf - 1);
-    let limit = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let colours = values
-        .iter()
-        .map(|v| {
-            let t = if limit > 0.0 {
-                0.5 + 0.5 * v / limit
-            } else {
-                0.5
-            };
-            rgb(Colormap::RdBu.sample(t))
-        })
-        .collect();
-    Ok((colours, Vec::new()))
-}
-
 fn write_ply(file: &EmqFile, args: &Args) -> Result<Vec<String>, Failure> {
-    let (colors, notes) = colours(file, args.color_imf)?;
+    let (colors, notes) = empiquency::export::vertex_colours(file, args.color_imf)?;
     let properties: Vec<VertexProperty> = columns(file)
         .into_iter()
         .map(|(name, values)| VertexProperty { name, values })
@@ -227,9 +175,15 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
             write_csv(&file, &args.output)?;
             Vec::new()
         }
+        "glb" | "gltf" => {
+            let (mesh, notes) =
+                empiquency::export::gltf_mesh(&file, args.on == "sphere", args.color_imf)?;
+            empiq_io::gltf::write_gltf(&args.output, &mesh)?;
+            notes
+        }
         _ => {
             return Err(Failure::invalid(format!(
-                "{}: export writes .ply, .npy or .csv",
+                "{}: export writes .ply, .glb, .gltf, .npy or .csv",
                 args.output.display()
             )));
         }
