@@ -35,6 +35,16 @@ class CheckReport:
     faces: int
     components: int
 
+class ParamReport:
+    method: str
+    flips: int
+    mean_angle_distortion_deg: float
+    max_angle_distortion_deg: float
+    mean_log_area_ratio: float
+    iterations: int
+    seconds: float
+    details: dict[str, Any]
+
 class Channel:
     name: str
     imfs: np.ndarray
@@ -89,8 +99,8 @@ def parametrize(
     max_iters: int = 2000,
     jacobi: bool = False,
     relax_start: str = "tutte",
-) -> Tuple[np.ndarray, dict[str, Any]]:
-    """(S, report): the (n, 3) unit sphere and the map's quality (report["flips"])."""
+) -> Tuple[np.ndarray, ParamReport]:
+    """(S, report): the (n, 3) unit sphere and the map's quality (report.flips)."""
 
 def decompose(
     v: Any,

@@ -302,12 +302,43 @@ fn param_options(
     Ok(options)
 }
 
+/// How a sphere map was made and how good it is.
+#[pyclass(frozen, get_all, module = "empiquency")]
+struct ParamReport {
+    /// The method whose result was returned (`conformal`, `tutte`, `relax`).
+    method: String,
+    /// Flipped triangles on the sphere: 0 for a bijective map.
+    flips: usize,
+    /// Mean angle distortion against the mesh, degrees.
+    mean_angle_distortion_deg: f64,
+    /// Largest angle distortion, degrees.
+    max_angle_distortion_deg: f64,
+    /// Mean |log| of the area ratio (sphere against mesh, each normalised).
+    mean_log_area_ratio: f64,
+    /// `relax`: sweeps; `conformal`/`tutte`: sparse solves.
+    iterations: usize,
+    /// Wall-clock seconds of the map.
+    seconds: f64,
+    /// Everything `empiq param --json` reports, diagnostics included.
+    details: Py<PyAny>,
+}
+
+#[pymethods]
+impl ParamReport {
+    fn __repr__(&self) -> String {
+        format!(
+            "ParamReport(method={:?}, flips={}, mean_angle_distortion_deg={:.4})",
+            self.method, self.flips, self.mean_angle_distortion_deg
+        )
+    }
+}
+
 /// Maps a closed genus-0 mesh onto the unit sphere. Returns `(S, report)`:
-/// `S` is `(n, 3)` unit vectors in vertex order, `report` a dict with the
-/// method used, `flips` (flipped triangles, 0 for a bijective map), the mean
-/// and max angle distortion in degrees and the method's diagnostics, as
-/// `empiq param --json` prints. `method` is `conformal` (default), `relax`
-/// (the paper's), or `tutte`.
+/// `S` is `(n, 3)` unit vectors in vertex order, `report` a `ParamReport`
+/// (`.method`, `.flips`, 0 for a bijective map, the mean and max angle
+/// distortion in degrees, and `.details`, the dict `empiq param --json`
+/// prints). `method` is `conformal` (default), `relax` (the paper's), or
+/// `tutte`.
 #[pyfunction]
 #[pyo3(signature = (v, f=None, *, method="conformal", eta=0.5, max_iters=2000, jacobi=false, relax_start="tutte"))]
 // One argument per Python keyword, as the command line's flags.
@@ -321,7 +352,7 @@ fn parametrize<'py>(
     max_iters: usize,
     jacobi: bool,
     relax_start: &str,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyAny>)> {
+) -> PyResult<(Bound<'py, PyArray2<f64>>, ParamReport)> {
     let soup = soup_from(py, v, f)?;
     let mesh = sphere_mesh(soup)?;
     let options = param_options(Some(method), None, eta, max_iters, jacobi, relax_start)?;
@@ -333,17 +364,19 @@ fn parametrize<'py>(
     let map = py
         .allow_threads(|| sphere::parametrize(&mesh, &options))
         .map_err(|e| option_error(e.to_string()))?;
-    let mut report = emq::param_report_json(&map.report);
-    if let Some(object) = report.as_object_mut() {
-        object.insert(
-            "flips".to_owned(),
-            serde_json::json!(map.report.quality.flipped_triangles),
-        );
-    }
-    Ok((
-        points_array(py, &map.positions),
-        json_to_python(py, &report)?,
-    ))
+    let r = &map.report;
+    let q = &r.quality;
+    let report = ParamReport {
+        method: r.method.to_string(),
+        flips: q.flipped_triangles,
+        mean_angle_distortion_deg: q.mean_angle_distortion_deg,
+        max_angle_distortion_deg: q.max_angle_distortion_deg,
+        mean_log_area_ratio: q.mean_log_area_ratio,
+        iterations: r.iterations,
+        seconds: r.seconds,
+        details: json_to_python(py, &emq::param_report_json(r))?.unbind(),
+    };
+    Ok((points_array(py, &map.positions), report))
 }
 
 /// A JSON value as Python objects (dicts, lists, numbers, strings).
@@ -906,5 +939,6 @@ fn empiquency(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Decomposition>()?;
     m.add_class::<Channel>()?;
     m.add_class::<CheckReport>()?;
+    m.add_class::<ParamReport>()?;
     Ok(())
 }

@@ -121,10 +121,12 @@ def test_parametrize_maps_onto_the_sphere_without_flips(planet_small):
     S, report = emq.parametrize(V, F)
     assert S.shape == V.shape
     assert np.allclose(np.linalg.norm(S, axis=1), 1.0, atol=1e-12)
-    assert report["flips"] == 0
-    assert report["method"] == "conformal"
+    assert report.flips == 0
+    assert report.method == "conformal"
+    assert 0 <= report.mean_angle_distortion_deg <= report.max_angle_distortion_deg
+    assert report.details["quality"]["flipped_triangles"] == 0
     S2, report2 = emq.parametrize(V, F, method="tutte")
-    assert report2["method"] == "tutte"
+    assert report2.method == "tutte"
     # A given sphere is used as it is.
     d = emq.decompose(V, F, sphere=S2)
     assert np.abs(d.sphere - S2).max() < 1e-15
