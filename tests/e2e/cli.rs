@@ -1119,3 +1119,141 @@ fn the_gltf_export_of_xyz_and_of_values_signals() {
     assert!(max_distance(&positions, &obj_positions(Path::new(&planet))) < 1e-6);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Runs empiq with `input` on its standard input.
+fn empiq_with_stdin(args: &[&str], input: &[u8]) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_empiq"))
+        .args(args)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the empiq binary runs");
+    child.stdin.take().unwrap().write_all(input).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn a_dash_is_standard_input_or_output_with_the_format_named() {
+    let planet = data("planet-small.obj");
+    let bytes = std::fs::read(&planet).unwrap();
+    let out = empiq_with_stdin(&["check", "-", "--format", "obj"], &bytes);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let out = empiq_with_stdin(&["check", "-"], &bytes);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--format"), "{}", stderr(&out));
+
+    let dir = temp_dir("dash");
+    let emq = dir.join("p.emq");
+    expect(
+        0,
+        &["decompose", &planet, "-o", emq.to_str().unwrap(), "-q"],
+    );
+    // A mesh on standard output is the file's bytes alone, and reads back.
+    let out = expect(
+        0,
+        &[
+            "reconstruct",
+            emq.to_str().unwrap(),
+            "-o",
+            "-",
+            "--format",
+            "ply",
+        ],
+    );
+    assert!(out.stdout.starts_with(b"ply\n"), "{}", stdout(&out));
+    let back = empiq_with_stdin(&["check", "-", "--format", "ply"], &out.stdout);
+    assert_eq!(back.status.code(), Some(0), "{}", stderr(&back));
+    let out = expect(
+        0,
+        &[
+            "export",
+            emq.to_str().unwrap(),
+            "-o",
+            "-",
+            "--format",
+            "npy",
+        ],
+    );
+    assert!(out.stdout.starts_with(b"\x93NUMPY"));
+    let out = expect(
+        0,
+        &[
+            "filter",
+            emq.to_str().unwrap(),
+            "-o",
+            "-",
+            "--format",
+            "off",
+        ],
+    );
+    assert!(out.stdout.starts_with(b"OFF"), "{}", stdout(&out));
+    expect(2, &["reconstruct", emq.to_str().unwrap(), "-o", "-"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn outputs_write_through_symlinks_and_no_clobber_refuses() {
+    let planet = data("planet-small.obj");
+    let dir = temp_dir("outputs");
+    let emq = dir.join("p.emq");
+    expect(
+        0,
+        &["decompose", &planet, "-o", emq.to_str().unwrap(), "-q"],
+    );
+    let real = dir.join("real.ply");
+    std::fs::write(&real, "old").unwrap();
+    let link = dir.join("link.ply");
+    std::os::unix::fs::symlink("real.ply", &link).unwrap();
+    expect(
+        0,
+        &[
+            "reconstruct",
+            emq.to_str().unwrap(),
+            "-o",
+            link.to_str().unwrap(),
+            "-q",
+        ],
+    );
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(std::fs::read(&real).unwrap().starts_with(b"ply\n"));
+    // --no-clobber keeps an existing file and names it.
+    std::fs::write(&real, "keep").unwrap();
+    let out = expect(
+        1,
+        &[
+            "reconstruct",
+            emq.to_str().unwrap(),
+            "-o",
+            real.to_str().unwrap(),
+            "--no-clobber",
+        ],
+    );
+    assert!(
+        stderr(&out).contains("--no-clobber") && stderr(&out).contains("real.ply"),
+        "{}",
+        stderr(&out)
+    );
+    assert_eq!(std::fs::read_to_string(&real).unwrap(), "keep");
+    let fresh = dir.join("fresh.ply");
+    expect(
+        0,
+        &[
+            "reconstruct",
+            emq.to_str().unwrap(),
+            "-o",
+            fresh.to_str().unwrap(),
+            "--no-clobber",
+            "-q",
+        ],
+    );
+    assert!(fresh.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

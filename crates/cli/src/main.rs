@@ -26,6 +26,9 @@ struct Cli {
     /// Print nothing but errors (and --json output); no progress bars.
     #[arg(short, long, global = true)]
     quiet: bool,
+    /// Refuse to overwrite an existing output file (streams such as - and FIFOs are still written).
+    #[arg(long, global = true)]
+    no_clobber: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -52,6 +55,9 @@ fn main() {
     {
         eprintln!("empiq: cannot start {threads} threads: {e}");
         std::process::exit(1);
+    }
+    if cli.no_clobber {
+        empiq_io::atomic::set_overwrite(empiq_io::atomic::Overwrite::Refuse);
     }
     let context = commands::Context { quiet: cli.quiet };
     let outcome = match cli.command {

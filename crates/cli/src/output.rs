@@ -26,3 +26,11 @@ pub fn print_notes(notes: &[String], quiet: bool) {
         }
     }
 }
+
+/// Prints `wrote PATH` unless `quiet`, or the output is standard output (`-`),
+/// whose bytes must stay the file's alone.
+pub fn report_written(path: &std::path::Path, quiet: bool) {
+    if !quiet && !empiq_io::is_standard_stream(path) {
+        println!("wrote {}", path.display());
+    }
+}

@@ -49,9 +49,9 @@ pub enum IoError {
     /// The format could not be told from the file name.
     #[error(
         "{}: cannot tell the mesh format from {}; expected .obj, .ply, .off or .stl \
-         (or name the format explicitly)",
+         (or name the format with --format)",
         path.display(),
-        describe_extension(extension.as_deref())
+        describe_extension(path, extension.as_deref())
     )]
     UnknownFormat {
         /// The file concerned.
@@ -191,9 +191,12 @@ pub enum IoError {
     },
 }
 
-fn describe_extension(extension: Option<&str>) -> String {
+fn describe_extension(path: &std::path::Path, extension: Option<&str>) -> String {
     match extension {
         Some(ext) => format!("the extension .{ext}"),
+        None if crate::is_standard_stream(path) => {
+            "- (standard input or output), which has no name".to_owned()
+        }
         None => "a name without an extension".to_owned(),
     }
 }

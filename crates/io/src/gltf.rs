@@ -291,16 +291,36 @@ pub fn encode_gltf(mesh: &GltfMesh) -> String {
     json.replace("BUFFER_URI", &uri)
 }
 
-/// Writes `.glb` or, for a `.gltf` path, the JSON form, atomically.
-pub fn write_gltf(path: impl AsRef<Path>, mesh: &GltfMesh) -> Result<()> {
-    let path = path.as_ref();
-    let json = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("gltf"));
-    let bytes = if json {
-        encode_gltf(mesh).into_bytes()
-    } else {
-        encode_glb(mesh)
+/// The two forms of a glTF file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GltfForm {
+    /// `.glb`: a JSON chunk and a binary chunk.
+    Binary,
+    /// `.gltf`: JSON only, the buffer as a base64 data URI.
+    Json,
+}
+
+impl GltfForm {
+    /// The form a file name's extension asks for: `.gltf` is JSON, anything
+    /// else binary.
+    pub fn from_path(path: &Path) -> Self {
+        if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("gltf"))
+        {
+            GltfForm::Json
+        } else {
+            GltfForm::Binary
+        }
+    }
+}
+
+/// Writes the mesh in `form` through [`write_atomic`] (atomic for a regular
+/// file; `-` is standard output).
+pub fn write_gltf(path: impl AsRef<Path>, mesh: &GltfMesh, form: GltfForm) -> Result<()> {
+    let bytes = match form {
+        GltfForm::Json => encode_gltf(mesh).into_bytes(),
+        GltfForm::Binary => encode_glb(mesh),
     };
     write_atomic(path, |w| w.write_all(&bytes))
 }

@@ -141,15 +141,29 @@ pub fn read_mesh(path: impl AsRef<Path>) -> Result<LoadedMesh> {
 }
 
 /// Reads a mesh in the given format, whatever the extension says.
+///
+/// The path `-` is standard input, read to its end (`path` is then `None`).
 pub fn read_mesh_as(path: impl AsRef<Path>, format: MeshFormat) -> Result<LoadedMesh> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|source| IoError::Io {
+    let io_error = |source| IoError::Io {
         path: path.to_path_buf(),
         source,
-    })?;
+    };
+    if is_standard_stream(path) {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut std::io::stdin().lock(), &mut bytes).map_err(io_error)?;
+        return read_mesh_from_bytes(&bytes, format, "standard input");
+    }
+    let bytes = std::fs::read(path).map_err(io_error)?;
     let mut mesh = read_mesh_from_bytes(&bytes, format, &path.display().to_string())?;
     mesh.path = Some(path.to_path_buf());
     Ok(mesh)
+}
+
+/// Whether `path` is `-`, which the readers take as standard input and
+/// [`atomic::write_atomic`] as standard output.
+pub fn is_standard_stream(path: &Path) -> bool {
+    path.as_os_str() == "-"
 }
 
 /// Reads a mesh from memory; `name_for_errors` stands for the file in messages.

@@ -141,9 +141,9 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     empiq_emq::write_emq(&args.output, &file)?;
     if args.json {
         print_json(&empiq_emq::summary_json(&file));
-    } else if !context.quiet {
+    } else if !context.quiet && !empiq_io::is_standard_stream(&args.output) {
         emq_view::print_summary(&file);
-        println!("wrote {}", args.output.display());
+        crate::output::report_written(&args.output, false);
     }
     Ok(0)
 }

@@ -37,6 +37,9 @@ pub struct Args {
     /// The file to write: .ply, .glb, .gltf, .npy or .csv.
     #[arg(short, long)]
     pub output: PathBuf,
+    /// The format instead of the extension: needed for -o - (standard output).
+    #[arg(long, value_parser = ["ply", "glb", "gltf", "npy", "csv"])]
+    pub format: Option<String>,
     /// PLY and glTF: the geometry to write, the mesh or its parameter sphere (no morph targets).
     #[arg(long, default_value = "mesh", value_parser = ["mesh", "sphere"])]
     pub on: String,
@@ -160,11 +163,12 @@ fn write_csv(file: &EmqFile, path: &Path) -> Result<(), Failure> {
 /// Runs `empiq export`.
 pub fn run(args: &Args, context: &Context) -> Outcome {
     let file = emq_view::read(&args.input)?;
-    let extension = args
-        .output
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase())
-        .unwrap_or_default();
+    let extension = args.format.clone().unwrap_or_else(|| {
+        args.output
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase())
+            .unwrap_or_default()
+    });
     let notes = match extension.as_str() {
         "ply" => write_ply(&file, args)?,
         "npy" => {
@@ -178,20 +182,23 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         "glb" | "gltf" => {
             let (mesh, notes) =
                 empiquency::export::gltf_mesh(&file, args.on == "sphere", args.color_imf)?;
-            empiq_io::gltf::write_gltf(&args.output, &mesh)?;
+            let form = if extension == "gltf" {
+                empiq_io::gltf::GltfForm::Json
+            } else {
+                empiq_io::gltf::GltfForm::Binary
+            };
+            empiq_io::gltf::write_gltf(&args.output, &mesh, form)?;
             notes
         }
         _ => {
             return Err(Failure::invalid(format!(
-                "{}: export writes .ply, .glb, .gltf, .npy or .csv",
+                "{}: export writes .ply, .glb, .gltf, .npy or .csv (or name one with --format)",
                 args.output.display()
             )));
         }
     };
     crate::output::print_notes(&notes, context.quiet);
-    if !context.quiet {
-        println!("wrote {}", args.output.display());
-    }
+    crate::output::report_written(&args.output, context.quiet);
     Ok(0)
 }
 

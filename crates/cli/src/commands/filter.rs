@@ -31,6 +31,9 @@ pub struct Args {
     /// The filtered mesh to write (.ply, .obj or .off).
     #[arg(short, long)]
     pub output: PathBuf,
+    /// The output format (obj, ply, off) instead of the extension: needed for -o - (standard output).
+    #[arg(long, value_name = "obj|ply|off")]
+    pub format: Option<empiq_io::MeshFormat>,
     #[command(flatten)]
     pub filter: FilterArgs,
     /// Also write the same smoothing applied to the whole geometry, and compare.
@@ -89,7 +92,11 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     crate::output::print_notes(&filtered.notes, context.quiet);
     let write = |path: &PathBuf, positions: &[Vec3]| -> Result<(), Failure> {
         let soup = TriangleSoup::new(positions.to_vec(), file.triangles.clone());
-        Ok(empiq_io::write_mesh(path, &soup, &WriteOptions::default())?)
+        let options = WriteOptions {
+            format: args.format,
+            ..WriteOptions::default()
+        };
+        Ok(empiq_io::write_mesh(path, &soup, &options)?)
     };
     write(&args.output, &filtered.imf_filtered)?;
     if let Some(path) = &args.compare {
@@ -111,7 +118,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     });
     if args.json {
         print_json(&measures);
-    } else if !context.quiet {
+    } else if !context.quiet && !empiq_io::is_standard_stream(&args.output) {
         let f = |key: &str| format!("{:.6e}", measures[key].as_f64().unwrap_or(f64::NAN));
         print_fields(&[
             ("IMFs smoothed", filtered.describe()),
@@ -133,9 +140,9 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
                 f("rms_distance_geometry_filtered"),
             ),
         ]);
-        println!("wrote {}", args.output.display());
+        crate::output::report_written(&args.output, false);
         if let Some(path) = &args.compare {
-            println!("wrote {}", path.display());
+            crate::output::report_written(path, false);
         }
     }
     Ok(0)

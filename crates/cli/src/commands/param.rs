@@ -23,6 +23,9 @@ pub struct Args {
     /// Where to write the sphere mesh (.ply, .obj or .off), same vertex order and faces.
     #[arg(short, long)]
     pub output: PathBuf,
+    /// The output format (obj, ply, off) instead of the extension: needed for -o - (standard output).
+    #[arg(long, value_name = "obj|ply|off")]
+    pub output_format: Option<empiq_io::MeshFormat>,
     #[command(flatten)]
     pub input: MeshInput,
     #[command(flatten)]
@@ -138,12 +141,16 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let param = empiq_sphere::parametrize(&mesh, &options)
         .map_err(|e| Failure::invalid(format!("{}: {e}", args.mesh.display())))?;
     let soup = empiq_mesh::TriangleSoup::new(param.positions.to_vec(), mesh.triangles().to_vec());
-    empiq_io::write_mesh(&args.output, &soup, &WriteOptions::default())?;
+    let options = WriteOptions {
+        format: args.output_format,
+        ..WriteOptions::default()
+    };
+    empiq_io::write_mesh(&args.output, &soup, &options)?;
     if args.json {
         print_json(&empiq_emq::param_report_json(&param.report));
-    } else if !context.quiet {
+    } else if !context.quiet && !empiq_io::is_standard_stream(&args.output) {
         print_fields(&report_fields(&param.report));
-        println!("wrote {}", args.output.display());
+        crate::output::report_written(&args.output, false);
     }
     Ok(0)
 }

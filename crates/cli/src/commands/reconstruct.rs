@@ -22,6 +22,9 @@ pub struct Args {
     /// The mesh to write (.ply, .obj or .off).
     #[arg(short, long)]
     pub output: PathBuf,
+    /// The output format (obj, ply, off) instead of the extension: needed for -o - (standard output).
+    #[arg(long, value_name = "obj|ply|off")]
+    pub format: Option<empiq_io::MeshFormat>,
     #[command(flatten)]
     pub weights: WeightArgs,
 }
@@ -82,9 +85,11 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     let (positions, notes) = weighted_positions(&file, &args.weights)?;
     crate::output::print_notes(&notes, context.quiet);
     let soup = TriangleSoup::new(positions, file.triangles.clone());
-    empiq_io::write_mesh(&args.output, &soup, &WriteOptions::default())?;
-    if !context.quiet {
-        println!("wrote {}", args.output.display());
-    }
+    let options = WriteOptions {
+        format: args.format,
+        ..WriteOptions::default()
+    };
+    empiq_io::write_mesh(&args.output, &soup, &options)?;
+    crate::output::report_written(&args.output, context.quiet);
     Ok(0)
 }

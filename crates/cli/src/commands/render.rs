@@ -151,10 +151,9 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     } else {
         render_mesh_file(args)?
     };
-    image
-        .write_png(&args.output)
-        .map_err(|e| Failure::other(format!("{}: {e}", args.output.display())))?;
-    if !context.quiet {
+    let png = image.encode_png();
+    empiq_io::atomic::write_atomic(&args.output, |w| std::io::Write::write_all(w, &png))?;
+    if !context.quiet && !empiq_io::is_standard_stream(&args.output) {
         println!(
             "wrote {} ({}x{})",
             args.output.display(),
