@@ -1257,3 +1257,77 @@ fn outputs_write_through_symlinks_and_no_clobber_refuses() {
     assert!(fresh.exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn quiet_prints_nothing_on_stdout_for_every_command() {
+    let dir = temp_dir("quiet");
+    let planet = data("planet-small.obj");
+    let open = dir.join("open.obj");
+    std::fs::write(&open, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let emq = dir.join("p.emq");
+    let path = |name: &str| dir.join(name).display().to_string();
+    let emq_s = emq.display().to_string();
+    let runs: Vec<(i32, Vec<String>)> = vec![
+        (
+            0,
+            vec![
+                "decompose".into(),
+                planet.clone(),
+                "-o".into(),
+                emq_s.clone(),
+            ],
+        ),
+        (0, vec!["check".into(), planet.clone()]),
+        (2, vec!["check".into(), open.display().to_string()]),
+        (0, vec!["info".into(), planet.clone()]),
+        (0, vec!["info".into(), emq_s.clone()]),
+        (
+            0,
+            vec!["param".into(), planet.clone(), "-o".into(), path("s.ply")],
+        ),
+        (
+            0,
+            vec![
+                "reconstruct".into(),
+                emq_s.clone(),
+                "-o".into(),
+                path("r.ply"),
+            ],
+        ),
+        (
+            0,
+            vec!["filter".into(), emq_s.clone(), "-o".into(), path("f.ply")],
+        ),
+        (
+            0,
+            vec!["export".into(), emq_s.clone(), "-o".into(), path("e.csv")],
+        ),
+        (
+            0,
+            vec![
+                "render".into(),
+                emq_s.clone(),
+                "-o".into(),
+                path("i.png"),
+                "--size".into(),
+                "64x64".into(),
+            ],
+        ),
+        (0, vec!["demo".into(), "-o".into(), path("demo")]),
+    ];
+    for (code, mut args) in runs {
+        args.push("-q".into());
+        let words: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = expect(code, &words);
+        assert!(
+            out.stdout.is_empty(),
+            "{}: {}",
+            args.join(" "),
+            stdout(&out)
+        );
+    }
+    // Under -q an invalid mesh's reasons are the error, on stderr.
+    let out = expect(2, &["check", open.to_str().unwrap(), "-q"]);
+    assert!(stderr(&out).contains("boundary"), "{}", stderr(&out));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -44,8 +44,13 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
                 println!("  warning: {w}");
             }
         }
-    } else {
+    } else if !context.quiet {
         print_summary(&summary);
+    } else {
+        // Quiet: the verdict's reasons are the error, on stderr.
+        for p in &summary.problems {
+            eprintln!("empiq: {}: {p}", summary.file);
+        }
     }
     Ok(if summary.valid { 0 } else { 2 })
 }

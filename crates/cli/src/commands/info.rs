@@ -170,13 +170,14 @@ pub fn print_summary(s: &MeshSummary) {
     }
 }
 
-/// Runs `empiq info`.
-pub fn run(args: &Args, _context: &Context) -> Outcome {
+/// Runs `empiq info`. Under `-q` it prints nothing but `--json` output: the
+/// exit code says whether the file could be read.
+pub fn run(args: &Args, context: &Context) -> Outcome {
     if crate::emq_view::is_emq(&args.mesh) {
         let file = crate::emq_view::read(&args.mesh)?;
         if args.json {
             print_json(&empiq_emq::summary_json(&file));
-        } else {
+        } else if !context.quiet {
             crate::emq_view::print_summary(&file);
         }
         return Ok(0);
@@ -184,7 +185,7 @@ pub fn run(args: &Args, _context: &Context) -> Outcome {
     let summary = summarise(&args.mesh, &args.input)?;
     if args.json {
         print_json(&summary);
-    } else {
+    } else if !context.quiet {
         print_summary(&summary);
     }
     Ok(0)
