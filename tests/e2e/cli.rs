@@ -1331,3 +1331,50 @@ fn quiet_prints_nothing_on_stdout_for_every_command() {
     assert!(stderr(&out).contains("boundary"), "{}", stderr(&out));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_failing_command_with_json_prints_one_object_with_its_exit_code() {
+    let dir = temp_dir("json-failure");
+    let broken = dir.join("broken.obj");
+    std::fs::write(&broken, "v 0 0 0\nf 1 2 banana\n").unwrap();
+    let missing = dir.join("missing.obj");
+    let cases: [(i32, &str, Vec<&str>); 5] = [
+        (
+            2,
+            "invalid-input",
+            vec!["check", broken.to_str().unwrap(), "--json"],
+        ),
+        (
+            1,
+            "other",
+            vec!["info", missing.to_str().unwrap(), "--json"],
+        ),
+        (
+            2,
+            "invalid-input",
+            vec![
+                "decompose",
+                broken.to_str().unwrap(),
+                "-o",
+                "x.emq",
+                "--json",
+            ],
+        ),
+        (2, "usage", vec!["param", "--json", "--no-such-flag"]),
+        (
+            2,
+            "invalid-input",
+            vec!["filter", broken.to_str().unwrap(), "-o", "x.ply", "--json"],
+        ),
+    ];
+    for (code, kind, args) in cases {
+        let out = expect(code, &args);
+        let value: serde_json::Value = serde_json::from_slice(&out.stdout)
+            .unwrap_or_else(|e| panic!("{args:?}: {e}: {}", stdout(&out)));
+        assert_eq!(value["exit_code"], code, "{args:?}");
+        assert_eq!(value["error"], kind, "{args:?}");
+        assert!(!value["message"].as_str().unwrap().is_empty());
+        assert!(!stderr(&out).is_empty(), "{args:?}: the human message too");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

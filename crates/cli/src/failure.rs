@@ -66,3 +66,14 @@ impl From<empiquency::selection::SelectionError> for Failure {
         Failure::invalid(e)
     }
 }
+
+/// The failure as the one JSON object a `--json` run prints on stdout:
+/// `{"exit_code", "error", "message"}`, `error` being `usage` (an argument
+/// error), `invalid-input` (exit 2) or `other` (exit 1).
+pub fn print_json_failure(code: i32, kind: &str, message: &str) {
+    crate::output::print_json(&serde_json::json!({
+        "exit_code": code,
+        "error": kind,
+        "message": message,
+    }));
+}

@@ -47,7 +47,21 @@ enum Command {
 }
 
 fn main() {
-    let cli = Cli::parse();
+    // Known before parsing, so that an argument error is reported as JSON too.
+    let json = std::env::args_os().skip(1).any(|a| a == "--json");
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            if json {
+                let text = e.to_string();
+                let first = text.lines().next().unwrap_or_default();
+                failure::print_json_failure(2, "usage", first.trim_start_matches("error: "));
+            }
+            let _ = e.print();
+            std::process::exit(2);
+        }
+    };
     if let Some(threads) = cli.threads
         && let Err(e) = rayon::ThreadPoolBuilder::new()
             .num_threads(threads.max(1))
@@ -73,6 +87,16 @@ fn main() {
     };
     std::process::exit(match outcome {
         Ok(code) => code,
-        Err(failure) => failure.report(),
+        Err(failure) => {
+            if json {
+                let kind = if failure.code == 2 {
+                    "invalid-input"
+                } else {
+                    "other"
+                };
+                failure::print_json_failure(failure.code, kind, &failure.message);
+            }
+            failure.report()
+        }
     });
 }
