@@ -1378,3 +1378,31 @@ fn a_failing_command_with_json_prints_one_object_with_its_exit_code() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn completions_and_the_manual_page_name_every_subcommand() {
+    let subcommands = [
+        "info",
+        "check",
+        "param",
+        "decompose",
+        "reconstruct",
+        "filter",
+        "export",
+        "render",
+        "demo",
+    ];
+    for shell in ["bash", "zsh", "fish", "powershell", "elvish"] {
+        let out = expect(0, &["completions", shell]);
+        let text = stdout(&out);
+        for name in subcommands {
+            assert!(text.contains(name), "{shell}: {name}");
+        }
+    }
+    let page = stdout(&expect(0, &["man"]));
+    assert!(page.contains(".TH empiq 1"), "{page}");
+    for name in subcommands {
+        assert!(page.contains(name), "man: {name}");
+    }
+    expect(2, &["completions", "tcsh"]);
+}

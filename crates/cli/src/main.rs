@@ -9,7 +9,7 @@ mod output;
 mod pipeline;
 mod progress;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 
 /// Empirical mode decomposition of closed genus-0 triangle meshes.
 #[derive(Parser)]
@@ -44,6 +44,28 @@ enum Command {
     Export(commands::export::Args),
     Render(commands::render::Args),
     Demo(commands::demo::Args),
+    Completions(CompletionsArgs),
+    Man(ManArgs),
+}
+
+/// Print a shell completion script on stdout (e.g. `empiq completions bash > ~/.local/share/bash-completion/completions/empiq`).
+#[derive(clap::Args)]
+struct CompletionsArgs {
+    /// The shell.
+    shell: clap_complete::Shell,
+}
+
+/// Print the manual page (roff) on stdout (e.g. `empiq man > empiq.1; man ./empiq.1`).
+#[derive(clap::Args)]
+struct ManArgs {}
+
+/// Writes `bytes` to stdout, as an outcome.
+fn print_bytes(bytes: &[u8]) -> failure::Outcome {
+    use std::io::Write;
+    std::io::stdout()
+        .write_all(bytes)
+        .map_err(|e| failure::Failure::other(format!("standard output: {e}")))?;
+    Ok(0)
 }
 
 fn main() {
@@ -84,6 +106,18 @@ fn main() {
         Command::Export(args) => commands::export::run(&args, &context),
         Command::Render(args) => commands::render::run(&args, &context),
         Command::Demo(args) => commands::demo::run(&args, &context),
+        Command::Completions(args) => {
+            let mut script = Vec::new();
+            clap_complete::generate(args.shell, &mut Cli::command(), "empiq", &mut script);
+            print_bytes(&script)
+        }
+        Command::Man(ManArgs {}) => {
+            let mut page = Vec::new();
+            clap_mangen::Man::new(Cli::command())
+                .render(&mut page)
+                .map_err(|e| failure::Failure::other(e.to_string()))
+                .and_then(|()| print_bytes(&page))
+        }
     };
     std::process::exit(match outcome {
         Ok(code) => code,
