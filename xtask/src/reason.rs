@@ -11,8 +11,13 @@
 //! `genus N`; `N boundary loops`; `N boundary edges`; `N non-manifold edges`;
 //! `N non-manifold (pinched) vertex`, `N pinched vertices`, `N non-manifold verts`;
 //! `N duplicate faces`; `N unreferenced vertices|verts`; `chi=N`;
-//! `closed` or `no boundary` (no boundary problem); `open` (a boundary problem);
-//! `closed manifold` (no non-manifold edge or pinched vertex); `edge-manifold`.
+//! `closed` or `no boundary` (no boundary problem); `open`, `hole` or `holes`
+//! (a boundary problem); `closed manifold` (no non-manifold edge or pinched
+//! vertex); `edge-manifold`; `handle` or `handles` (a genus other than 0).
+//! The same nouns without a count (`non-manifold edges`, `pinched vertices`,
+//! `duplicate faces`, `unreferenced vertices`), as a person writes a reason,
+//! check the kind of problem only. A reason with no recognised phrase checks
+//! the verdict alone (the caller warns).
 
 use empiquency::mesh::{Problem, TopologyReport};
 
@@ -43,6 +48,16 @@ pub enum Expectation {
     UnreferencedVertices(usize),
     /// The Euler characteristic.
     EulerCharacteristic(i64),
+    /// Some edges with three or more faces (no count given).
+    SomeNonManifoldEdges,
+    /// Some pinched vertices (no count given).
+    SomePinchedVertices,
+    /// Some faces repeating an earlier face (no count given).
+    SomeDuplicateFaces,
+    /// Some vertices in no face (no count given).
+    SomeUnreferencedVertices,
+    /// A closed manifold of genus other than 0 (handles).
+    Handles,
 }
 
 impl std::fmt::Display for Expectation {
@@ -60,12 +75,18 @@ impl std::fmt::Display for Expectation {
             Self::DuplicateFaces(n) => write!(f, "{n} duplicate faces"),
             Self::UnreferencedVertices(n) => write!(f, "{n} unreferenced vertices"),
             Self::EulerCharacteristic(c) => write!(f, "Euler characteristic {c}"),
+            Self::SomeNonManifoldEdges => write!(f, "non-manifold edges"),
+            Self::SomePinchedVertices => write!(f, "pinched vertices"),
+            Self::SomeDuplicateFaces => write!(f, "duplicate faces"),
+            Self::SomeUnreferencedVertices => write!(f, "unreferenced vertices"),
+            Self::Handles => write!(f, "handles"),
         }
     }
 }
 
 /// Reads the facts a reason states. An empty result means the reason says
-/// nothing this module understands; the caller treats that as a failure.
+/// nothing this module understands; the caller then checks the verdict alone,
+/// with a warning.
 pub fn parse(reason: &str) -> Vec<Expectation> {
     let lower = reason.to_lowercase();
     let words: Vec<&str> = lower
@@ -85,8 +106,10 @@ pub fn parse(reason: &str) -> Vec<Expectation> {
             if let Ok(c) = chi.parse() {
                 out.push(Expectation::EulerCharacteristic(c));
             }
-        } else if w == "open" {
+        } else if matches!(w, "open" | "hole" | "holes") {
             out.push(Expectation::Open);
+        } else if matches!(w, "handle" | "handles") {
+            out.push(Expectation::Handles);
         } else if w == "closed" || (w == "no" && word(i + 1) == "boundary") {
             out.push(Expectation::Closed);
             if w == "closed" && word(i + 1) == "manifold" {
@@ -111,6 +134,26 @@ pub fn parse(reason: &str) -> Vec<Expectation> {
                 "pinched" if noun(2, &vertices) => Some(Expectation::PinchedVertices(n)),
                 "duplicate" if noun(2, &["face", "faces"]) => Some(Expectation::DuplicateFaces(n)),
                 "unreferenced" if noun(2, &vertices) => Some(Expectation::UnreferencedVertices(n)),
+                _ => None,
+            };
+            out.extend(expectation);
+        } else if i == 0 || number(i - 1).is_none() {
+            // The nouns without a count: the kind of problem only.
+            let vertices = ["vertex", "vertices", "verts", "vert"];
+            let next = word(i + 1);
+            let expectation = match w {
+                "non-manifold" if matches!(next, "edge" | "edges") => {
+                    Some(Expectation::SomeNonManifoldEdges)
+                }
+                "non-manifold" | "pinched" if vertices.contains(&next) => {
+                    Some(Expectation::SomePinchedVertices)
+                }
+                "duplicate" | "duplicated" if matches!(next, "face" | "faces") => {
+                    Some(Expectation::SomeDuplicateFaces)
+                }
+                "unreferenced" | "unused" if vertices.contains(&next) => {
+                    Some(Expectation::SomeUnreferencedVertices)
+                }
                 _ => None,
             };
             out.extend(expectation);
@@ -144,7 +187,9 @@ pub fn judge(expectation: &Expectation, report: &TopologyReport) -> Judgement {
     if has_non_manifold_edges
         && matches!(
             expectation,
-            Expectation::PinchedVertices(_) | Expectation::VertexManifold
+            Expectation::PinchedVertices(_)
+                | Expectation::VertexManifold
+                | Expectation::SomePinchedVertices
         )
     {
         return Judgement::NotJudged(
@@ -193,6 +238,10 @@ fn check(expectation: &Expectation, report: &TopologyReport) -> Result<(), Strin
         Some(n) => Err(format!("validation found {n} {what}")),
         None => Err(format!("validation reported no {what}")),
     };
+    let some = |what: &str, found: Option<usize>| match found {
+        Some(_) => Ok(()),
+        None => Err(format!("validation reported no {what}")),
+    };
     let none = |what: &str, found: Option<usize>| match found {
         None => Ok(()),
         Some(n) => Err(format!("validation found {n} {what}")),
@@ -218,6 +267,17 @@ fn check(expectation: &Expectation, report: &TopologyReport) -> Result<(), Strin
         Expectation::VertexManifold => none("pinched vertices", pinched),
         Expectation::DuplicateFaces(n) => count("duplicate faces", *n, duplicates),
         Expectation::UnreferencedVertices(n) => count("unreferenced vertices", *n, unreferenced),
+        Expectation::SomeNonManifoldEdges => some("non-manifold edges", non_manifold),
+        Expectation::SomePinchedVertices => some("pinched vertices", pinched),
+        Expectation::SomeDuplicateFaces => some("duplicate faces", duplicates),
+        Expectation::SomeUnreferencedVertices => some("unreferenced vertices", unreferenced),
+        Expectation::Handles => match genus {
+            Some(g) if g != 0 => Ok(()),
+            _ => Err(format!(
+                "validation reported no genus problem (genus {:?})",
+                report.genus
+            )),
+        },
         Expectation::EulerCharacteristic(c) if report.euler_characteristic == *c => Ok(()),
         Expectation::EulerCharacteristic(_) => Err(format!(
             "the Euler characteristic is {}",
@@ -345,5 +405,20 @@ mod tests {
             judge(&PinchedVertices(1), &sphere),
             Judgement::Fails(_)
         ));
+    }
+
+    #[test]
+    fn reasons_without_counts_name_the_kind() {
+        assert_eq!(parse("has holes"), [Open]);
+        assert_eq!(parse("Non-manifold edges"), [SomeNonManifoldEdges]);
+        assert_eq!(
+            parse("pinched vertices, duplicated faces"),
+            [SomePinchedVertices, SomeDuplicateFaces]
+        );
+        assert_eq!(parse("unused vertices"), [SomeUnreferencedVertices]);
+        assert_eq!(parse("two handles"), [Handles]);
+        // A count still reads as a count, not also as a kind.
+        assert_eq!(parse("3 non-manifold edges"), [NonManifoldEdges(3)]);
+        assert!(parse("scanner artefacts").is_empty());
     }
 }

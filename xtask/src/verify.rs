@@ -327,13 +327,10 @@ fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<Spher
             result.verdict = "reject".to_owned();
             let expectations = reason::parse(&entry.reject_reason);
             if expectations.is_empty() {
-                result.fail(
-                    "verdict",
-                    format!(
-                        "no checkable fact in the reason {:?}; extend xtask/src/reason.rs",
-                        entry.reject_reason
-                    ),
-                );
+                result.notes.push(format!(
+                    "warning: no recognised fact in the reason {:?}: only the verdict is checked",
+                    entry.reject_reason
+                ));
             }
             let mut matched = Vec::new();
             for expectation in &expectations {
@@ -835,5 +832,52 @@ mod tests {
         let failures = result.failures().join("\n");
         assert!(failures.contains("counts"), "{failures}");
         assert!(failures.contains("accepted, but"), "{failures}");
+    }
+
+    /// A dataset of someone else's, its reasons written as a person writes
+    /// them: kinds without counts pass when validation finds that kind, and a
+    /// reason with nothing recognisable checks the verdict alone, with a
+    /// warning.
+    #[test]
+    fn a_foreign_manifest_with_plain_reasons_is_verified() {
+        let dir = std::env::temp_dir().join(format!("empiq-foreign-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        // An octahedron with one face missing (a hole), and with an extra face
+        // on one of its edges (three faces there).
+        let octahedron = "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n\
+                          f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\n";
+        std::fs::write(dir.join("holed.obj"), octahedron).unwrap();
+        std::fs::write(
+            dir.join("fin.obj"),
+            format!("{octahedron}f 1 4 6\nv 2 2 2\nf 1 3 7\n"),
+        )
+        .unwrap();
+        let manifest = "path\tname\tvertices\tfaces\tgenus\texpect\treject_reason\n\
+                        holed.obj\tholed\t6\t7\t-\treject\thas holes\n\
+                        fin.obj\tfin\t7\t9\t-\treject\tnon-manifold edges\n\
+                        holed.obj\tscan\t6\t7\t-\treject\tscanner artefacts\n\
+                        fin.obj\twrong\t7\t9\t-\treject\tduplicate faces\n";
+        std::fs::write(dir.join("MANIFEST.tsv"), manifest).unwrap();
+        let corpus = Corpus::open(&dir).unwrap();
+        let results: Vec<MeshResult> = corpus
+            .entries
+            .iter()
+            .map(|e| verify_entry("foreign", &corpus, e))
+            .collect();
+        std::fs::remove_dir_all(&dir).unwrap();
+        for r in &results[..3] {
+            assert!(r.passed(), "{}: {:?}", r.label, r.failures());
+        }
+        assert!(
+            results[2]
+                .notes
+                .iter()
+                .any(|n| n.contains("only the verdict")),
+            "{:?}",
+            results[2].notes
+        );
+        // A kind the mesh does not have still fails.
+        assert!(!results[3].passed());
+        assert!(results[3].failures().join(" ").contains("duplicate faces"));
     }
 }
