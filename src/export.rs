@@ -34,15 +34,7 @@ pub fn vertex_colours(
     let channel = &file.channels[0];
     let count = Count::of_channel(file, 0);
     let rgb = |c: empiq_render::Rgb| [c.r, c.g, c.b];
-    let refused = |message: String| Error::Refused {
-        path: file
-            .provenance
-            .input_file
-            .clone()
-            .unwrap_or_default()
-            .into(),
-        message,
-    };
+    let refused = |message: String| Error::refused_by(file, message);
     let imf = match color_imf {
         Some(0) => return Err(refused("--color-imf 0: IMFs are numbered from 1".into())),
         Some(k) if k > count.k => {

@@ -120,10 +120,7 @@ fn input_name(file: &EmqFile) -> String {
 
 /// A figure request the file cannot satisfy.
 fn refused(file: &EmqFile, message: String) -> Error {
-    Error::Refused {
-        path: input_name(file).into(),
-        message,
-    }
+    Error::refused_by(file, message)
 }
 
 /// Light grey for meshes drawn without a field.

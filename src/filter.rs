@@ -46,15 +46,7 @@ pub fn smooth_imfs(
     chosen: &[Vec<bool>],
     smoothing: Smoothing,
 ) -> Result<Vec<Vec3>, Error> {
-    let refused = |message: String| Error::Refused {
-        path: file
-            .provenance
-            .input_file
-            .clone()
-            .unwrap_or_default()
-            .into(),
-        message,
-    };
+    let refused = |message: String| Error::refused_by(file, message);
     if !(smoothing.lambda > 0.0 && smoothing.lambda <= 1.0) {
         return Err(refused(format!(
             "the smoothing step must be in (0, 1], not {}",

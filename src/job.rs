@@ -306,6 +306,20 @@ pub enum Error {
 }
 
 impl Error {
+    /// A request that the decomposition in `file` cannot satisfy, named by the
+    /// file it came from.
+    pub(crate) fn refused_by(file: &EmqFile, message: String) -> Self {
+        Error::Refused {
+            path: file
+                .provenance
+                .input_file
+                .clone()
+                .unwrap_or_default()
+                .into(),
+            message,
+        }
+    }
+
     /// Whether the input or the options are at fault (the command line exits
     /// with 2), rather than the operating system (exit 1).
     pub fn is_invalid_input(&self) -> bool {

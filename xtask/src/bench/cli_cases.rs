@@ -115,6 +115,19 @@ fn write_ply(dir: &Path, name: &str, soup: &TriangleSoup) -> Result<PathBuf> {
     Ok(path)
 }
 
+/// Whether two decompositions hold the same IMFs and residuals, bit for bit.
+pub(super) fn same_arrays(a: &EmqFile, b: &EmqFile) -> bool {
+    a.channels.len() == b.channels.len()
+        && a.channels.iter().zip(&b.channels).all(|(x, y)| {
+            x.imfs.len() == y.imfs.len()
+                && x.imfs
+                    .iter()
+                    .chain(&x.residual)
+                    .zip(y.imfs.iter().chain(&y.residual))
+                    .all(|(p, q)| p.to_bits() == q.to_bits())
+        })
+}
+
 /// Figures every CLI case reports from the `.emq` it wrote: IMFs, sifts, the
 /// time per sift (sifting phases over sifts) and the solver.
 fn emq_figures(s: &mut Sample, file: &EmqFile) {
@@ -304,18 +317,7 @@ pub fn cli_band_600k(runs: usize) -> Result<Sample> {
             ),
         );
         let other = emq::read_emq(dir.join("limited.emq"))?;
-        let same = other.channels.len() == file.channels.len()
-            && other.channels.iter().zip(&file.channels).all(|(a, b)| {
-                a.imfs.len() == b.imfs.len()
-                    && a.imfs
-                        .iter()
-                        .zip(&b.imfs)
-                        .all(|(x, y)| x.to_bits() == y.to_bits())
-                    && a.residual
-                        .iter()
-                        .zip(&b.residual)
-                        .all(|(x, y)| x.to_bits() == y.to_bits())
-            });
+        let same = same_arrays(&other, &file);
         s.figure(
             "identical_under_2g",
             same,

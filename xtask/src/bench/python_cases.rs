@@ -12,7 +12,7 @@ use empiquency::emq;
 use serde_json::Value;
 
 use super::cases::Sample;
-use super::cli_cases::{run_empiq, run_program, scratch};
+use super::cli_cases::{run_empiq, run_program, same_arrays, scratch};
 
 /// The interpreter that has the package.
 fn python() -> Result<PathBuf> {
@@ -72,15 +72,7 @@ pub fn python_overhead_lion(runs: usize) -> Result<Sample> {
         }
         let a = emq::read_emq(dir.join("cli.emq"))?;
         let b = emq::read_emq(dir.join("py.emq"))?;
-        let same = a.channels.len() == b.channels.len()
-            && a.channels.iter().zip(&b.channels).all(|(x, y)| {
-                x.imfs.len() == y.imfs.len()
-                    && x.imfs
-                        .iter()
-                        .chain(&x.residual)
-                        .zip(y.imfs.iter().chain(&y.residual))
-                        .all(|(p, q)| p.to_bits() == q.to_bits())
-            });
+        let same = same_arrays(&a, &b);
         let (c, p) = (median(&cli), median(&py));
         let overhead = p / c - 1.0;
         let mut s = Sample {
