@@ -137,8 +137,9 @@ pub fn parse(reason: &str) -> Vec<Expectation> {
                 _ => None,
             };
             out.extend(expectation);
-        } else if i == 0 || number(i - 1).is_none() {
-            // The nouns without a count: the kind of problem only.
+        } else if !(1..=2).any(|k| i >= k && number(i - k).is_some()) {
+            // The nouns without a count (none just before, as in "1 non-manifold
+            // (pinched) vertex"): the kind of problem only.
             let vertices = ["vertex", "vertices", "verts", "vert"];
             let next = word(i + 1);
             let expectation = match w {
