@@ -1406,3 +1406,210 @@ fn completions_and_the_manual_page_name_every_subcommand() {
     }
     expect(2, &["completions", "tcsh"]);
 }
+
+/// Every subcommand's exit codes as `docs/CLI.md` states them: 0 success, 2
+/// invalid input (a malformed file, a bad option value), 1 any other failure
+/// (a missing file, an output that cannot be written).
+#[test]
+fn every_command_exits_as_documented() {
+    let dir = temp_dir("exit-codes");
+    let planet = data("planet-small.obj");
+    let emq = dir.join("p.emq").display().to_string();
+    expect(0, &["decompose", &planet, "-o", &emq, "-q"]);
+    let broken = dir.join("broken.obj");
+    std::fs::write(&broken, "v 0 0 0\nf 1 2 banana\n").unwrap();
+    let broken = broken.display().to_string();
+    let corrupt = dir.join("corrupt.emq");
+    std::fs::write(&corrupt, b"\x89EMQ\r\n\x1a\nnot really").unwrap();
+    let corrupt = corrupt.display().to_string();
+    let missing = dir.join("missing.obj").display().to_string();
+    let missing_emq = dir.join("missing.emq").display().to_string();
+    let nowhere = dir.join("no-such-dir/out.ply").display().to_string();
+    let out = |name: &str| dir.join(name).display().to_string();
+    let cases: Vec<(i32, Vec<String>)> = vec![
+        (0, vec!["info".into(), planet.clone()]),
+        (2, vec!["info".into(), broken.clone()]),
+        (1, vec!["info".into(), missing.clone()]),
+        (0, vec!["check".into(), planet.clone()]),
+        (2, vec!["check".into(), broken.clone()]),
+        (1, vec!["check".into(), missing.clone()]),
+        (
+            0,
+            vec!["param".into(), planet.clone(), "-o".into(), out("s.ply")],
+        ),
+        (
+            2,
+            vec![
+                "param".into(),
+                planet.clone(),
+                "-o".into(),
+                out("s.ply"),
+                "--eta".into(),
+                "7".into(),
+            ],
+        ),
+        (
+            1,
+            vec!["param".into(), planet.clone(), "-o".into(), nowhere.clone()],
+        ),
+        (
+            2,
+            vec![
+                "decompose".into(),
+                planet.clone(),
+                "-o".into(),
+                out("d.emq"),
+                "--stop".into(),
+                "bogus".into(),
+            ],
+        ),
+        (
+            2,
+            vec![
+                "decompose".into(),
+                broken.clone(),
+                "-o".into(),
+                out("d.emq"),
+            ],
+        ),
+        (
+            1,
+            vec![
+                "decompose".into(),
+                missing.clone(),
+                "-o".into(),
+                out("d.emq"),
+            ],
+        ),
+        (
+            0,
+            vec!["reconstruct".into(), emq.clone(), "-o".into(), out("r.ply")],
+        ),
+        (
+            2,
+            vec![
+                "reconstruct".into(),
+                corrupt.clone(),
+                "-o".into(),
+                out("r.ply"),
+            ],
+        ),
+        (
+            2,
+            vec![
+                "reconstruct".into(),
+                emq.clone(),
+                "-o".into(),
+                out("r.ply"),
+                "--imfs".into(),
+                "0".into(),
+            ],
+        ),
+        (
+            1,
+            vec![
+                "reconstruct".into(),
+                missing_emq.clone(),
+                "-o".into(),
+                out("r.ply"),
+            ],
+        ),
+        (
+            1,
+            vec![
+                "reconstruct".into(),
+                emq.clone(),
+                "-o".into(),
+                nowhere.clone(),
+            ],
+        ),
+        (
+            0,
+            vec!["filter".into(), emq.clone(), "-o".into(), out("f.ply")],
+        ),
+        (
+            2,
+            vec![
+                "filter".into(),
+                emq.clone(),
+                "-o".into(),
+                out("f.ply"),
+                "--laplacian".into(),
+                "10:7".into(),
+            ],
+        ),
+        (
+            1,
+            vec![
+                "filter".into(),
+                missing_emq.clone(),
+                "-o".into(),
+                out("f.ply"),
+            ],
+        ),
+        (
+            0,
+            vec!["export".into(), emq.clone(), "-o".into(), out("e.npy")],
+        ),
+        (
+            2,
+            vec!["export".into(), emq.clone(), "-o".into(), out("e.xyz")],
+        ),
+        (
+            2,
+            vec!["export".into(), corrupt.clone(), "-o".into(), out("e.npy")],
+        ),
+        (
+            1,
+            vec![
+                "export".into(),
+                emq.clone(),
+                "-o".into(),
+                dir.join("no-such-dir/e.npy").display().to_string(),
+            ],
+        ),
+        (
+            0,
+            vec![
+                "render".into(),
+                emq.clone(),
+                "-o".into(),
+                out("i.png"),
+                "--size".into(),
+                "48x48".into(),
+            ],
+        ),
+        (
+            2,
+            vec![
+                "render".into(),
+                emq.clone(),
+                "-o".into(),
+                out("i.png"),
+                "--figure".into(),
+                "imf".into(),
+                "--index".into(),
+                "99".into(),
+            ],
+        ),
+        (
+            1,
+            vec![
+                "render".into(),
+                missing_emq.clone(),
+                "-o".into(),
+                out("i.png"),
+            ],
+        ),
+        (1, vec!["demo".into(), "-o".into(), planet.clone()]),
+        (0, vec!["completions".into(), "bash".into()]),
+        (2, vec!["completions".into(), "tcsh".into()]),
+        (0, vec!["man".into()]),
+        (2, vec!["no-such-command".into()]),
+    ];
+    for (code, args) in cases {
+        let words: Vec<&str> = args.iter().map(String::as_str).collect();
+        expect(code, &words);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
