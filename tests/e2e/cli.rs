@@ -1190,6 +1190,22 @@ fn a_dash_is_standard_input_or_output_with_the_format_named() {
     );
     assert!(out.stdout.starts_with(b"OFF"), "{}", stdout(&out));
     expect(2, &["reconstruct", emq.to_str().unwrap(), "-o", "-"]);
+    // An .emq on standard output is the same file as one written to disk.
+    let out = expect(0, &["decompose", &planet, "-o", "-"]);
+    let piped = dir.join("piped.emq");
+    std::fs::write(&piped, &out.stdout).unwrap();
+    let info = |path: &Path| {
+        let mut v: serde_json::Value =
+            serde_json::from_slice(&expect(0, &["info", path.to_str().unwrap(), "--json"]).stdout)
+                .unwrap();
+        v["provenance"]["created"] = serde_json::Value::Null;
+        v["parametrization"]["seconds"] = serde_json::Value::Null;
+        for c in v["channels"].as_array_mut().unwrap() {
+            c["seconds"] = serde_json::Value::Null;
+        }
+        v
+    };
+    assert_eq!(info(&piped), info(&emq));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -55,7 +55,22 @@ pub(super) fn encode(file: &EmqFile) -> Result<Vec<u8>, EmqError> {
 
 pub(super) fn write(path: &Path, file: &EmqFile) -> Result<(), EmqError> {
     let plan = plan(file, &path.display().to_string())?;
-    empiq_io::atomic::write_atomic(path, |w| write_plan(w, &plan)).map_err(|e| match e {
+    // A stream (`-`, a FIFO, a device) cannot seek back to the header: the file
+    // is laid out in memory first and then streamed.
+    let seekable = !empiq_io::is_standard_stream(path)
+        && std::fs::metadata(path).map_or(true, |m| m.is_file());
+    let written = if seekable {
+        empiq_io::atomic::write_atomic(path, |w| write_plan(w, &plan))
+    } else {
+        let mut bytes = Cursor::new(Vec::new());
+        write_plan(&mut bytes, &plan).map_err(|e| EmqError::Invalid {
+            target: path.display().to_string(),
+            message: format!("writing to memory failed: {e}"),
+        })?;
+        let bytes = bytes.into_inner();
+        empiq_io::atomic::write_atomic(path, |w| w.write_all(&bytes))
+    };
+    written.map_err(|e| match e {
         empiq_io::IoError::Io { path, source } => EmqError::Io { path, source },
         other => EmqError::Invalid {
             target: path.display().to_string(),
