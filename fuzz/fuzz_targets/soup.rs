@@ -1,0 +1,9 @@
+//! Fuzz target: validation of arbitrary soups (`analyze`, `SphereMesh::from_soup`).
+#![no_main]
+
+#[global_allocator]
+static ALLOCATOR: empiq_fuzz::Counting = empiq_fuzz::Counting;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    empiq_fuzz::within_allocation_cap(data, |data| empiq_fuzz::soup_from_bytes(data));
+});
