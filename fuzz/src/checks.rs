@@ -8,8 +8,8 @@
 //! - Any soup: `analyze` never fails, and `SphereMesh::from_soup` accepts
 //!   exactly the soups `analyze` calls a sphere.
 //! - An `.emq` that decodes re-encodes and decodes again to the same value.
-//! - No input allocates more than [`ALLOCATION_FACTOR`] times its own size plus
-//!   [`ALLOCATION_SLACK`] (the targets count with a global allocator).
+//! - No input allocates more than a multiple of its own size (the targets'
+//!   counting allocator, `counting.rs`).
 
 use empiq_io::{MeshFormat, WriteOptions, read_mesh_from_bytes, write_mesh_to};
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, analyze};
@@ -17,10 +17,6 @@ use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, analyze};
 /// Inputs larger than this are skipped: the readers' cost is linear, and
 /// small inputs explore the same branches faster.
 pub const MAX_INPUT: usize = 1 << 20;
-/// An input may make the code allocate this multiple of its own size...
-pub const ALLOCATION_FACTOR: usize = 64;
-/// ...plus this many bytes.
-pub const ALLOCATION_SLACK: usize = 1 << 20;
 
 /// Reads `bytes` as `format`; a mesh that reads writes back (OBJ, PLY, OFF)
 /// and reads again to the same soup.

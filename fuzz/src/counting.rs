@@ -3,7 +3,10 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use crate::checks::{ALLOCATION_FACTOR, ALLOCATION_SLACK};
+/// An input may make the code hold this multiple of its own size at once...
+pub const ALLOCATION_FACTOR: usize = 64;
+/// ...plus this many bytes.
+pub const ALLOCATION_SLACK: usize = 1 << 20;
 
 /// Bytes allocated and not yet freed, and the most at any time since [`reset_peak`].
 static LIVE: AtomicUsize = AtomicUsize::new(0);
@@ -41,7 +44,7 @@ unsafe impl GlobalAlloc for Counting {
 }
 
 /// Runs `check` on `input` and fails if it allocated more than
-/// [`crate::ALLOCATION_FACTOR`] × the input's size + [`crate::ALLOCATION_SLACK`] at once
+/// [`ALLOCATION_FACTOR`] × the input's size + [`ALLOCATION_SLACK`] at once
 /// (only meaningful with [`Counting`] as the global allocator).
 pub fn within_allocation_cap(input: &[u8], check: impl FnOnce(&[u8])) {
     let base = LIVE.load(Ordering::Relaxed);
