@@ -176,15 +176,22 @@ fn parse_labelled(label: &str, text: &str, count: &Count) -> Result<Selection, S
                         "the range {part} is empty (its start is after its end)"
                     )));
                 }
+                // A note quotes its own term, not the whole text, so that a
+                // long list of clamped ranges cannot cost memory quadratic in
+                // its length (a finding of the `parsers` fuzz target).
+                let option = label.split(' ').next().unwrap_or(label);
                 if lo > k {
-                    notes.push(format!("{label}: {}, so {part} selects none", count.has()));
+                    notes.push(format!(
+                        "{option} {part}: {}, so {part} selects none",
+                        count.has()
+                    ));
                     continue;
                 }
                 let hi = match hi {
                     Some(hi) if hi > k => {
                         let kept: Vec<usize> = (lo..=k).collect();
                         notes.push(format!(
-                            "{label}: {}, so {part} means {}",
+                            "{option} {part}: {}, so {part} means {}",
                             count.has(),
                             describe(&kept)
                         ));
@@ -446,5 +453,21 @@ mod tests {
         assert_eq!(Selection::finest(6, 3).numbers(), vec![1, 2, 3]);
         assert_eq!(Selection::finest(6, 8).numbers(), vec![1, 2, 3, 4, 5, 6]);
         assert!(Selection::finest(6, 0).is_empty());
+    }
+
+    /// Found by the `parsers` fuzz target: 2 KB of clamped ranges made 1.2 MB
+    /// of notes, each quoting the whole text. Each note now quotes its term.
+    #[test]
+    fn a_long_list_of_clamped_ranges_keeps_its_notes_short() {
+        let text = "1-531,".repeat(400);
+        let s = parse_selection("--imfs", &text, &Count::of_file(13)).unwrap();
+        assert_eq!(s.notes.len(), 400);
+        let total: usize = s.notes.iter().map(String::len).sum();
+        assert!(
+            total < 40 * text.len(),
+            "{total} bytes of notes for {} of text",
+            text.len()
+        );
+        assert!(s.notes[0].starts_with("--imfs 1-531: "), "{}", s.notes[0]);
     }
 }

@@ -51,3 +51,8 @@ fn the_soup_corpus_keeps_its_invariant() {
 fn the_emq_corpus_keeps_its_invariant() {
     assert!(replay("decode_emq", checks::emq_roundtrip) >= 1);
 }
+
+#[test]
+fn the_parser_corpus_keeps_its_invariants() {
+    assert!(replay("parsers", checks::parsers) >= 1);
+}

@@ -8,6 +8,8 @@
 //! - Any soup: `analyze` never fails, and `SphereMesh::from_soup` accepts
 //!   exactly the soups `analyze` calls a sphere.
 //! - An `.emq` that decodes re-encodes and decodes again to the same value.
+//! - A `--stop` rule that parses prints as text that parses to the same rule;
+//!   an `--imfs` / `--gain` selection reads to one flag or gain per IMF.
 //! - No input allocates more than a multiple of its own size (the targets'
 //!   counting allocator, `counting.rs`).
 
@@ -104,4 +106,31 @@ pub fn emq_roundtrip(bytes: &[u8]) {
     let again = empiq_emq::encode_emq(&file).expect("a decoded file encodes");
     let back = empiq_emq::decode_emq(&again, "fuzz re-encoded").expect("and decodes again");
     assert!(back == file, "the re-encoded file decodes to another value");
+}
+
+/// The option parsers on text: `--stop` (which must print back to the same
+/// rule), and `--imfs` and `--gain` against a count from the first byte.
+pub fn parsers(bytes: &[u8]) {
+    if bytes.is_empty() || bytes.len() > 4096 {
+        return;
+    }
+    let k = usize::from(bytes[0] % 16);
+    let Ok(text) = std::str::from_utf8(&bytes[1..]) else {
+        return;
+    };
+    if let Ok(rule) = text.parse::<empiq_emd::StopRule>() {
+        let printed = rule.to_string();
+        let again: empiq_emd::StopRule = printed.parse().unwrap_or_else(|e| {
+            panic!("{rule:?} prints as {printed:?}, which does not parse: {e:?}")
+        });
+        assert_eq!(again, rule, "{printed:?} parses to another rule");
+    }
+    let count = empiquency::selection::Count::of_file(k);
+    if let Ok(s) = empiquency::selection::parse_selection("--imfs", text, &count) {
+        assert_eq!(s.mask.len(), k);
+    }
+    if let Ok((gains, _)) = empiquency::selection::parse_gains(text, &count) {
+        assert_eq!(gains.len(), k);
+        assert!(gains.iter().all(|g| g.is_finite()));
+    }
 }
