@@ -37,6 +37,7 @@ if [ ! -d fuzz/corpus/read_obj ]; then
   for t in "${targets[@]}"; do mkdir -p "fuzz/corpus/$t"; done
   cp "$seeds/oct.obj" fuzz/corpus/read_obj/
   cp "$seeds/oct.ply" "$seeds/oct-ascii.ply" fuzz/corpus/read_ply/
+  printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1 1 1\n5 0 1 2 -1 3\n' > fuzz/corpus/read_ply/seed-tristrips.ply
   cp "$seeds/oct.off" fuzz/corpus/read_off/
   cp "$seeds/oct.stl" fuzz/corpus/read_stl/
   cp "$seeds/oct.emq" fuzz/corpus/decode_emq/

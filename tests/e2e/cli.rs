@@ -1629,3 +1629,98 @@ fn every_command_exits_as_documented() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Every subcommand that reads one mesh takes `-` (standard input), and every
+/// one that writes one file writes to `-` (standard output) and through a
+/// symbolic link, leaving the link in place.
+#[cfg(unix)]
+#[test]
+fn every_subcommand_takes_dash_and_writes_through_symlinks() {
+    let dir = temp_dir("every-dash");
+    let planet = data("planet-small.obj");
+    let bytes = std::fs::read(&planet).unwrap();
+    let emq = dir.join("p.emq").display().to_string();
+    expect(0, &["decompose", &planet, "-o", &emq, "-q"]);
+    // Standard input.
+    for args in [
+        vec!["check", "-", "--format", "obj"],
+        vec!["info", "-", "--format", "obj"],
+        vec![
+            "param",
+            "-",
+            "--format",
+            "obj",
+            "-o",
+            "-",
+            "--output-format",
+            "off",
+        ],
+        vec!["decompose", "-", "--format", "obj", "-o", "-"],
+        vec![
+            "render", "-", "--format", "obj", "-o", "-", "--size", "96x96",
+        ],
+    ] {
+        let out = empiq_with_stdin(&args, &bytes);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
+    }
+    // Standard output: the file's bytes alone.
+    for (args, magic) in [
+        (
+            vec!["reconstruct", &emq, "-o", "-", "--format", "obj"],
+            &b"# written"[..],
+        ),
+        (vec!["filter", &emq, "-o", "-", "--format", "ply"], b"ply\n"),
+        (vec!["export", &emq, "-o", "-", "--format", "glb"], b"glTF"),
+        (
+            vec!["render", &emq, "-o", "-", "--size", "96x96"],
+            b"\x89PNG",
+        ),
+        (
+            vec!["param", &planet, "-o", "-", "--output-format", "ply"],
+            b"ply\n",
+        ),
+        (vec!["decompose", &planet, "-o", "-"], b"\x89EMQ"),
+    ] {
+        let out = expect(0, &args);
+        assert!(
+            out.stdout.starts_with(magic),
+            "{args:?}: {:?}",
+            &out.stdout[..8.min(out.stdout.len())]
+        );
+    }
+    // Through a symbolic link.
+    for (name, args) in [
+        ("s.ply", vec!["param", planet.as_str(), "-o"]),
+        ("d.emq", vec!["decompose", planet.as_str(), "-o"]),
+        ("r.ply", vec!["reconstruct", emq.as_str(), "-o"]),
+        ("f.ply", vec!["filter", emq.as_str(), "-o"]),
+        ("e.npy", vec!["export", emq.as_str(), "-o"]),
+        (
+            "i.png",
+            vec!["render", emq.as_str(), "--size", "96x96", "-o"],
+        ),
+    ] {
+        let real = dir.join(format!("real-{name}"));
+        let link = dir.join(format!("link-{name}"));
+        std::fs::write(&real, "old").unwrap();
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        let mut args = args.clone();
+        let link_s = link.display().to_string();
+        args.push(&link_s);
+        args.push("-q");
+        expect(0, &args);
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink(),
+            "{name}"
+        );
+        assert_ne!(
+            std::fs::read(&real).unwrap(),
+            b"old",
+            "{name}: the target was not written"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
