@@ -34,3 +34,16 @@ pub fn report_written(path: &std::path::Path, quiet: bool) {
         println!("wrote {}", path.display());
     }
 }
+
+/// Writes a picture as PNG through the same writer as every other output
+/// (atomic for a regular file, `-` is stdout, links written through,
+/// `--no-clobber` honoured).
+pub fn write_png(
+    path: &std::path::Path,
+    image: &empiq_render::Image,
+) -> Result<(), crate::failure::Failure> {
+    let png = image.encode_png();
+    Ok(empiq_io::atomic::write_atomic(path, |w| {
+        std::io::Write::write_all(w, &png)
+    })?)
+}

@@ -300,21 +300,6 @@ pub enum GltfForm {
     Json,
 }
 
-impl GltfForm {
-    /// The form a file name's extension asks for: `.gltf` is JSON, anything
-    /// else binary.
-    pub fn from_path(path: &Path) -> Self {
-        if path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("gltf"))
-        {
-            GltfForm::Json
-        } else {
-            GltfForm::Binary
-        }
-    }
-}
-
 /// Writes the mesh in `form` through [`write_atomic`] (atomic for a regular
 /// file; `-` is standard output).
 pub fn write_gltf(path: impl AsRef<Path>, mesh: &GltfMesh, form: GltfForm) -> Result<()> {

@@ -107,9 +107,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
             ..FigureOptions::default()
         };
         let (image, _) = figures::render_figure(&file, &options)?;
-        image
-            .write_png(&output)
-            .map_err(|e| Failure::other(format!("{}: {e}", output.display())))?;
+        crate::output::write_png(&output, &image)?;
         written.push(output);
     }
 

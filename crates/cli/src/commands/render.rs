@@ -151,8 +151,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     } else {
         render_mesh_file(args)?
     };
-    let png = image.encode_png();
-    empiq_io::atomic::write_atomic(&args.output, |w| std::io::Write::write_all(w, &png))?;
+    crate::output::write_png(&args.output, &image)?;
     if !context.quiet && !empiq_io::is_standard_stream(&args.output) {
         println!(
             "wrote {} ({}x{})",
