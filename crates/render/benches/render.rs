@@ -15,7 +15,7 @@ mod support;
 
 fn render(c: &mut Criterion) {
     let (unit, triangles) = support::geodesic_sphere(71);
-    let positions = support::bumpy(&unit, 0.15);
+    let positions = empiq_testkit::radially_bumped(&unit, 0.15);
     let imf: Vec<f64> = positions
         .iter()
         .map(|p| 2e-3 * (9.0 * p.x).sin() * (7.0 * p.z).cos())

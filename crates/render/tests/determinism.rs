@@ -6,13 +6,13 @@
 mod support;
 
 use empiq_render::{Colouring, Image, Panel, RenderOptions, Rgb, View, render_grid};
-use support::{bumpy, geodesic_sphere};
+use support::geodesic_sphere;
 
 /// A figure exercising every code path: both maps, flat colour, a per-panel
 /// view, several bands per panel, and triangles spanning band boundaries.
 fn figure() -> Image {
     let (unit, triangles) = geodesic_sphere(12);
-    let positions = bumpy(&unit, 0.2);
+    let positions = empiq_testkit::radially_bumped(&unit, 0.2);
     let imf: Vec<f64> = positions
         .iter()
         .map(|p| (7.0 * p.x).sin() * (3.0 * p.y).cos())

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 use empiq_mesh::Vec3;
 use empiq_render::{Colouring, Image, Panel, RenderOptions, Rgb, View, render_grid, render_panel};
-use support::{bumpy, decode_png, geodesic_sphere, psnr};
+use support::{decode_png, geodesic_sphere, psnr};
 
 const MIN_PSNR_DB: f64 = 40.0;
 
@@ -59,7 +59,7 @@ struct Blob {
 
 fn blob() -> Blob {
     let (unit, triangles) = geodesic_sphere(10);
-    let positions = bumpy(&unit, 0.15);
+    let positions = empiq_testkit::radially_bumped(&unit, 0.15);
     let imf = positions
         .iter()
         .map(|p| 3e-3 * (4.0 * p.x).sin() * (5.0 * p.z).cos())

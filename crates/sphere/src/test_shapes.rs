@@ -23,11 +23,11 @@ pub(crate) fn ellipsoid(level: u32) -> SphereMesh {
     deformed(level, |p| Vec3::new(3.0 * p.x, p.y, 0.5 * p.z))
 }
 
-/// Icosphere stretched 2x along x with radial bumps.
+/// Icosphere with the shared radial bumps, stretched 2x along x.
 pub(crate) fn bumpy(level: u32) -> SphereMesh {
     deformed(level, |p| {
-        let r = 1.0 + 0.25 * (5.0 * p.x).sin() * (4.0 * p.y).cos() + 0.1 * (9.0 * p.z).sin();
-        Vec3::new(2.0 * p.x * r, p.y * r, p.z * r)
+        let q = p * empiq_testkit::bump(p, 0.25);
+        Vec3::new(2.0 * q.x, q.y, q.z)
     })
 }
 

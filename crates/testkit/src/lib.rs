@@ -30,6 +30,18 @@ pub fn with_positions(mesh: &SphereMesh, positions: Vec<Vec3>) -> SphereMesh {
     .expect("same connectivity stays valid")
 }
 
+/// Points of a unit sphere moved radially to `1 + amplitude · sin 5x · sin 4y ·
+/// sin 3z`: a smooth bumpy blob whose cotangent weights are graded, for tests
+/// that need a shape which is not a sphere but whose signal does not matter.
+pub fn radially_bumped(points: &[Vec3], amplitude: f64) -> Vec<Vec3> {
+    points.iter().map(|p| p * bump(p, amplitude)).collect()
+}
+
+/// The radius [`radially_bumped`] gives the unit point `p`.
+pub fn bump(p: &Vec3, amplitude: f64) -> f64 {
+    1.0 + amplitude * (5.0 * p.x).sin() * (4.0 * p.y).sin() * (3.0 * p.z).sin()
+}
+
 /// An icosphere with smooth radial bumps and a small smooth tangential shear, so that
 /// no two vertices are antipodal and the radius is generic (no ties). Returns the bumpy
 /// mesh and its sphere (the normalised positions).

@@ -763,11 +763,7 @@ pub(crate) mod tests {
     /// multigrid's tests use it too.
     pub(crate) fn bumpy(level: u32) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<f64>) {
         let soup = shapes::icosphere(level);
-        let positions: Vec<Vec3> = soup
-            .positions
-            .iter()
-            .map(|p| p * (1.0 + 0.2 * (3.0 * p.x).sin() * (2.0 * p.y).cos()))
-            .collect();
+        let positions = empiq_testkit::radially_bumped(&soup.positions, 0.2);
         let signal = soup
             .positions
             .iter()

@@ -84,15 +84,6 @@ fn icosahedron() -> (Vec<Vec3>, Vec<[u32; 3]>) {
     (corners, faces)
 }
 
-/// Moves every point of a unit sphere radially to
-/// `1 + amplitude * sin(5x) sin(4y) sin(3z)`, a smooth bumpy blob.
-pub fn bumpy(positions: &[Vec3], amplitude: f64) -> Vec<Vec3> {
-    positions
-        .iter()
-        .map(|p| p * (1.0 + amplitude * (5.0 * p.x).sin() * (4.0 * p.y).sin() * (3.0 * p.z).sin()))
-        .collect()
-}
-
 /// Decodes an 8-bit RGB PNG.
 pub fn decode_png(bytes: &[u8]) -> Image {
     let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
