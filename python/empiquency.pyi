@@ -95,10 +95,10 @@ def parametrize(
     f: Optional[_Faces] = None,
     *,
     method: str = "conformal",
-    eta: float = 0.5,
-    max_iters: int = 2000,
+    eta: Optional[float] = None,
+    max_iters: Optional[int] = None,
     jacobi: bool = False,
-    relax_start: str = "tutte",
+    relax_start: Optional[str] = None,
 ) -> Tuple[np.ndarray, ParamReport]:
     """(S, report): the (n, 3) unit sphere and the map's quality (report.flips)."""
 
@@ -118,10 +118,10 @@ def decompose(
     imf_stop: Optional[str] = None,
     max_memory: Union[int, str, None] = None,
     method: Optional[str] = None,
-    eta: float = 0.5,
-    max_iters: int = 2000,
+    eta: Optional[float] = None,
+    max_iters: Optional[int] = None,
     jacobi: bool = False,
-    relax_start: str = "tutte",
+    relax_start: Optional[str] = None,
     sphere: Optional[_Points] = None,
     preset: Optional[str] = None,
     threads: Optional[int] = None,

@@ -23,13 +23,11 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use empiq_emd::{
-    Decomposer, Decomposition, EmdError, EmdOptions, EnvelopeKind, Progress, Signal, SolverChoice,
-};
+use empiq_emd::{Decomposer, Decomposition, EmdError, EmdOptions, Progress, Signal, SolverChoice};
 use empiq_emq::{EmqError, EmqFile, Provenance, SignalDescriptor};
 use empiq_io::{IoError, LoadedMesh, MeshFormat};
 use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, WeldReport};
-use empiq_sphere::{Method, ParamError, ParamOptions, SphericalParametrization};
+use empiq_sphere::{ParamError, ParamOptions, RelaxOptions, SphericalParametrization};
 
 /// A named set of options, each overridable afterwards.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -51,10 +49,10 @@ impl Preset {
         }
     }
 
-    /// The parametrisation method it takes.
-    pub fn method(self) -> Method {
+    /// The parametrisation it takes: the paper's damped relaxation.
+    pub fn param_options(self) -> ParamOptions {
         match self {
-            Self::Paper => Method::Relax,
+            Self::Paper => ParamOptions::Relax(RelaxOptions::default()),
         }
     }
 
@@ -165,8 +163,9 @@ pub struct Options {
     pub signal: SignalSource,
     /// The centre of the radius signal; `None`: the area-weighted surface centroid.
     pub centre: Option<Vec3>,
-    /// How to decompose. Its memory limits ([`EmdOptions::max_solver_memory`],
-    /// [`EmdOptions::max_dense_extrema`]) refuse a run; they never change it.
+    /// How to decompose. Its envelope's memory limit
+    /// ([`empiq_emd::BiharmonicOptions::max_memory`],
+    /// [`empiq_emd::DenseOptions::max_extrema`]) refuses a run; it never changes it.
     pub emd: EmdOptions,
     /// The preset these options came from, recorded in the `.emq` file.
     pub preset: Option<Preset>,
@@ -190,13 +189,10 @@ impl Options {
     pub fn preset(preset: Preset) -> Self {
         let defaults = Self::default();
         Self {
-            param: ParamOptions {
-                method: preset.method(),
-                ..defaults.param
-            },
+            param: preset.param_options(),
             emd: preset
                 .emd_options()
-                .with_memory_limit(defaults.emd.max_solver_memory),
+                .with_memory_limit(default_memory_limit()),
             preset: Some(preset),
             ..defaults
         }
@@ -303,6 +299,9 @@ pub enum Error {
     /// An IMF selection that cannot be read, or that names a missing IMF.
     #[error(transparent)]
     Selection(#[from] crate::selection::SelectionError),
+    /// A setting the chosen envelope or method does not take.
+    #[error(transparent)]
+    Option(#[from] crate::overrides::OptionError),
 }
 
 impl Error {
@@ -622,9 +621,9 @@ fn refuse_oversized_dense_envelopes(
     signal: &Signal,
     emd: &EmdOptions,
 ) -> Result<Option<usize>, Error> {
-    if emd.envelope == EnvelopeKind::Biharmonic {
+    let Some(dense) = emd.envelope.dense() else {
         return Ok(None);
-    }
+    };
     let mut most = 0;
     for channel in &signal.channels {
         let extrema =
@@ -634,7 +633,7 @@ fn refuse_oversized_dense_envelopes(
             })?;
         let n = extrema.maxima.len().max(extrema.minima.len());
         most = most.max(n);
-        if n > emd.max_dense_extrema {
+        if n > dense.max_extrema {
             return Err(Error::Refused {
                 path: path.to_path_buf(),
                 message: format!(
@@ -644,7 +643,7 @@ fn refuse_oversized_dense_envelopes(
                     emd.envelope,
                     channel.name,
                     empiq_emd::human_bytes(empiq_emd::dense_envelope_bytes(n)),
-                    empiq_emd::human_bytes(emd.max_solver_memory)
+                    empiq_emd::human_bytes(empiq_emd::dense_envelope_bytes(dense.max_extrema))
                 ),
             });
         }

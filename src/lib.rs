@@ -9,6 +9,7 @@ pub mod export;
 pub mod figures;
 pub mod filter;
 pub mod job;
+pub mod overrides;
 pub mod selection;
 
 pub use job::{Error, Job, Options, decompose_file};

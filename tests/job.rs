@@ -76,11 +76,18 @@ fn errors_name_the_file_and_tell_input_faults_from_system_faults() {
 #[test]
 fn the_paper_preset_sets_its_method_and_sifting() {
     let o = Options::preset(Preset::Paper);
-    assert_eq!(o.param.method, empiquency::sphere::Method::Relax);
+    assert_eq!(o.param.method(), empiquency::sphere::Method::Relax);
     assert_eq!(o.emd.max_imfs, 11);
+    // Kriging's extrema cap follows the default memory limit.
+    let default_limit = Options::default()
+        .emd
+        .envelope
+        .biharmonic()
+        .unwrap()
+        .max_memory;
     assert_eq!(
-        o.emd.max_solver_memory,
-        Options::default().emd.max_solver_memory
+        o.emd.envelope.dense().unwrap().max_extrema,
+        empiquency::emd::dense_extrema_within(default_limit)
     );
     assert_eq!("paper".parse::<Preset>(), Ok(Preset::Paper));
     assert!("mozart".parse::<Preset>().is_err());

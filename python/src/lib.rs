@@ -22,6 +22,7 @@ use facade::emq::{self, EmqFile};
 use facade::filter::{Smoothing, smooth_imfs};
 use facade::job::{self, Event, Options, Preset, SignalSource};
 use facade::mesh::{SphereMesh, TriangleSoup, Vec3};
+use facade::overrides::{EmdOverrides, ParamOverrides};
 use facade::selection;
 use facade::{emd, io, sphere};
 use numpy::ndarray::{Array2, ArrayView1, ArrayView2};
@@ -277,29 +278,40 @@ fn sphere_mesh(soup: TriangleSoup) -> PyResult<SphereMesh> {
     SphereMesh::from_soup(soup).map_err(|e| MeshError::new_err(e.to_string()))
 }
 
-/// The parametrisation options of the command line's flags.
+/// The parametrisation options of the keywords, as the command line's flags
+/// select them (a relaxation keyword with another method is refused).
 fn param_options(
     method: Option<&str>,
     preset: Option<Preset>,
-    eta: f64,
-    max_iters: usize,
-    jacobi: bool,
-    relax_start: &str,
+    relax: RelaxKeywords,
+    sphere: Option<TriangleSoup>,
 ) -> PyResult<sphere::ParamOptions> {
-    let method = match method {
-        Some(m) => m.parse::<sphere::Method>().map_err(option_error)?,
-        None => preset.map_or(sphere::Method::Conformal, Preset::method),
+    let overrides = ParamOverrides {
+        method: parse_keyword(method)?,
+        eta: relax.eta,
+        max_iters: relax.max_iters,
+        jacobi: relax.jacobi,
+        relax_start: parse_keyword(relax.relax_start)?,
+        sphere,
     };
-    let mut options = sphere::ParamOptions::with_method(method);
-    options.eta = eta;
-    options.max_iters = max_iters;
-    options.sweep = if jacobi {
-        sphere::Sweep::Jacobi
-    } else {
-        sphere::Sweep::GaussSeidel
-    };
-    options.relax_start = relax_start.parse().map_err(option_error)?;
-    Ok(options)
+    overrides.options(preset).map_err(option_error)
+}
+
+/// A keyword given as text (`"biharmonic"`), parsed as the command line parses it.
+fn parse_keyword<T>(text: Option<&str>) -> PyResult<Option<T>>
+where
+    T: std::str::FromStr,
+    T::Err: std::fmt::Display,
+{
+    text.map(str::parse).transpose().map_err(option_error)
+}
+
+/// The relaxation's keywords, `None` where not given.
+struct RelaxKeywords<'a> {
+    eta: Option<f64>,
+    max_iters: Option<usize>,
+    jacobi: bool,
+    relax_start: Option<&'a str>,
 }
 
 /// How a sphere map was made and how good it is.
@@ -340,7 +352,7 @@ impl ParamReport {
 /// prints). `method` is `conformal` (default), `relax` (the paper's), or
 /// `tutte`.
 #[pyfunction]
-#[pyo3(signature = (v, f=None, *, method="conformal", eta=0.5, max_iters=2000, jacobi=false, relax_start="tutte"))]
+#[pyo3(signature = (v, f=None, *, method="conformal", eta=None, max_iters=None, jacobi=false, relax_start=None))]
 // One argument per Python keyword, as the command line's flags.
 #[allow(clippy::too_many_arguments)]
 fn parametrize<'py>(
@@ -348,19 +360,25 @@ fn parametrize<'py>(
     v: &Bound<'py, PyAny>,
     f: Option<&Bound<'py, PyAny>>,
     method: &str,
-    eta: f64,
-    max_iters: usize,
+    eta: Option<f64>,
+    max_iters: Option<usize>,
     jacobi: bool,
-    relax_start: &str,
+    relax_start: Option<&str>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, ParamReport)> {
     let soup = soup_from(py, v, f)?;
     let mesh = sphere_mesh(soup)?;
-    let options = param_options(Some(method), None, eta, max_iters, jacobi, relax_start)?;
-    if options.method == sphere::Method::External {
+    if method == "external" {
         return Err(option_error(
             "method external takes a sphere you already have: pass it to decompose(sphere=S)",
         ));
     }
+    let relax = RelaxKeywords {
+        eta,
+        max_iters,
+        jacobi,
+        relax_start,
+    };
+    let options = param_options(Some(method), None, relax, None)?;
     let map = py
         .allow_threads(|| sphere::parametrize(&mesh, &options))
         .map_err(|e| option_error(e.to_string()))?;
@@ -432,7 +450,7 @@ fn signal_source<'py>(py: Python<'py>, signal: &Bound<'py, PyAny>) -> PyResult<S
 #[pyo3(signature = (
     v, f=None, *, signal=None, centre=None, envelope=None, domain=None, envelope_laplacian=None,
     solver=None, stop=None, max_sifts=None, max_imfs=None, imf_stop=None, max_memory=None,
-    method=None, eta=0.5, max_iters=2000, jacobi=false, relax_start="tutte", sphere=None,
+    method=None, eta=None, max_iters=None, jacobi=false, relax_start=None, sphere=None,
     preset=None, threads=None, progress=None
 ))]
 // One argument per Python keyword, as the command line's flags.
@@ -453,10 +471,10 @@ fn decompose<'py>(
     imf_stop: Option<&str>,
     max_memory: Option<&Bound<'py, PyAny>>,
     method: Option<&str>,
-    eta: f64,
-    max_iters: usize,
+    eta: Option<f64>,
+    max_iters: Option<usize>,
     jacobi: bool,
-    relax_start: &str,
+    relax_start: Option<&str>,
     sphere: Option<&Bound<'py, PyAny>>,
     preset: Option<&str>,
     threads: Option<usize>,
@@ -467,52 +485,43 @@ fn decompose<'py>(
         .map(|p| p.parse().map_err(option_error))
         .transpose()?;
     let mut options = preset.map_or_else(Options::default, Options::preset);
-    options.param = param_options(method, preset, eta, max_iters, jacobi, relax_start)?;
-    if let Some(s) = sphere {
-        let positions = points_from(py, s, "sphere")?;
-        options.param.method = sphere::Method::External;
-        options.param.external_sphere = Some(TriangleSoup::new(positions, soup.triangles.clone()));
-    } else if options.param.method == sphere::Method::External {
-        return Err(option_error(
-            "method external needs sphere=S, an (n, 3) array",
-        ));
-    }
+    let sphere = match sphere {
+        Some(s) => Some(TriangleSoup::new(
+            points_from(py, s, "sphere")?,
+            soup.triangles.clone(),
+        )),
+        None => None,
+    };
+    let relax = RelaxKeywords {
+        eta,
+        max_iters,
+        jacobi,
+        relax_start,
+    };
+    options.param = param_options(method, preset, relax, sphere)?;
     if let Some(signal) = signal {
         options.signal = signal_source(py, signal)?;
     }
     options.centre = centre.map(|(x, y, z)| Vec3::new(x, y, z));
-    let emd = &mut options.emd;
-    if let Some(e) = envelope {
-        emd.envelope = e.parse().map_err(option_error)?;
-    }
-    if let Some(d) = domain {
-        emd.domain = d.parse().map_err(option_error)?;
-    }
-    if let Some(l) = envelope_laplacian {
-        emd.laplacian = l.parse().map_err(option_error)?;
-    }
-    if let Some(s) = solver {
-        emd.solver = s.parse().map_err(option_error)?;
-    }
-    if let Some(s) = stop {
-        emd.stop = s.parse().map_err(option_error)?;
-    }
-    if let Some(n) = max_sifts {
-        emd.max_sifts = n;
-    }
-    if let Some(n) = max_imfs {
-        emd.max_imfs = n;
-    }
-    if let Some(rule) = imf_stop {
-        emd.imf_stop = rule.parse().map_err(option_error)?;
-    }
-    if let Some(limit) = max_memory {
-        let bytes = match limit.extract::<u64>() {
+    let max_memory = match max_memory {
+        None => None,
+        Some(limit) => Some(match limit.extract::<u64>() {
             Ok(b) => b,
             Err(_) => emd::parse_bytes(&limit.extract::<String>()?).map_err(option_error)?,
-        };
-        *emd = emd.clone().with_memory_limit(bytes);
-    }
+        }),
+    };
+    let overrides = EmdOverrides {
+        envelope: parse_keyword(envelope)?,
+        domain: parse_keyword(domain)?,
+        laplacian: parse_keyword(envelope_laplacian)?,
+        solver: parse_keyword(solver)?,
+        stop: parse_keyword(stop)?,
+        max_sifts,
+        max_imfs,
+        imf_stop: parse_keyword(imf_stop)?,
+        max_memory,
+    };
+    options.emd = overrides.options(preset).map_err(option_error)?;
     let mut interrupt: Option<PyErr> = None;
     let result = py.allow_threads(|| {
         with_threads(threads, || {

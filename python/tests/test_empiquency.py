@@ -96,6 +96,11 @@ def test_every_exception_type_is_raised_by_real_bad_input(planet_small, tmp_path
         emq.decompose(V, F, stop="bogus:1")
     with pytest.raises(emq.OptionError):
         emq.decompose(V, F, envelope="spline")
+    # A setting the chosen envelope or method does not take is refused.
+    with pytest.raises(emq.OptionError, match="biharmonic"):
+        emq.decompose(V, F, envelope="kriging-linear", solver="direct")
+    with pytest.raises(emq.OptionError, match="relax method"):
+        emq.parametrize(V, F, eta=0.3)
     # A truncated .emq.
     d = emq.decompose(V, F)
     d.save(tmp_path / "whole.emq")

@@ -291,6 +291,69 @@ fn the_iterative_and_coarse_solvers_run_and_are_recorded() {
 }
 
 #[test]
+fn a_flag_the_chosen_envelope_or_method_does_not_take_is_refused() {
+    let dir = temp_dir("refused-flags");
+    let input = data("planet.obj");
+    let emq = dir.join("x.emq");
+    let emq = emq.to_str().unwrap();
+    let sphere = dir.join("s.ply");
+    let sphere = sphere.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec![
+                "decompose",
+                &input,
+                "-o",
+                emq,
+                "--envelope",
+                "rbf-cubic",
+                "--domain",
+                "surface",
+            ],
+            "domain set the biharmonic envelope, not the rbf-cubic envelope",
+        ),
+        (
+            vec![
+                "decompose",
+                &input,
+                "-o",
+                emq,
+                "--preset",
+                "paper",
+                "--solver",
+                "direct",
+            ],
+            "solver set the biharmonic envelope, not the kriging-linear envelope",
+        ),
+        (
+            vec!["param", &input, "-o", sphere, "--eta", "0.3", "--jacobi"],
+            "eta and jacobi set the relax method, not the conformal method",
+        ),
+        (
+            vec!["param", &input, "-o", sphere, "--method", "external"],
+            "method external needs the sphere",
+        ),
+    ] {
+        let out = empiq(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&out).contains(says), "{args:?}: {}", stderr(&out));
+        assert!(!dir.join("x.emq").exists() && !dir.join("s.ply").exists());
+    }
+    // The relaxation's flags with the relax method, from the paper preset.
+    let out = empiq(&[
+        "decompose",
+        &input,
+        "-o",
+        emq,
+        "--preset",
+        "paper",
+        "--max-iters",
+        "300",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+}
+
+#[test]
 fn filter_smooths_more_gently_than_smoothing_the_geometry() {
     let dir = temp_dir("filter");
     let emq = dir.join("planet.emq");
@@ -1460,6 +1523,8 @@ fn every_command_exits_as_documented() {
                 planet.clone(),
                 "-o".into(),
                 out("s.ply"),
+                "--method".into(),
+                "relax".into(),
                 "--eta".into(),
                 "7".into(),
             ],

@@ -73,7 +73,7 @@ fn main() {
             .to_string_lossy()
             .into_owned();
         for &method in &methods {
-            let options = ParamOptions::with_method(method);
+            let options = ParamOptions::with_method(method).expect("not external");
             let row = match parametrize(&mesh, &options) {
                 Ok(map) => {
                     let r = map.report;

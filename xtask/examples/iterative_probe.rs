@@ -81,8 +81,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let n = mesh.vertex_count();
     if let Ok(solver) = std::env::var("PROBE_DECOMPOSE") {
         let options = empiquency::emd::EmdOptions {
-            solver: solver.parse()?,
-            laplacian,
+            envelope: empiquency::emd::BiharmonicOptions {
+                solver: solver.parse()?,
+                laplacian,
+                ..Default::default()
+            }
+            .into(),
             ..Default::default()
         };
         let unit = empiquency::mesh::SpherePositions::from_directions(&sphere)?;

@@ -15,7 +15,7 @@
 use std::path::PathBuf;
 
 use empiq_mesh::{SphereMesh, shapes};
-use empiq_sphere::{FillOrdering, ParamOptions, parametrize};
+use empiq_sphere::{ConformalOptions, FillOrdering, LinearMapOptions, ParamOptions, parametrize};
 
 fn vm_hwm_mib() -> Option<f64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
@@ -41,18 +41,20 @@ fn main() {
     let south_fraction: f64 = args
         .next()
         .map(|s| s.parse().expect("south fraction"))
-        .unwrap_or(ParamOptions::default().south_fraction);
+        .unwrap_or(ConformalOptions::default().south_fraction);
     let mut soup = empiq_io::read_mesh(&path).expect("readable mesh").soup;
     for _ in 0..subdivisions {
         soup = shapes::midpoint_subdivide(&soup);
     }
     let mesh = SphereMesh::from_soup(soup).expect("genus-0 mesh");
     let before = vm_hwm_mib().unwrap_or(f64::NAN);
-    let options = ParamOptions {
-        ordering,
+    let options = ParamOptions::Conformal(ConformalOptions {
         south_fraction,
-        ..ParamOptions::default()
-    };
+        linear: LinearMapOptions {
+            ordering,
+            ..LinearMapOptions::default()
+        },
+    });
     let map = parametrize(&mesh, &options).expect("parametrisation");
     let after = vm_hwm_mib().unwrap_or(f64::NAN);
     let r = &map.report;

@@ -8,17 +8,17 @@
 use std::time::Instant;
 
 use empiq_mesh::{SphereMesh, weld};
-use empiq_sphere::{Method, ParamOptions, RelaxStart, Sweep, parametrize};
+use empiq_sphere::{ParamOptions, RelaxOptions, RelaxStart, Sweep, parametrize};
 
 fn main() {
-    let mut options = ParamOptions::with_method(Method::Relax);
+    let mut options = RelaxOptions::default();
     let mut meshes = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
         let mut value = || args.next().expect("a value after the flag");
         match arg.as_str() {
-            "--central" => options.relax_start = RelaxStart::Central,
-            "--tutte" => options.relax_start = RelaxStart::Tutte,
+            "--central" => options.start = RelaxStart::Central,
+            "--tutte" => options.start = RelaxStart::Tutte,
             "--jacobi" => options.sweep = Sweep::Jacobi,
             "--max-iters" => options.max_iters = value().parse().expect("a sweep count"),
             "--tolerance" => options.tolerance = value().parse().expect("a number"),
@@ -47,7 +47,7 @@ fn main() {
             }
         };
         let load = started.elapsed().as_secs_f64();
-        let map = parametrize(&mesh, &options).expect("relax does not fail");
+        let map = parametrize(&mesh, &ParamOptions::Relax(options)).expect("relax does not fail");
         let r = &map.report;
         println!(
             "{path}\tvertices {}\tload {load:.2} s\tsweeps {}\tmap {:.2} s\tflips {}\tconverged {}\tchange {:.1e}\tmean angle {:.3}\tspread {:.4}\tcollapse {}",

@@ -67,15 +67,17 @@ pub fn print_summary(file: &EmqFile) {
         (
             "options",
             format!(
-                "{}envelope {} ({} domain, {} Laplacian, {} solver), stop {}, max {} sifts, max {} \
-                 IMFs, IMF extraction rule {}",
+                "{}envelope {}{}, stop {}, max {} sifts, max {} IMFs, IMF extraction rule {}",
                 file.preset
                     .as_deref()
                     .map_or_else(String::new, |p| format!("preset {p}: ")),
                 o.envelope,
-                o.domain,
-                o.laplacian,
-                o.solver,
+                o.envelope
+                    .biharmonic()
+                    .map_or_else(String::new, |b| format!(
+                        " ({} domain, {} Laplacian, {} solver)",
+                        b.domain, b.laplacian, b.solver
+                    )),
                 o.stop,
                 o.max_sifts,
                 o.max_imfs,

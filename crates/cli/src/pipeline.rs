@@ -7,7 +7,7 @@
 use std::ops::ControlFlow;
 use std::path::Path;
 
-use empiq_emd::{BiharmonicSolver, EnvelopeKind, SolverChoice, human_bytes, resolve_solver};
+use empiq_emd::{BiharmonicSolver, EnvelopeOptions, SolverChoice, human_bytes, resolve_solver};
 use empiq_emq::{EmqFile, SignalDescriptor};
 use empiquency::job::{self, Event, Job, Options, SignalSource};
 
@@ -91,9 +91,9 @@ fn estimate(v: usize, channels: usize, dense_extrema: Option<usize>, options: &O
     let emd = &options.emd;
     let (envelope, memory) = match emd.envelope {
         // The direct solver's need is known once its analysis ran (`solver_line`).
-        EnvelopeKind::Biharmonic => {
-            let sphere = emd.domain == empiq_emd::Domain::Sphere;
-            let solver = resolve_solver(emd.solver, v, sphere);
+        EnvelopeOptions::Biharmonic(b) => {
+            let sphere = b.domain == empiq_emd::Domain::Sphere;
+            let solver = resolve_solver(b.solver, v, sphere);
             let need = match solver {
                 BiharmonicSolver::Direct | BiharmonicSolver::Auto => {
                     "its need follows from the symbolic analysis".to_owned()
@@ -105,10 +105,7 @@ fn estimate(v: usize, channels: usize, dense_extrema: Option<usize>, options: &O
                     "biharmonic envelope ({solver} solver{})",
                     approximate(solver)
                 ),
-                format!(
-                    "{need}, within the limit of {}",
-                    human_bytes(emd.max_solver_memory)
-                ),
+                format!("{need}, within the limit of {}", human_bytes(b.max_memory)),
             )
         }
         other => (

@@ -29,7 +29,7 @@ fn emd(c: &mut Criterion) {
         b.iter(|| decompose(&mesh, &sphere, black_box(&radius), &default, &mut |_| {}).unwrap())
     });
     let paper = EmdOptions {
-        envelope: EnvelopeKind::KrigingLinear,
+        envelope: EnvelopeKind::KrigingLinear.into(),
         stop: StopRule::Fixed(10),
         max_imfs: 11,
         ..Default::default()

@@ -51,7 +51,7 @@ fn main() {
             }
             let stop: StopRule = rule.parse().unwrap();
             let options = EmdOptions {
-                envelope,
+                envelope: envelope.into(),
                 stop,
                 ..Default::default()
             };

@@ -62,9 +62,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let coarse = band("BAND_COARSE", (7, 3, 0.2))?;
     let signal: Vec<f64> = fine.iter().zip(&coarse).map(|(f, c)| 1.0 + f + c).collect();
     let options = EmdOptions {
-        solver,
-        // The direct solver needs about 7.6 GB here, over the default limit.
-        max_solver_memory: 16 << 30,
+        envelope: empiq_emd::BiharmonicOptions {
+            solver,
+            // The direct solver needs about 7.6 GB here, over the default limit.
+            max_memory: 16 << 30,
+            ..Default::default()
+        }
+        .into(),
         ..EmdOptions::default()
     };
     let t = Instant::now();
@@ -80,7 +84,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "level {level} ({} V), solver {:?}: {seconds:.1} s (set-up {:.1} s), peak {:.2} GiB; \
          IMF 1: corr {corr:.4}, amp {amp:.3}; {} IMFs",
         mesh.vertex_count(),
-        d.options.solver,
+        d.options.envelope.biharmonic().map(|b| b.solver),
         d.timings.setup,
         peak_bytes() as f64 / (1u64 << 30) as f64,
         d.imf_count()

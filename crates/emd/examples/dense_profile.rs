@@ -74,7 +74,7 @@ fn main() {
         .remove(0)
         .values;
     let options = EmdOptions {
-        envelope,
+        envelope: envelope.into(),
         stop: StopRule::Fixed(10),
         max_imfs: 11,
         ..Default::default()

@@ -40,7 +40,10 @@ use crate::envelope::{
 use crate::error::EmdError;
 use crate::extrema::{Adjacency, ExtremaCount};
 use crate::numeric::{CHUNK, dot, max_abs, rms, sum_squares, two_sum};
-use crate::options::{BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, ImfStop, StopRule};
+use crate::options::{
+    BiharmonicOptions, BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, EnvelopeOptions,
+    ImfStop, StopRule,
+};
 use crate::signal::{Signal, check_signal};
 use crate::solver_plan::{SolverChoice, modelled_bytes, resolve_solver};
 
@@ -225,7 +228,8 @@ pub struct Decomposer {
     /// For biharmonic on the sphere: the surface geometry to fall back to when the
     /// sphere's operator is numerically singular.
     surface_fallback: Option<(Vec<Vec3>, Vec<[u32; 3]>)>,
-    domain_used: Domain,
+    /// The biharmonic envelope's domain as used (`None` for dense envelopes).
+    domain_used: Option<Domain>,
     /// Set when the decomposition left the requested domain (see [`Decomposer::run`]).
     fallback: Option<String>,
     /// The biharmonic solver the engines use and how it was chosen (biharmonic
@@ -236,8 +240,9 @@ pub struct Decomposer {
     cancel: Option<Arc<AtomicBool>>,
 }
 
-/// Normalised copies of the sphere positions, checked finite and nonzero.
-fn unit_sphere(sphere: &[Vec3], vertex_count: usize) -> Result<Vec<Vec3>, EmdError> {
+/// The sphere's vectors, one per vertex of the mesh. `SpherePositions` holds
+/// unit vectors already, so nothing is normalised again here.
+fn unit_sphere(sphere: &SpherePositions, vertex_count: usize) -> Result<&[Vec3], EmdError> {
     if sphere.len() != vertex_count {
         return Err(EmdError::LengthMismatch {
             what: "sphere positions",
@@ -245,18 +250,7 @@ fn unit_sphere(sphere: &[Vec3], vertex_count: usize) -> Result<Vec<Vec3>, EmdErr
             found: sphere.len(),
         });
     }
-    sphere
-        .iter()
-        .enumerate()
-        .map(|(index, p)| {
-            let length = p.norm();
-            if length.is_finite() && length > 1e-12 {
-                Ok(p / length)
-            } else {
-                Err(EmdError::NotADirection { index, length })
-            }
-        })
-        .collect()
+    Ok(sphere.as_slice())
 }
 
 /// The upper and lower envelope engines of one decomposition.
@@ -274,30 +268,50 @@ pub fn envelope_pair(
 /// [`envelope_pair`] and, for the biharmonic envelope, the solver it chose.
 fn planned_envelope_pair(
     mesh: &SphereMesh,
-    sphere: &[Vec3],
+    sphere: &SpherePositions,
     options: &EmdOptions,
 ) -> Result<(EnvelopePair, Option<SolverChoice>), EmdError> {
     let unit = unit_sphere(sphere, mesh.vertex_count())?;
     let tasks = options.solver_tasks;
-    let limit = options.max_dense_extrema;
     let dense = |pair: EnvelopePair| (pair, None);
     Ok(match options.envelope {
-        EnvelopeKind::KrigingLinear => dense((
-            Box::new(DenseEnvelope::<GreatCircleKernel>::new(&unit, limit, tasks)),
-            Box::new(DenseEnvelope::<GreatCircleKernel>::new(&unit, limit, tasks)),
+        EnvelopeOptions::KrigingLinear(d) => dense((
+            Box::new(DenseEnvelope::<GreatCircleKernel>::new(
+                unit,
+                d.max_extrema,
+                tasks,
+            )),
+            Box::new(DenseEnvelope::<GreatCircleKernel>::new(
+                unit,
+                d.max_extrema,
+                tasks,
+            )),
         )),
-        EnvelopeKind::RbfCubic => dense((
-            Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
-            Box::new(DenseEnvelope::<CubicChordKernel>::new(&unit, limit, tasks)),
+        EnvelopeOptions::RbfCubic(d) => dense((
+            Box::new(DenseEnvelope::<CubicChordKernel>::new(
+                unit,
+                d.max_extrema,
+                tasks,
+            )),
+            Box::new(DenseEnvelope::<CubicChordKernel>::new(
+                unit,
+                d.max_extrema,
+                tasks,
+            )),
         )),
-        EnvelopeKind::Biharmonic => {
-            let (pair, choice) = match options.domain {
+        EnvelopeOptions::Biharmonic(b) => {
+            let (pair, choice) = match b.domain {
                 Domain::Sphere => {
-                    biharmonic_pair(&unit, mesh.triangles(), Some(mesh), "sphere", options)?
+                    biharmonic_pair(unit, mesh.triangles(), Some(mesh), "sphere", &b, tasks)?
                 }
-                Domain::Surface => {
-                    biharmonic_pair(mesh.positions(), mesh.triangles(), None, "surface", options)?
-                }
+                Domain::Surface => biharmonic_pair(
+                    mesh.positions(),
+                    mesh.triangles(),
+                    None,
+                    "surface",
+                    &b,
+                    tasks,
+                )?,
             };
             (pair, Some(choice))
         }
@@ -305,22 +319,24 @@ fn planned_envelope_pair(
 }
 
 /// The biharmonic engines over one geometry with the solver `options.solver`
-/// resolves to on it ([`resolve_solver`]); `domain` names the geometry in errors.
-/// `sphere_of` is the mesh when `positions` are its unit sphere: the coarse engine
-/// triangulates the sphere and walks the mesh's 1-rings, so only then is it
-/// available. A solver whose predicted peak exceeds `options.max_solver_memory` is
-/// refused here, before any numeric work.
+/// resolves to on it ([`resolve_solver`]); `domain` names the geometry in errors,
+/// `tasks` is [`EmdOptions::solver_tasks`]. `sphere_of` is the mesh when
+/// `positions` are its unit sphere: the coarse engine triangulates the sphere and
+/// walks the mesh's 1-rings, so only then is it available. A solver whose
+/// predicted peak exceeds `options.max_memory` is refused here, before any
+/// numeric work.
 fn biharmonic_pair(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     sphere_of: Option<&SphereMesh>,
     domain: &'static str,
-    options: &EmdOptions,
+    options: &BiharmonicOptions,
+    tasks: usize,
 ) -> Result<(EnvelopePair, SolverChoice), EmdError> {
     let n = positions.len();
     let on_sphere = sphere_of.is_some();
     let solver = resolve_solver(options.solver, n, on_sphere);
-    let limit = options.max_solver_memory;
+    let limit = options.max_memory;
     let modelled = |solver| {
         SolverChoice {
             solver,
@@ -367,12 +383,11 @@ fn biharmonic_pair(
             let op = BiharmonicOperator::from_matrix(q, domain)?;
             let choice = SolverChoice {
                 solver: BiharmonicSolver::Direct,
-                predicted_bytes: op.predicted_pair_bytes(options.solver_tasks),
+                predicted_bytes: op.predicted_pair_bytes(tasks),
                 limit,
             }
             .within_limit(n, on_sphere)?;
             let op = Arc::new(op);
-            let tasks = options.solver_tasks;
             let pair: EnvelopePair = (
                 Box::new(Biharmonic::new(op.clone(), tasks)),
                 Box::new(Biharmonic::new(op, tasks)),
@@ -408,7 +423,7 @@ impl Decomposer {
         let mut this = Self::with_envelopes(mesh, options, upper, lower)?;
         if let Some(choice) = choice {
             this.solver_choice = Some(choice);
-            if options.domain == Domain::Sphere {
+            if this.domain_used == Some(Domain::Sphere) {
                 this.surface_fallback =
                     Some((mesh.positions().to_vec(), mesh.triangles().to_vec()));
             }
@@ -418,7 +433,7 @@ impl Decomposer {
     }
 
     /// A decomposer with caller-provided engines (for example a custom [`Envelope`]);
-    /// `options.envelope` and `options.domain` are then only recorded.
+    /// `options.envelope` is then only recorded.
     pub fn with_envelopes(
         mesh: &SphereMesh,
         options: &EmdOptions,
@@ -435,7 +450,7 @@ impl Decomposer {
             lower,
             setup_seconds: start.elapsed().as_secs_f64(),
             surface_fallback: None,
-            domain_used: options.domain,
+            domain_used: options.envelope.biharmonic().map(|b| b.domain),
             fallback: None,
             solver_choice: None,
             cancel: None,
@@ -453,11 +468,25 @@ impl Decomposer {
         self.solver_choice
     }
 
-    /// The solver results record: the chosen one, or the options' for engines built
-    /// elsewhere.
-    fn solver_used(&self) -> BiharmonicSolver {
-        self.solver_choice
-            .map_or(self.options.solver, |choice| choice.solver)
+    /// The options results record: the requested ones with the biharmonic
+    /// envelope's domain and solver as used (the chosen solver, or the options'
+    /// for engines built elsewhere).
+    fn options_used(&self) -> EmdOptions {
+        let mut used = self.options.clone();
+        if let Some(b) = used.envelope.biharmonic_mut() {
+            if let Some(domain) = self.domain_used {
+                b.domain = domain;
+            }
+            if let Some(choice) = self.solver_choice {
+                b.solver = choice.solver;
+            }
+        }
+        used
+    }
+
+    /// The biharmonic settings, for a biharmonic decomposer.
+    fn biharmonic_options(&self) -> Option<BiharmonicOptions> {
+        self.options.envelope.biharmonic().copied()
     }
 
     /// A flag that stops the decomposition when raised: it is read before every
@@ -511,7 +540,10 @@ impl Decomposer {
                 envelope: EnvelopeKind::Biharmonic,
                 detail,
             }) if self.surface_fallback.is_some() => {
-                if self.options.solver == BiharmonicSolver::Coarse {
+                let options = self
+                    .biharmonic_options()
+                    .expect("a biharmonic solve failed");
+                if options.solver == BiharmonicSolver::Coarse {
                     return Err(EmdError::SolverFailed {
                         envelope: EnvelopeKind::Biharmonic,
                         detail: format!(
@@ -524,15 +556,21 @@ impl Decomposer {
                 let start = Instant::now();
                 let (positions, triangles) = self.surface_fallback.take().expect("checked above");
                 let choice;
-                ((self.upper, self.lower), choice) =
-                    biharmonic_pair(&positions, &triangles, None, "surface", &self.options)?;
+                ((self.upper, self.lower), choice) = biharmonic_pair(
+                    &positions,
+                    &triangles,
+                    None,
+                    "surface",
+                    &options,
+                    self.options.solver_tasks,
+                )?;
                 self.fallback = Some(format!(
                     "the biharmonic solve on the parameter sphere failed ({detail}); decomposed \
                      on the surface with the {} solver",
                     choice.solver
                 ));
                 self.solver_choice = Some(choice);
-                self.domain_used = Domain::Surface;
+                self.domain_used = Some(Domain::Surface);
                 self.setup_seconds += start.elapsed().as_secs_f64();
                 self.run_once(x, progress)
             }
@@ -553,11 +591,7 @@ impl Decomposer {
         let start = Instant::now();
         let n = self.adjacency.vertex_count();
         check_signal(x, n, "signal")?;
-        let opts = EmdOptions {
-            domain: self.domain_used,
-            solver: self.solver_used(),
-            ..self.options.clone()
-        };
+        let opts = self.options_used();
         let mut times = PhaseTimes {
             setup: self.setup_seconds,
             ..Default::default()

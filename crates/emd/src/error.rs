@@ -33,14 +33,6 @@ pub enum EmdError {
         /// The offending value.
         value: f64,
     },
-    /// A sphere position has (almost) zero length, so it has no direction.
-    #[error("sphere position of vertex {index} has length {length}, expected a unit vector")]
-    NotADirection {
-        /// The vertex index.
-        index: usize,
-        /// Its Euclidean length.
-        length: f64,
-    },
     /// The Laplacian or mass matrix of a mesh is unusable (degenerate triangles).
     #[error("the {domain} operator is degenerate at vertex {index}: {detail}")]
     DegenerateOperator {

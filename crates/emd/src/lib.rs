@@ -47,8 +47,9 @@ pub use error::{EmdError, ParseOptionError};
 pub use extrema::{Extrema, ExtremaCount};
 pub use numeric::acos_fast;
 pub use options::{
-    BiharmonicSolver, DEFAULT_MAX_SOLVER_MEMORY, DEFAULT_STOP, Domain, EmdOptions, EnvelopeKind,
-    ImfStop, LaplacianKind, RillingThresholds, StopRule,
+    BiharmonicOptions, BiharmonicSolver, DEFAULT_MAX_DENSE_EXTREMA, DEFAULT_MAX_SOLVER_MEMORY,
+    DEFAULT_STOP, DenseOptions, Domain, EmdOptions, EnvelopeKind, EnvelopeOptions, ImfStop,
+    LaplacianKind, RillingThresholds, StopRule,
 };
 pub use signal::{Channel, Signal, SignalGeometry};
 pub use solver_plan::{

@@ -121,7 +121,7 @@ pub enum BiharmonicSolver {
     /// Direct up to [`crate::solver_plan::DIRECT_MAX_VERTICES`] vertices; beyond,
     /// coarse on the sphere domain and iterative on the surface. The choice depends
     /// on the mesh and the options alone, never on the machine; the memory limit
-    /// only refuses ([`EmdOptions::max_solver_memory`]). The direct solve is exact
+    /// only refuses ([`BiharmonicOptions::max_memory`]). The direct solve is exact
     /// and fast up to there; beyond, its time grows as V^1.5 and each of its three
     /// factors as V^1.2, and the exact iterative solve takes minutes per sift, so
     /// the default gives up exactness for the coarse solver (docs/SOLVERS.md).
@@ -357,20 +357,156 @@ impl FromStr for StopRule {
     }
 }
 
+/// Settings of a dense envelope (Kriging, RBF): one linear system over all the
+/// extrema, so its only setting is how large that system may grow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DenseOptions {
+    /// Largest number of extrema the envelope accepts; its matrix needs
+    /// 8·(n+4)² bytes. Above it the decomposition fails with
+    /// [`EmdError::TooManyExtrema`] instead of exhausting memory. A resource
+    /// limit: it refuses a run, it never changes one.
+    pub max_extrema: usize,
+}
+
+/// The default [`DenseOptions::max_extrema`]: a 1.1 GiB system.
+pub const DEFAULT_MAX_DENSE_EXTREMA: usize = 12_000;
+
+impl Default for DenseOptions {
+    fn default() -> Self {
+        Self {
+            max_extrema: DEFAULT_MAX_DENSE_EXTREMA,
+        }
+    }
+}
+
+/// Settings of the sparse biharmonic envelope.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BiharmonicOptions {
+    /// Where smoothness is measured.
+    pub domain: Domain,
+    /// Which Laplacian the energy uses.
+    pub laplacian: LaplacianKind,
+    /// How the system is solved. A finished decomposition records the solver
+    /// `Auto` resolved to.
+    pub solver: BiharmonicSolver,
+    /// Bytes the solver may use. A resource limit, never part of the method: a
+    /// decomposition whose solver is predicted to need more is refused before
+    /// any numeric work ([`crate::SolverChoice`]), and one that fits gives the
+    /// same bits whatever the limit.
+    pub max_memory: u64,
+}
+
+impl Default for BiharmonicOptions {
+    fn default() -> Self {
+        Self {
+            domain: Domain::Sphere,
+            laplacian: LaplacianKind::IntrinsicDelaunay,
+            solver: BiharmonicSolver::Auto,
+            max_memory: DEFAULT_MAX_SOLVER_MEMORY,
+        }
+    }
+}
+
+/// The interpolator of the envelopes, with the settings only it takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EnvelopeOptions {
+    /// Ordinary Kriging, linear variogram in great-circle distance (the paper's).
+    KrigingLinear(DenseOptions),
+    /// Cubic polyharmonic spline r³ in chord distance with linear drift.
+    RbfCubic(DenseOptions),
+    /// Sparse biharmonic interpolation, minimising (Lf)ᵀM⁻¹(Lf).
+    Biharmonic(BiharmonicOptions),
+}
+
+impl Default for EnvelopeOptions {
+    fn default() -> Self {
+        Self::Biharmonic(BiharmonicOptions::default())
+    }
+}
+
+impl From<EnvelopeKind> for EnvelopeOptions {
+    /// The envelope of that kind with its default settings.
+    fn from(kind: EnvelopeKind) -> Self {
+        match kind {
+            EnvelopeKind::KrigingLinear => Self::KrigingLinear(DenseOptions::default()),
+            EnvelopeKind::RbfCubic => Self::RbfCubic(DenseOptions::default()),
+            EnvelopeKind::Biharmonic => Self::Biharmonic(BiharmonicOptions::default()),
+        }
+    }
+}
+
+impl fmt::Display for EnvelopeOptions {
+    /// The kind's name (`biharmonic`); the settings print through their fields.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.kind().name())
+    }
+}
+
+impl From<BiharmonicOptions> for EnvelopeOptions {
+    fn from(options: BiharmonicOptions) -> Self {
+        Self::Biharmonic(options)
+    }
+}
+
+impl EnvelopeOptions {
+    /// Which interpolator this is.
+    pub fn kind(&self) -> EnvelopeKind {
+        match self {
+            Self::KrigingLinear(_) => EnvelopeKind::KrigingLinear,
+            Self::RbfCubic(_) => EnvelopeKind::RbfCubic,
+            Self::Biharmonic(_) => EnvelopeKind::Biharmonic,
+        }
+    }
+
+    /// The biharmonic settings, for the biharmonic envelope.
+    pub fn biharmonic(&self) -> Option<&BiharmonicOptions> {
+        match self {
+            Self::Biharmonic(b) => Some(b),
+            _ => None,
+        }
+    }
+
+    /// The biharmonic settings to change, for the biharmonic envelope.
+    pub fn biharmonic_mut(&mut self) -> Option<&mut BiharmonicOptions> {
+        match self {
+            Self::Biharmonic(b) => Some(b),
+            _ => None,
+        }
+    }
+
+    /// The dense settings, for Kriging and RBF.
+    pub fn dense(&self) -> Option<&DenseOptions> {
+        match self {
+            Self::KrigingLinear(d) | Self::RbfCubic(d) => Some(d),
+            Self::Biharmonic(_) => None,
+        }
+    }
+
+    /// This envelope held to one memory limit: the biharmonic solver's
+    /// [`BiharmonicOptions::max_memory`], or the extrema count whose dense
+    /// matrix fits it ([`crate::dense_extrema_within`]).
+    pub fn with_memory_limit(self, bytes: u64) -> Self {
+        match self {
+            Self::Biharmonic(b) => Self::Biharmonic(BiharmonicOptions {
+                max_memory: bytes,
+                ..b
+            }),
+            Self::KrigingLinear(_) => Self::KrigingLinear(DenseOptions {
+                max_extrema: crate::dense_extrema_within(bytes),
+            }),
+            Self::RbfCubic(_) => Self::RbfCubic(DenseOptions {
+                max_extrema: crate::dense_extrema_within(bytes),
+            }),
+        }
+    }
+}
+
 /// Everything that controls a decomposition. Build with `EmdOptions::default()` and
 /// override fields; [`EmdOptions::validate`] is called by the decomposition itself.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EmdOptions {
-    /// Interpolator of the envelopes.
-    pub envelope: EnvelopeKind,
-    /// Where the biharmonic envelope measures smoothness (ignored by the dense envelopes).
-    pub domain: Domain,
-    /// Which Laplacian the biharmonic envelope's energy uses (ignored by the dense
-    /// envelopes).
-    pub laplacian: LaplacianKind,
-    /// How the biharmonic envelope is solved (ignored by the dense envelopes). A
-    /// finished decomposition records the solver `Auto` resolved to.
-    pub solver: BiharmonicSolver,
+    /// Interpolator of the envelopes, with its own settings.
+    pub envelope: EnvelopeOptions,
     /// When one IMF's sifting stops.
     pub stop: StopRule,
     /// Cap on sifts per IMF (the paper's 100). Reaching it is a diagnostic, not an error.
@@ -384,20 +520,11 @@ pub struct EmdOptions {
     /// determinism contract: for a fixed value the output is bit-identical whatever the
     /// size of the rayon pool; 1 means sequential factorisations.
     pub solver_tasks: usize,
-    /// Largest number of extrema a dense envelope (Kriging, RBF) accepts; its matrix
-    /// needs 8·(n+4)² bytes. Above it the decomposition fails with
-    /// [`EmdError::TooManyExtrema`] instead of exhausting memory.
-    pub max_dense_extrema: usize,
-    /// Bytes the biharmonic solver may use. A resource limit, never part of the
-    /// method: a decomposition whose solver is predicted to need more is refused
-    /// before any numeric work ([`crate::SolverChoice`]), and one that fits gives
-    /// the same bits whatever the limit.
-    pub max_solver_memory: u64,
 }
 
-/// The library's default [`EmdOptions::max_solver_memory`]: 4 GiB. The command line
-/// passes its `--max-memory` (default half the RAM) instead; the limit refuses,
-/// it never changes the result.
+/// The library's default [`BiharmonicOptions::max_memory`]: 4 GiB. The command line
+/// passes its `--max-memory` instead; the limit refuses, it never changes the
+/// result.
 pub const DEFAULT_MAX_SOLVER_MEMORY: u64 = 4 << 30;
 
 /// The default stopping rule, chosen by measurement (see docs/EMD.md).
@@ -406,29 +533,21 @@ pub const DEFAULT_STOP: StopRule = StopRule::Cauchy(0.2);
 impl Default for EmdOptions {
     fn default() -> Self {
         Self {
-            envelope: EnvelopeKind::Biharmonic,
-            domain: Domain::Sphere,
-            laplacian: LaplacianKind::IntrinsicDelaunay,
-            solver: BiharmonicSolver::Auto,
+            envelope: EnvelopeOptions::default(),
             stop: DEFAULT_STOP,
             max_sifts: 100,
             max_imfs: 64,
             imf_stop: ImfStop::Coarser,
             solver_tasks: 2,
-            max_dense_extrema: 12_000,
-            max_solver_memory: DEFAULT_MAX_SOLVER_MEMORY,
         }
     }
 }
 
 impl EmdOptions {
-    /// These options with one memory limit for the biharmonic solver
-    /// ([`EmdOptions::max_solver_memory`]) and the dense envelopes (the extrema
-    /// count whose matrix fits it, [`crate::dense_extrema_within`]).
+    /// These options with one memory limit ([`EnvelopeOptions::with_memory_limit`]).
     pub fn with_memory_limit(self, bytes: u64) -> Self {
         Self {
-            max_solver_memory: bytes,
-            max_dense_extrema: crate::dense_extrema_within(bytes),
+            envelope: self.envelope.with_memory_limit(bytes),
             ..self
         }
     }
@@ -442,7 +561,7 @@ impl EmdOptions {
     /// relaxation, which is a parametrisation option, not one of these.
     pub fn paper() -> Self {
         Self {
-            envelope: EnvelopeKind::KrigingLinear,
+            envelope: EnvelopeOptions::KrigingLinear(DenseOptions::default()),
             stop: StopRule::RmsMean(0.01),
             max_sifts: 100,
             max_imfs: 11,
@@ -467,14 +586,20 @@ impl EmdOptions {
         positive("max_sifts", u64::from(self.max_sifts))?;
         positive("max_imfs", u64::from(self.max_imfs))?;
         positive("solver_tasks", self.solver_tasks as u64)?;
-        positive("max_dense_extrema", self.max_dense_extrema as u64)?;
-        positive("max_solver_memory", self.max_solver_memory)?;
-        if self.solver == BiharmonicSolver::Coarse && self.domain != Domain::Sphere {
-            return Err(EmdError::InvalidOption {
-                name: "solver",
-                detail: "coarse triangulates the parameter sphere: it needs domain sphere"
-                    .to_owned(),
-            });
+        match self.envelope {
+            EnvelopeOptions::KrigingLinear(d) | EnvelopeOptions::RbfCubic(d) => {
+                positive("max_dense_extrema", d.max_extrema as u64)?;
+            }
+            EnvelopeOptions::Biharmonic(b) => {
+                positive("max_solver_memory", b.max_memory)?;
+                if b.solver == BiharmonicSolver::Coarse && b.domain != Domain::Sphere {
+                    return Err(EmdError::InvalidOption {
+                        name: "solver",
+                        detail: "coarse triangulates the parameter sphere: it needs domain sphere"
+                            .to_owned(),
+                    });
+                }
+            }
         }
         Ok(())
     }

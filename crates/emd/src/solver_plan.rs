@@ -3,7 +3,7 @@
 //! The choice is a function of the mesh and the options alone, never of the
 //! machine: `auto` takes the exact direct solver up to [`DIRECT_MAX_VERTICES`]
 //! vertices and, beyond, the coarse solver on the sphere domain or the iterative
-//! one on the surface. The memory limit (`EmdOptions::max_solver_memory`) only
+//! one on the surface. The memory limit (`BiharmonicOptions::max_memory`) only
 //! refuses: when the chosen solver's predicted peak exceeds it, the decomposition
 //! fails before any numeric work, naming the limit and the solvers that would fit.
 //! So the same input and options give the same IMFs on a laptop and on a server,
@@ -69,7 +69,7 @@ pub struct SolverChoice {
     pub solver: BiharmonicSolver,
     /// Its predicted peak bytes.
     pub predicted_bytes: u64,
-    /// The limit the prediction was held to (`EmdOptions::max_solver_memory`).
+    /// The limit the prediction was held to (`BiharmonicOptions::max_memory`).
     pub limit: u64,
 }
 

@@ -7,8 +7,9 @@ mod support;
 
 use empiq_emd::envelope::{Biharmonic, BiharmonicOperator, KrigingLinear, RbfCubic};
 use empiq_emd::{
-    Decomposition, Domain, EmdError, EmdOptions, Envelope, EnvelopeKind, LaplacianKind, Signal,
-    SolverChoice, StopReason, StopRule, decompose, find_extrema,
+    BiharmonicOptions, Decomposition, Domain, EmdError, EmdOptions, Envelope, EnvelopeKind,
+    EnvelopeOptions, LaplacianKind, Signal, SolverChoice, StopReason, StopRule, decompose,
+    find_extrema,
 };
 use empiq_mesh::Vec3;
 use proptest::prelude::*;
@@ -65,7 +66,7 @@ fn every_envelope_is_lossless_and_finite() {
     let x = smooth_random_field(&sphere, 7, 0.05);
     for envelope in EnvelopeKind::ALL {
         let o = EmdOptions {
-            envelope,
+            envelope: envelope.into(),
             stop: StopRule::Fixed(4),
             max_imfs: 6,
             ..Default::default()
@@ -106,7 +107,7 @@ fn output_is_bit_identical_with_one_or_two_threads() {
         .unwrap();
     for envelope in EnvelopeKind::ALL {
         let o = EmdOptions {
-            envelope,
+            envelope: envelope.into(),
             stop: StopRule::Cauchy(0.2),
             max_sifts: 6,
             max_imfs: 4,
@@ -154,9 +155,12 @@ fn rotation_and_scale_invariance() {
         (EnvelopeKind::RbfCubic, Domain::Sphere),
         (EnvelopeKind::KrigingLinear, Domain::Sphere),
     ] {
+        let mut envelope = EnvelopeOptions::from(envelope);
+        if let Some(b) = envelope.biharmonic_mut() {
+            b.domain = domain;
+        }
         let o = EmdOptions {
             envelope,
-            domain,
             stop: StopRule::Fixed(3),
             max_imfs: 3,
             ..Default::default()
@@ -285,7 +289,7 @@ fn kriging_on_antipodal_extrema_is_regularised_and_finite() {
     let mesh4 = icosphere(4);
     let band = band_signal(mesh4.positions());
     let o = EmdOptions {
-        envelope: EnvelopeKind::KrigingLinear,
+        envelope: EnvelopeKind::KrigingLinear.into(),
         stop: StopRule::Fixed(3),
         max_imfs: 3,
         ..Default::default()
@@ -403,7 +407,7 @@ fn a_constant_signal_is_its_own_residual() {
     let sphere = empiq_mesh::SpherePositions::new(mesh.positions().to_vec()).unwrap();
     for envelope in EnvelopeKind::ALL {
         let o = EmdOptions {
-            envelope,
+            envelope: envelope.into(),
             ..Default::default()
         };
         let x = vec![2.5; mesh.vertex_count()];
@@ -607,8 +611,7 @@ fn bad_input_is_rejected_with_the_offending_index() {
     let e = empiq_mesh::SpherePositions::from_directions(&bad_sphere).unwrap_err();
     assert_eq!(e, empiq_mesh::SpherePositionsError::Zero { vertex: 3 });
     let tight = EmdOptions {
-        envelope: EnvelopeKind::RbfCubic,
-        max_dense_extrema: 3,
+        envelope: EnvelopeOptions::RbfCubic(empiq_emd::DenseOptions { max_extrema: 3 }),
         ..Default::default()
     };
     let e = decompose(&mesh, &sphere, &noise(1, n), &tight, &mut quiet()).unwrap_err();
@@ -699,7 +702,11 @@ fn against_direct(
     let (mesh, sphere) = bumpy_sphere(level, 0.05);
     let x = smooth_random_field(&sphere, 11, 0.05);
     let options = |solver| EmdOptions {
-        solver,
+        envelope: BiharmonicOptions {
+            solver,
+            ..Default::default()
+        }
+        .into(),
         stop: StopRule::Fixed(3),
         max_imfs: 3,
         ..EmdOptions::default()
@@ -711,8 +718,9 @@ fn against_direct(
         &options(empiq_emd::BiharmonicSolver::Direct),
     );
     let other = run(&mesh, &sphere, &x, &options(solver));
-    assert_eq!(direct.options.solver, empiq_emd::BiharmonicSolver::Direct);
-    assert_eq!(other.options.solver, solver);
+    let solver_of = |d: &empiq_emd::Decomposition| d.options.envelope.biharmonic().unwrap().solver;
+    assert_eq!(solver_of(&direct), empiq_emd::BiharmonicSolver::Direct);
+    assert_eq!(solver_of(&other), solver);
     assert_eq!(direct.imf_count(), other.imf_count());
     let max_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(lossless_error(&other, &x) <= 1e-12 * max_abs);
@@ -765,10 +773,14 @@ fn the_coarse_solver_is_lossless_and_near_the_direct_one() {
 fn the_memory_limit_refuses_and_never_changes_the_solver() {
     use empiq_emd::{BiharmonicSolver, Decomposer};
     let (mesh, sphere) = bumpy_sphere(3, 0.05);
-    let choose = |solver, max_solver_memory| {
+    let choose = |solver, max_memory| {
         let options = EmdOptions {
-            solver,
-            max_solver_memory,
+            envelope: BiharmonicOptions {
+                solver,
+                max_memory,
+                ..Default::default()
+            }
+            .into(),
             ..EmdOptions::default()
         };
         Decomposer::new(&mesh, &sphere, &options).map(|d| d.solver_choice().unwrap())
@@ -802,11 +814,15 @@ fn the_memory_limit_refuses_and_never_changes_the_solver() {
     }
     // The coarse solver triangulates the sphere; asking for it on the surface is
     // refused.
-    let on_surface = |solver, max_solver_memory| {
+    let on_surface = |solver, max_memory| {
         let options = EmdOptions {
-            solver,
-            max_solver_memory,
-            domain: empiq_emd::Domain::Surface,
+            envelope: BiharmonicOptions {
+                solver,
+                max_memory,
+                domain: empiq_emd::Domain::Surface,
+                ..Default::default()
+            }
+            .into(),
             ..EmdOptions::default()
         };
         Decomposer::new(&mesh, &sphere, &options).map(|d| d.solver_choice().unwrap())
@@ -843,11 +859,8 @@ fn the_output_does_not_depend_on_the_memory_limit_or_the_threads() {
     let x = empiq_emd::Signal::radius(&mesh, None).unwrap().channels[0]
         .values
         .clone();
-    let run = |max_solver_memory, threads| {
-        let options = EmdOptions {
-            max_solver_memory,
-            ..EmdOptions::default()
-        };
+    let run = |max_memory, threads| {
+        let options = EmdOptions::default().with_memory_limit(max_memory);
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()

@@ -7,9 +7,10 @@
 //! wraps them with the file name and byte offset.
 
 use empiq_emd::{
-    BiharmonicSolver, Channel, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
-    ImfDiagnostics, ImfStop, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry,
-    StopReason, StopRule,
+    BiharmonicOptions, BiharmonicSolver, Channel, DEFAULT_MAX_DENSE_EXTREMA, Decomposition,
+    DenseOptions, Domain, EmdOptions, EnvelopeKind, EnvelopeOptions, ExtremaCount, ImfDiagnostics,
+    ImfStop, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry, StopReason,
+    StopRule,
 };
 use empiq_mesh::{SphereMesh, SpherePositions, TriangleSoup, Vec3};
 use empiq_sphere::{
@@ -317,12 +318,18 @@ pub(super) fn channel_to_wire(c: &ChannelData) -> ChannelMeta {
     }
 }
 
+/// The wire form of the options. The file has one flat record: a dense
+/// envelope writes the biharmonic fields' defaults, which readers ignore for it.
+/// Resource limits are not part of a result: `max_dense_extrema` is always
+/// written as [`DEFAULT_MAX_DENSE_EXTREMA`] (earlier readers require it), so
+/// the bytes never depend on the memory of the machine that wrote them.
 pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
+    let biharmonic = o.envelope.biharmonic().copied().unwrap_or_default();
     OptionsMeta {
-        envelope: o.envelope.name().to_owned(),
-        domain: o.domain.to_string(),
-        laplacian: Some(o.laplacian.to_string()),
-        solver: Some(o.solver.to_string()),
+        envelope: o.envelope.kind().name().to_owned(),
+        domain: biharmonic.domain.to_string(),
+        laplacian: Some(biharmonic.laplacian.to_string()),
+        solver: Some(biharmonic.solver.to_string()),
         stop: match o.stop {
             StopRule::Rms(threshold) => StopMeta::Rms { threshold },
             StopRule::RmsRel(threshold) => StopMeta::RmsRel { threshold },
@@ -341,7 +348,7 @@ pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
         imf_stop: (o.imf_stop != ImfStop::Coarser).then(|| o.imf_stop.to_string()),
         preset: None,
         solver_tasks: count(o.solver_tasks),
-        max_dense_extrema: count(o.max_dense_extrema),
+        max_dense_extrema: count(DEFAULT_MAX_DENSE_EXTREMA),
     }
 }
 
@@ -495,12 +502,11 @@ pub(super) fn channel_from_wire(
     })
 }
 
+/// The options of a file's wire record. The biharmonic fields are parsed for
+/// every envelope (an unknown name is an error) and kept for the biharmonic one;
+/// the limits, which a file does not record, take the library's defaults.
 pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
-    let options = EmdOptions {
-        envelope: o
-            .envelope
-            .parse::<EnvelopeKind>()
-            .map_err(|e| format!("options.envelope: {e}"))?,
+    let biharmonic = BiharmonicOptions {
         domain: o
             .domain
             .parse::<Domain>()
@@ -517,6 +523,19 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
             Some(name) => name
                 .parse::<BiharmonicSolver>()
                 .map_err(|e| format!("options.solver: {e}"))?,
+        },
+        ..BiharmonicOptions::default()
+    };
+    size(o.max_dense_extrema, "options.max_dense_extrema")?;
+    let options = EmdOptions {
+        envelope: match o
+            .envelope
+            .parse::<EnvelopeKind>()
+            .map_err(|e| format!("options.envelope: {e}"))?
+        {
+            EnvelopeKind::Biharmonic => EnvelopeOptions::Biharmonic(biharmonic),
+            EnvelopeKind::KrigingLinear => EnvelopeOptions::KrigingLinear(DenseOptions::default()),
+            EnvelopeKind::RbfCubic => EnvelopeOptions::RbfCubic(DenseOptions::default()),
         },
         stop: match o.stop {
             StopMeta::Rms { threshold } => StopRule::Rms(threshold),
@@ -545,9 +564,6 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
                 .map_err(|e| format!("options.imf_stop: {e}"))?,
         },
         solver_tasks: size(o.solver_tasks, "options.solver_tasks")?,
-        max_dense_extrema: size(o.max_dense_extrema, "options.max_dense_extrema")?,
-        // A resource limit, not stored: `solver` records what it chose.
-        max_solver_memory: empiq_emd::DEFAULT_MAX_SOLVER_MEMORY,
     };
     options.validate().map_err(|e| format!("options: {e}"))?;
     Ok(options)

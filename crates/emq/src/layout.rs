@@ -33,7 +33,11 @@ pub fn minor_for(file: &crate::EmqFile) -> u16 {
         || file.channels.iter().any(|c| c.fallback.is_some())
     {
         3
-    } else if options.solver == empiq_emd::BiharmonicSolver::Coarse {
+    } else if options
+        .envelope
+        .biharmonic()
+        .is_some_and(|b| b.solver == empiq_emd::BiharmonicSolver::Coarse)
+    {
         2
     } else {
         1

@@ -76,6 +76,7 @@ pub fn summary_json(file: &EmqFile) -> Value {
         other => json!({"kind": other.kind_name()}),
     };
     let o = &file.options;
+    let biharmonic = o.envelope.biharmonic();
     json!({
         "vertices": file.vertex_count(),
         "faces": file.face_count(),
@@ -91,9 +92,10 @@ pub fn summary_json(file: &EmqFile) -> Value {
         "channels": channels,
         "options": {
             "envelope": o.envelope.to_string(),
-            "domain": o.domain.to_string(),
-            "laplacian": o.laplacian.to_string(),
-            "solver": o.solver.to_string(),
+            // The biharmonic envelope's settings; null for the dense ones.
+            "domain": biharmonic.map(|b| b.domain.to_string()),
+            "laplacian": biharmonic.map(|b| b.laplacian.to_string()),
+            "solver": biharmonic.map(|b| b.solver.to_string()),
             "stop": o.stop.to_string(),
             "max_sifts": o.max_sifts,
             "max_imfs": o.max_imfs,

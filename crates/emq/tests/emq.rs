@@ -11,8 +11,8 @@ use std::path::PathBuf;
 
 use empiq_corpus::workspace_root;
 use empiq_emd::{
-    BiharmonicSolver, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
-    ImfDiagnostics, LaplacianKind, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
+    BiharmonicSolver, Decomposition, EmdOptions, EnvelopeKind, ExtremaCount, ImfDiagnostics,
+    LaplacianKind, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
 };
 use empiq_emq::{
     ChannelData, EmqError, EmqFile, FORMAT_MAJOR, FORMAT_MINOR, Provenance, SignalDescriptor,
@@ -184,12 +184,9 @@ fn golden_content() -> EmqFile {
             fallback: None,
         }],
         options: EmdOptions {
-            envelope: EnvelopeKind::KrigingLinear,
-            domain: Domain::Surface,
-            // Cotangent and Auto are also what a file without these fields (the golden
-            // 1.0 file) reads as.
-            laplacian: LaplacianKind::Cotangent,
-            solver: BiharmonicSolver::Auto,
+            // The golden 1.0 file also records domain "surface"; a dense envelope
+            // keeps none of the biharmonic fields.
+            envelope: EnvelopeKind::KrigingLinear.into(),
             stop: StopRule::Rilling(RillingThresholds {
                 theta1: 0.04,
                 theta2: 0.4,
@@ -199,8 +196,6 @@ fn golden_content() -> EmqFile {
             max_imfs: 2,
             imf_stop: empiq_emd::ImfStop::Coarser,
             solver_tasks: 1,
-            max_dense_extrema: 5000,
-            max_solver_memory: empiq_emd::DEFAULT_MAX_SOLVER_MEMORY,
         },
         preset: None,
         provenance: Provenance {
@@ -602,9 +597,14 @@ fn the_layout_matches_the_spec() {
     assert_eq!(meta["mesh"]["vertex_count"], 12);
     assert_eq!(meta["signal"]["kind"], "radius");
     assert_eq!(meta["options"]["stop"]["rule"], "rilling");
-    // Fields of 1.1.
-    assert_eq!(meta["options"]["laplacian"], "cotangent");
+    // Fields of 1.1, written as the biharmonic defaults for a dense envelope;
+    // the dense limit is not part of the result, so it is always the default.
+    assert_eq!(meta["options"]["laplacian"], "intrinsic-delaunay");
     assert_eq!(meta["options"]["solver"], "auto");
+    assert_eq!(
+        meta["options"]["max_dense_extrema"],
+        empiq_emd::DEFAULT_MAX_DENSE_EXTREMA
+    );
     assert_eq!(meta["channels"][0]["imfs"][1]["stop"], "max-sifts");
     assert_eq!(
         meta["provenance"]["mesh_crc32"],
@@ -1003,13 +1003,17 @@ fn a_newer_minor_with_unknown_fields_and_sections_is_readable() {
 #[test]
 fn a_coarse_decomposition_is_written_as_1_2_and_reads_back() {
     let mut file = golden_content();
-    file.options.solver = empiq_emd::BiharmonicSolver::Coarse;
-    file.options.domain = empiq_emd::Domain::Sphere;
+    file.options.envelope = empiq_emd::BiharmonicOptions {
+        solver: empiq_emd::BiharmonicSolver::Coarse,
+        laplacian: LaplacianKind::Cotangent,
+        ..Default::default()
+    }
+    .into();
     let bytes = encode_emq(&file).unwrap();
     let (major, minor, _) = spec::split(&bytes);
     assert_eq!((major, minor), (1, 2));
     let back = decode_emq(&bytes, "coarse.emq").unwrap();
-    assert_eq!(back.options.solver, empiq_emd::BiharmonicSolver::Coarse);
+    assert_eq!(back.options, file.options);
     assert_bit_identical(&file, &back);
 }
 
@@ -1310,7 +1314,11 @@ fn the_pipeline_result_survives_the_file() {
     };
     // A decomposition records the options it ran with (the solver `Auto` resolved
     // to), and the file stores those.
-    assert_eq!(decompositions[0].options.solver, BiharmonicSolver::Direct);
+    let solver_of = |o: &EmdOptions| o.envelope.biharmonic().map(|b| b.solver);
+    assert_eq!(
+        solver_of(&decompositions[0].options),
+        Some(BiharmonicSolver::Direct)
+    );
     let file = EmqFile::from_parts(
         &mesh,
         &sphere,
@@ -1320,7 +1328,7 @@ fn the_pipeline_result_survives_the_file() {
         provenance,
     )
     .unwrap();
-    assert_eq!(file.options.solver, BiharmonicSolver::Direct);
+    assert_eq!(solver_of(&file.options), Some(BiharmonicSolver::Direct));
     let back = decode_emq(&encode_emq(&file).unwrap(), "planet.emq").unwrap();
     assert_bit_identical(&file, &back);
 

@@ -61,18 +61,34 @@ impl std::error::Error for SpherePositionsError {}
 
 impl SpherePositions {
     /// Unit vectors as given, unchanged: each must be finite with length 1 within
-    /// [`UNIT_TOLERANCE`].
+    /// [`UNIT_TOLERANCE`]. What a file stored reads back bit for bit.
     pub fn new(positions: Vec<Vec3>) -> Result<Self, SpherePositionsError> {
         for (vertex, p) in positions.iter().enumerate() {
-            if !p.iter().all(|x| x.is_finite()) {
-                return Err(SpherePositionsError::NonFinite { vertex });
-            }
-            let length = p.norm();
-            if (length - 1.0).abs() > UNIT_TOLERANCE {
-                return Err(SpherePositionsError::NotUnit { vertex, length });
-            }
+            Self::check_unit(vertex, p)?;
         }
         Ok(Self(positions))
+    }
+
+    /// Unit vectors, checked as [`SpherePositions::new`] checks them and then
+    /// divided by their length, so that every holder gets vectors of length 1
+    /// to rounding and none normalises again. What a map's result is stored as.
+    pub fn normalised(mut positions: Vec<Vec3>) -> Result<Self, SpherePositionsError> {
+        for (vertex, p) in positions.iter_mut().enumerate() {
+            *p /= Self::check_unit(vertex, p)?;
+        }
+        Ok(Self(positions))
+    }
+
+    /// The length of `p`, which must be finite and 1 within [`UNIT_TOLERANCE`].
+    fn check_unit(vertex: usize, p: &Vec3) -> Result<f64, SpherePositionsError> {
+        if !p.iter().all(|x| x.is_finite()) {
+            return Err(SpherePositionsError::NonFinite { vertex });
+        }
+        let length = p.norm();
+        if (length - 1.0).abs() > UNIT_TOLERANCE {
+            return Err(SpherePositionsError::NotUnit { vertex, length });
+        }
+        Ok(length)
     }
 
     /// The unit vectors of finite, non-zero directions (each divided by its
@@ -117,6 +133,17 @@ impl std::ops::Deref for SpherePositions {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn normalised_divides_by_the_length_and_new_keeps_the_bits() {
+        let nearly = Vec3::new(0.0, 0.6, 0.8) * (1.0 + 3e-10);
+        let kept = SpherePositions::new(vec![nearly]).unwrap();
+        assert_eq!(kept[0], nearly);
+        let unit = SpherePositions::normalised(vec![nearly]).unwrap();
+        assert!((unit[0].norm() - 1.0).abs() < 1e-15 && unit[0] != nearly);
+        assert_eq!(SpherePositions::new(unit.to_vec()).unwrap(), unit);
+        assert!(SpherePositions::normalised(vec![Vec3::new(2.0, 0.0, 0.0)]).is_err());
+    }
 
     #[test]
     fn only_finite_unit_vectors_make_a_sphere() {

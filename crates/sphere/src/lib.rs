@@ -77,7 +77,7 @@ pub enum Method {
     Relax,
     /// Tutte embedding (uniform symmetric weights) + inverse stereographic projection.
     Tutte,
-    /// A sphere mesh supplied by the user ([`ParamOptions::external_sphere`]).
+    /// A sphere mesh supplied by the user ([`ParamOptions::External`]).
     External,
 }
 
@@ -130,8 +130,9 @@ pub enum Sweep {
 /// Starting point of the `relax` method (the paper leaves it open).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum RelaxStart {
-    /// The [`Method::Tutte`] map: fold-free, and the planar fixed point of
-    /// the same uniform Laplacian (see docs/PARAMETRIZATION.md).
+    /// The [`Method::Tutte`] map with its default settings: fold-free, and
+    /// the planar fixed point of the same uniform Laplacian (see
+    /// docs/PARAMETRIZATION.md).
     #[default]
     Tutte,
     /// Central projection of the vertices around their centroid.
@@ -185,81 +186,140 @@ pub enum FillOrdering {
     NestedDissection,
 }
 
-/// Options of [`parametrize`]. Fields that a method does not use are ignored.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamOptions {
-    /// The method (default `Conformal`).
-    pub method: Method,
-    /// `relax`: damping η in [0, 1] (default 0.5).
-    pub eta: f64,
-    /// `relax`: maximum number of sweeps (default 2000; the corpus needs
-    /// at most a few hundred from the Tutte start, see docs/PARAMETRIZATION.md).
-    pub max_iters: usize,
-    /// `relax`: sweep order (default Gauss-Seidel).
-    pub sweep: Sweep,
-    /// `relax`: starting point (default the Tutte map).
-    pub relax_start: RelaxStart,
-    /// `relax`: stop when the largest vertex displacement of a sweep is at
-    /// most this (on the unit sphere) and no face is flipped (default 3e-4,
-    /// chosen on the corpus: see docs/PARAMETRIZATION.md).
-    pub tolerance: f64,
-    /// `conformal`: share of vertices (nearest the south pole) fixed in the
-    /// Beltrami step, in (0, 1] (at least 3). Default 0.05: Choi et al. use
-    /// 0.1; 0.05 gave lower mean angle distortion on david, brain and lion,
-    /// while 0.02-0.03 (better still there) failed to balance a dumbbell
-    /// with a thin neck (see docs/PARAMETRIZATION.md).
-    pub south_fraction: f64,
-    /// `conformal` and `tutte`: apply Möbius balancing (default true).
+/// What the linear maps share: the conformal map and Tutte's (which is also
+/// the conformal map's fallback and the relaxation's default start).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct LinearMapOptions {
+    /// Apply Möbius balancing (default true).
     pub balance: bool,
-    /// `conformal` and `tutte`: fill-reducing ordering of the Cholesky
-    /// factor (a [`SphericalParametrizer`] keeps the one of its first solve).
+    /// Fill-reducing ordering of the Cholesky factor (a
+    /// [`SphericalParametrizer`] keeps the one of its first solve).
     pub ordering: FillOrdering,
-    /// `external`: the user's sphere mesh (same vertex count and faces).
-    pub external_sphere: Option<TriangleSoup>,
 }
 
-impl Default for ParamOptions {
+impl Default for LinearMapOptions {
     fn default() -> Self {
         Self {
-            method: Method::Conformal,
-            eta: 0.5,
-            max_iters: 2000,
-            sweep: Sweep::GaussSeidel,
-            relax_start: RelaxStart::Tutte,
-            tolerance: 3e-4,
-            south_fraction: 0.05,
             balance: true,
             ordering: FillOrdering::Amd,
-            external_sphere: None,
         }
     }
 }
 
-impl ParamOptions {
-    /// Default options with another method.
-    pub fn with_method(method: Method) -> Self {
+/// Settings of the conformal method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConformalOptions {
+    /// Share of vertices (nearest the south pole) fixed in the Beltrami step,
+    /// in (0, 1] (at least 3). Default 0.05: Choi et al. use 0.1; 0.05 gave
+    /// lower mean angle distortion on david, brain and lion, while 0.02-0.03
+    /// (better still there) failed to balance a dumbbell with a thin neck (see
+    /// docs/PARAMETRIZATION.md).
+    pub south_fraction: f64,
+    /// Balancing and ordering, also of the Tutte fallback.
+    pub linear: LinearMapOptions,
+}
+
+impl Default for ConformalOptions {
+    fn default() -> Self {
         Self {
-            method,
-            ..Self::default()
+            south_fraction: 0.05,
+            linear: LinearMapOptions::default(),
+        }
+    }
+}
+
+/// Settings of the paper's damped relaxation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RelaxOptions {
+    /// Damping η in [0, 1] (default 0.5).
+    pub eta: f64,
+    /// Maximum number of sweeps (default 2000; the corpus needs at most a few
+    /// hundred from the Tutte start, see docs/PARAMETRIZATION.md).
+    pub max_iters: usize,
+    /// Sweep order (default Gauss-Seidel).
+    pub sweep: Sweep,
+    /// Starting point (default the Tutte map, with its default settings).
+    pub start: RelaxStart,
+    /// Stop when the largest vertex displacement of a sweep is at most this
+    /// (on the unit sphere) and no face is flipped (default 3e-4, chosen on
+    /// the corpus: see docs/PARAMETRIZATION.md).
+    pub tolerance: f64,
+}
+
+impl Default for RelaxOptions {
+    fn default() -> Self {
+        Self {
+            eta: 0.5,
+            max_iters: 2000,
+            sweep: Sweep::GaussSeidel,
+            start: RelaxStart::Tutte,
+            tolerance: 3e-4,
+        }
+    }
+}
+
+/// Options of [`parametrize`]: the method, with the settings only it takes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamOptions {
+    /// [`Method::Conformal`].
+    Conformal(ConformalOptions),
+    /// [`Method::Tutte`].
+    Tutte(LinearMapOptions),
+    /// [`Method::Relax`].
+    Relax(RelaxOptions),
+    /// [`Method::External`]: the user's sphere mesh (same vertex count and faces).
+    External(TriangleSoup),
+}
+
+impl Default for ParamOptions {
+    fn default() -> Self {
+        Self::Conformal(ConformalOptions::default())
+    }
+}
+
+impl ParamOptions {
+    /// The default options of `method`; `external` has none, since it needs
+    /// the user's sphere ([`ParamError::MissingExternalSphere`]).
+    pub fn with_method(method: Method) -> Result<Self, ParamError> {
+        Ok(match method {
+            Method::Conformal => Self::Conformal(ConformalOptions::default()),
+            Method::Tutte => Self::Tutte(LinearMapOptions::default()),
+            Method::Relax => Self::Relax(RelaxOptions::default()),
+            Method::External => return Err(ParamError::MissingExternalSphere),
+        })
+    }
+
+    /// The method these options run.
+    pub fn method(&self) -> Method {
+        match self {
+            Self::Conformal(_) => Method::Conformal,
+            Self::Tutte(_) => Method::Tutte,
+            Self::Relax(_) => Method::Relax,
+            Self::External(_) => Method::External,
         }
     }
 
     fn validate(&self) -> Result<(), ParamError> {
         let bad = |option, reason: String| Err(ParamError::InvalidOption { option, reason });
-        if !(0.0..=1.0).contains(&self.eta) {
-            return bad("eta", format!("{} is not in [0, 1]", self.eta));
-        }
-        if !(self.tolerance >= 0.0 && self.tolerance.is_finite()) {
-            return bad(
-                "tolerance",
-                format!("{} is not a finite non-negative number", self.tolerance),
-            );
-        }
-        if !(self.south_fraction > 0.0 && self.south_fraction <= 1.0) {
-            return bad(
-                "south_fraction",
-                format!("{} is not in (0, 1]", self.south_fraction),
-            );
+        match self {
+            Self::Relax(r) => {
+                if !(0.0..=1.0).contains(&r.eta) {
+                    return bad("eta", format!("{} is not in [0, 1]", r.eta));
+                }
+                if !(r.tolerance >= 0.0 && r.tolerance.is_finite()) {
+                    return bad(
+                        "tolerance",
+                        format!("{} is not a finite non-negative number", r.tolerance),
+                    );
+                }
+            }
+            Self::Conformal(c) if !(c.south_fraction > 0.0 && c.south_fraction <= 1.0) => {
+                return bad(
+                    "south_fraction",
+                    format!("{} is not in (0, 1]", c.south_fraction),
+                );
+            }
+            _ => {}
         }
         Ok(())
     }
@@ -469,10 +529,10 @@ impl SphericalParametrizer {
         self.run(mesh.positions(), options, OwnSphere::Take)
     }
 
-    fn problem<'a>(&'a self, positions: &'a [Vec3], options: &ParamOptions) -> Problem<'a> {
+    fn problem<'a>(&'a self, positions: &'a [Vec3], linear: &LinearMapOptions) -> Problem<'a> {
         Problem {
             positions,
-            ordering: options.ordering,
+            ordering: linear.ordering,
             triangles: &self.triangles,
             pattern: &self.pattern,
             cholesky: &self.cholesky,
@@ -494,30 +554,23 @@ impl SphericalParametrizer {
     ) -> Result<SphericalParametrization, ParamError> {
         options.validate()?;
         let start = Instant::now();
-        let (sphere, iterations, mut diagnostics, method) = match options.method {
-            Method::Conformal => self.conformal(positions, options, own)?,
-            Method::Tutte => {
+        let (sphere, iterations, mut diagnostics, method) = match options {
+            ParamOptions::Conformal(conformal) => self.conformal(positions, conformal, own)?,
+            ParamOptions::Tutte(linear) => {
                 let mut diagnostics = Diagnostics::default();
                 let sphere = self
-                    .tutte(positions, options, &mut diagnostics)
+                    .tutte(positions, linear, &mut diagnostics)
                     .map_err(|e| ParamError::SolveFailed {
                         method: Method::Tutte,
                         reason: e.to_string(),
                     })?;
                 (sphere, 1, diagnostics, Method::Tutte)
             }
-            Method::Relax => {
-                let params = relax::RelaxParams {
-                    eta: options.eta,
-                    sweep: options.sweep,
-                    max_iters: options.max_iters,
-                    tolerance: options.tolerance,
-                    start: options.relax_start,
-                };
+            ParamOptions::Relax(params) => {
                 let mut diagnostics = Diagnostics::default();
-                let initial = match options.relax_start {
+                let initial = match params.start {
                     RelaxStart::Tutte => Some(
-                        self.tutte(positions, options, &mut diagnostics)
+                        self.tutte(positions, &LinearMapOptions::default(), &mut diagnostics)
                             .map_err(|e| ParamError::SolveFailed {
                                 method: Method::Relax,
                                 reason: format!("Tutte start: {e}"),
@@ -525,7 +578,7 @@ impl SphericalParametrizer {
                     ),
                     _ => None,
                 };
-                let out = relax::relax(positions, &self.triangles, &self.pattern, &params, initial);
+                let out = relax::relax(positions, &self.triangles, &self.pattern, params, initial);
                 let diagnostics = Diagnostics {
                     converged: out.converged,
                     final_change: out.final_change,
@@ -534,11 +587,7 @@ impl SphericalParametrizer {
                 };
                 (out.sphere, out.iterations, diagnostics, Method::Relax)
             }
-            Method::External => {
-                let soup = options
-                    .external_sphere
-                    .as_ref()
-                    .ok_or(ParamError::MissingExternalSphere)?;
+            ParamOptions::External(soup) => {
                 let sphere = external_positions(positions.len(), &self.triangles, soup)?;
                 let diagnostics = Diagnostics {
                     converged: true,
@@ -550,7 +599,7 @@ impl SphericalParametrizer {
         let seconds = start.elapsed().as_secs_f64();
         diagnostics.factor_nonzeros = self.factor_nonzeros();
         let run = Run {
-            requested: options.method,
+            requested: options.method(),
             method,
             iterations,
             seconds,
@@ -558,8 +607,13 @@ impl SphericalParametrizer {
         run.finish(positions, &self.triangles, sphere, diagnostics)
     }
 
-    fn balance(&self, sphere: &mut [Vec3], options: &ParamOptions, diagnostics: &mut Diagnostics) {
-        if options.balance {
+    fn balance(
+        &self,
+        sphere: &mut [Vec3],
+        linear: &LinearMapOptions,
+        diagnostics: &mut Diagnostics,
+    ) {
+        if linear.balance {
             diagnostics.mobius_maps +=
                 stereo::mobius_balance(sphere, BALANCE_TOLERANCE, BALANCE_MAX_MAPS);
         }
@@ -568,14 +622,14 @@ impl SphericalParametrizer {
     fn tutte(
         &self,
         positions: &[Vec3],
-        options: &ParamOptions,
+        linear: &LinearMapOptions,
         diagnostics: &mut Diagnostics,
     ) -> Result<Vec<Vec3>, SolveFailure> {
-        let out = tutte::tutte(&self.problem(positions, options))?;
+        let out = tutte::tutte(&self.problem(positions, linear))?;
         diagnostics.planar_folds = out.planar_folds;
         diagnostics.big_face = Some(planar::most_regular_face(positions, &self.triangles));
         let mut sphere = out.sphere;
-        self.balance(&mut sphere, options, diagnostics);
+        self.balance(&mut sphere, linear, diagnostics);
         let _moved = repair::repair_flips(&mut sphere, &self.triangles, &self.pattern);
         Ok(sphere)
     }
@@ -583,9 +637,10 @@ impl SphericalParametrizer {
     fn conformal(
         &self,
         positions: &[Vec3],
-        options: &ParamOptions,
+        options: &ConformalOptions,
         own: OwnSphere,
     ) -> Result<(Vec<Vec3>, usize, Diagnostics, Method), ParamError> {
+        let linear = &options.linear;
         let mut diagnostics = Diagnostics {
             converged: true,
             ..Diagnostics::default()
@@ -594,7 +649,7 @@ impl SphericalParametrizer {
             && let Some(mut sphere) = own_sphere(positions, &self.triangles)
         {
             diagnostics.on_sphere = true;
-            self.balance(&mut sphere, options, &mut diagnostics);
+            self.balance(&mut sphere, linear, &mut diagnostics);
             return Ok((sphere, 0, diagnostics, Method::Conformal));
         }
         let mut solves = 0;
@@ -603,7 +658,7 @@ impl SphericalParametrizer {
         let mut candidate: Option<(Vec<Vec3>, usize)> = None;
         let mut reason = None;
         for positive_weights in [false, true] {
-            let problem = self.problem(positions, options);
+            let problem = self.problem(positions, linear);
             match conformal::flash(&problem, options.south_fraction, positive_weights) {
                 Ok(out) => {
                     solves += out.solves;
@@ -617,7 +672,7 @@ impl SphericalParametrizer {
                         SouthStep::Skipped(why) => attempt.south_step_skipped = Some(why),
                     }
                     let mut sphere = out.sphere;
-                    self.balance(&mut sphere, options, &mut attempt);
+                    self.balance(&mut sphere, linear, &mut attempt);
                     repair::repair_flips(&mut sphere, &self.triangles, &self.pattern);
                     let flips = quality::count_flips(&sphere, &self.triangles);
                     if candidate.as_ref().is_none_or(|(_, best)| flips < *best) {
@@ -640,7 +695,7 @@ impl SphericalParametrizer {
         let reason = reason.expect("a failed attempt records its reason");
         diagnostics.fallback = Some(reason.clone());
         let mut tutte_diagnostics = Diagnostics::default();
-        let tutte = self.tutte(positions, options, &mut tutte_diagnostics);
+        let tutte = self.tutte(positions, linear, &mut tutte_diagnostics);
         solves += 1;
         match (tutte, candidate) {
             (Ok(sphere), candidate) => {
@@ -819,7 +874,7 @@ impl Run {
     ) -> Result<SphericalParametrization, ParamError> {
         diagnostics.spread = relax::spread(&sphere);
         let quality = quality::measure(surface, triangles, &sphere);
-        let positions = SpherePositions::new(sphere).map_err(ParamError::NotASphere)?;
+        let positions = SpherePositions::normalised(sphere).map_err(ParamError::NotASphere)?;
         Ok(SphericalParametrization {
             positions,
             report: ParamReport {

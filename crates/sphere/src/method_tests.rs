@@ -5,8 +5,8 @@ use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, shapes};
 
 use crate::test_shapes::{bumpy, deformed, dumbbell, ellipsoid, horseshoe};
 use crate::{
-    Method, ParamError, ParamOptions, RelaxStart, SphericalParametrizer, Sweep, evaluate,
-    parametrize,
+    ConformalOptions, Method, ParamError, ParamOptions, RelaxOptions, RelaxStart,
+    SphericalParametrizer, Sweep, evaluate, parametrize,
 };
 
 fn icosphere_mesh(level: u32) -> SphereMesh {
@@ -99,7 +99,8 @@ fn conformal_and_tutte_have_no_flips_on_procedural_shapes() {
     ];
     for (name, mesh) in &meshes {
         for method in [Method::Conformal, Method::Tutte] {
-            let map = crate::parametrize_solving(mesh, &ParamOptions::with_method(method)).unwrap();
+            let map = crate::parametrize_solving(mesh, &ParamOptions::with_method(method).unwrap())
+                .unwrap();
             let r = &map.report;
             assert_eq!(r.quality.flipped_triangles, 0, "{name} {method}: {r:?}");
             assert!(r.quality.centroid_distance < 1e-6, "{name} {method}: {r:?}");
@@ -122,7 +123,7 @@ fn conformal_is_more_conformal_than_tutte() {
         .unwrap()
         .report
         .quality;
-    let tutte = parametrize(&mesh, &ParamOptions::with_method(Method::Tutte))
+    let tutte = parametrize(&mesh, &ParamOptions::with_method(Method::Tutte).unwrap())
         .unwrap()
         .report
         .quality;
@@ -143,10 +144,10 @@ fn south_pole_step_reduces_distortion() {
         .quality;
     let uncorrected = parametrize(
         &mesh,
-        &ParamOptions {
+        &ParamOptions::Conformal(ConformalOptions {
             south_fraction: 1.0,
-            ..ParamOptions::default()
-        },
+            ..ConformalOptions::default()
+        }),
     )
     .unwrap()
     .report
@@ -162,20 +163,18 @@ fn results_are_bit_identical_across_thread_counts() {
     let mesh = bumpy(3);
     for options in [
         ParamOptions::default(),
-        ParamOptions::with_method(Method::Tutte),
-        ParamOptions {
-            method: Method::Relax,
+        ParamOptions::with_method(Method::Tutte).unwrap(),
+        ParamOptions::Relax(RelaxOptions {
             sweep: Sweep::Jacobi,
             max_iters: 200,
-            ..ParamOptions::default()
-        },
-        ParamOptions::with_method(Method::Relax),
-        ParamOptions {
-            method: Method::Relax,
-            relax_start: RelaxStart::Multilevel,
+            ..RelaxOptions::default()
+        }),
+        ParamOptions::with_method(Method::Relax).unwrap(),
+        ParamOptions::Relax(RelaxOptions {
+            start: RelaxStart::Multilevel,
             max_iters: 200,
-            ..ParamOptions::default()
-        },
+            ..RelaxOptions::default()
+        }),
     ] {
         let run = |threads| {
             rayon::ThreadPoolBuilder::new()
@@ -190,7 +189,11 @@ fn results_are_bit_identical_across_thread_counts() {
                 .zip(b.iter())
                 .all(|(x, y)| x.to_bits() == y.to_bits())
         });
-        assert!(same, "{:?} differs between 1 and 2 threads", options.method);
+        assert!(
+            same,
+            "{:?} differs between 1 and 2 threads",
+            options.method()
+        );
     }
 }
 
@@ -198,13 +201,12 @@ fn results_are_bit_identical_across_thread_counts() {
 fn relax_converges_on_a_convex_shape_without_flips() {
     let mesh = ellipsoid(3);
     for sweep in [Sweep::GaussSeidel, Sweep::Jacobi] {
-        let options = ParamOptions {
-            method: Method::Relax,
+        let options = ParamOptions::Relax(RelaxOptions {
             sweep,
             max_iters: 5000,
             tolerance: 1e-6,
-            ..ParamOptions::default()
-        };
+            ..RelaxOptions::default()
+        });
         let map = parametrize(&mesh, &options).unwrap();
         let r = &map.report;
         assert!(r.diagnostics.converged, "{sweep:?}: {r:?}");
@@ -221,22 +223,21 @@ fn relax_converges_on_a_convex_shape_without_flips() {
 #[test]
 fn relax_with_default_options_ends_fold_free_where_the_central_start_folds() {
     let mesh = horseshoe(4);
-    let central = ParamOptions {
-        method: Method::Relax,
-        relax_start: RelaxStart::Central,
+    let central = ParamOptions::Relax(RelaxOptions {
+        start: RelaxStart::Central,
         max_iters: 20,
-        ..ParamOptions::default()
-    };
+        ..RelaxOptions::default()
+    });
     let folded = parametrize(&mesh, &central).unwrap().report;
     assert!(folded.quality.flipped_triangles > 0, "{folded:?}");
     assert!(!folded.diagnostics.converged, "{folded:?}");
-    let r = parametrize(&mesh, &ParamOptions::with_method(Method::Relax))
+    let r = parametrize(&mesh, &ParamOptions::with_method(Method::Relax).unwrap())
         .unwrap()
         .report;
     assert_eq!(r.quality.flipped_triangles, 0, "{r:?}");
     assert!(r.diagnostics.converged, "{r:?}");
-    assert!(r.diagnostics.final_change <= ParamOptions::default().tolerance);
-    assert!(r.iterations >= 1 && r.iterations < ParamOptions::default().max_iters);
+    assert!(r.diagnostics.final_change <= RelaxOptions::default().tolerance);
+    assert!(r.iterations >= 1 && r.iterations < RelaxOptions::default().max_iters);
 }
 
 #[test]
@@ -245,13 +246,12 @@ fn relax_capped_with_flips_left_is_not_converged() {
     // keep the run going until the cap.
     let mesh = horseshoe(4);
     for start in [RelaxStart::Central, RelaxStart::Multilevel] {
-        let options = ParamOptions {
-            method: Method::Relax,
-            relax_start: start,
+        let options = ParamOptions::Relax(RelaxOptions {
+            start,
             max_iters: 5,
             tolerance: 1.0,
-            ..ParamOptions::default()
-        };
+            ..RelaxOptions::default()
+        });
         let r = parametrize(&mesh, &options).unwrap().report;
         if r.quality.flipped_triangles > 0 {
             assert_eq!(r.iterations, 5, "{start}: {r:?}");
@@ -260,13 +260,12 @@ fn relax_capped_with_flips_left_is_not_converged() {
             assert!(r.diagnostics.converged, "{start}: {r:?}");
         }
     }
-    let options = ParamOptions {
-        method: Method::Relax,
-        relax_start: RelaxStart::Central,
+    let options = ParamOptions::Relax(RelaxOptions {
+        start: RelaxStart::Central,
         max_iters: 5,
         tolerance: 1.0,
-        ..ParamOptions::default()
-    };
+        ..RelaxOptions::default()
+    });
     let r = parametrize(&mesh, &options).unwrap().report;
     assert!(r.quality.flipped_triangles > 0, "{r:?}");
     assert!(!r.diagnostics.converged, "{r:?}");
@@ -275,12 +274,11 @@ fn relax_capped_with_flips_left_is_not_converged() {
 #[test]
 fn relax_reports_unconverged_runs_honestly() {
     let mesh = dumbbell(3);
-    let options = ParamOptions {
-        method: Method::Relax,
+    let options = ParamOptions::Relax(RelaxOptions {
         max_iters: 3,
         tolerance: 0.0,
-        ..ParamOptions::default()
-    };
+        ..RelaxOptions::default()
+    });
     let r = parametrize(&mesh, &options).unwrap().report;
     assert_eq!(r.iterations, 3);
     assert!(!r.diagnostics.converged);
@@ -296,12 +294,11 @@ fn relax_reports_unconverged_runs_honestly() {
 #[test]
 fn eta_zero_leaves_the_central_projection() {
     let mesh = icosphere_mesh(2);
-    let options = ParamOptions {
-        method: Method::Relax,
-        relax_start: RelaxStart::Central,
+    let options = ParamOptions::Relax(RelaxOptions {
+        start: RelaxStart::Central,
         eta: 0.0,
-        ..ParamOptions::default()
-    };
+        ..RelaxOptions::default()
+    });
     let map = parametrize(&mesh, &options).unwrap();
     assert!(map.report.diagnostics.converged);
     assert_eq!(map.report.iterations, 1);
@@ -319,31 +316,31 @@ fn invalid_options_are_named() {
     let mesh = icosphere_mesh(1);
     for (options, name) in [
         (
-            ParamOptions {
+            ParamOptions::Relax(RelaxOptions {
                 eta: 1.5,
-                ..ParamOptions::default()
-            },
+                ..RelaxOptions::default()
+            }),
             "eta",
         ),
         (
-            ParamOptions {
+            ParamOptions::Relax(RelaxOptions {
                 eta: f64::NAN,
-                ..ParamOptions::default()
-            },
+                ..RelaxOptions::default()
+            }),
             "eta",
         ),
         (
-            ParamOptions {
+            ParamOptions::Relax(RelaxOptions {
                 tolerance: -1.0,
-                ..ParamOptions::default()
-            },
+                ..RelaxOptions::default()
+            }),
             "tolerance",
         ),
         (
-            ParamOptions {
+            ParamOptions::Conformal(ConformalOptions {
                 south_fraction: 0.0,
-                ..ParamOptions::default()
-            },
+                ..ConformalOptions::default()
+            }),
             "south_fraction",
         ),
     ] {
@@ -371,11 +368,7 @@ fn external_sphere_is_normalised_checked_and_measured() {
         soup.positions.iter().map(|p| p * 2.0).collect(),
         soup.triangles.clone(),
     );
-    let options = ParamOptions {
-        method: Method::External,
-        external_sphere: Some(scaled.clone()),
-        ..ParamOptions::default()
-    };
+    let options = ParamOptions::External(scaled.clone());
     let map = parametrize(&mesh, &options).unwrap();
     assert_eq!(map.report.method, Method::External);
     assert_eq!(map.report.quality.flipped_triangles, 0);
@@ -433,7 +426,7 @@ fn external_sphere_is_normalised_checked_and_measured() {
     let err = crate::parametrize_external(&mesh, &origin).unwrap_err();
     assert!(err.to_string().contains("vertex 9"), "{err}");
     assert_eq!(
-        parametrize(&mesh, &ParamOptions::with_method(Method::External)),
+        ParamOptions::with_method(Method::External),
         Err(ParamError::MissingExternalSphere)
     );
 }
@@ -483,7 +476,7 @@ fn smallest_closed_meshes_do_not_panic() {
     );
     let tetra = SphereMesh::from_soup(tetra).unwrap();
     for method in [Method::Conformal, Method::Tutte, Method::Relax] {
-        let map = parametrize(&tetra, &ParamOptions::with_method(method)).unwrap();
+        let map = parametrize(&tetra, &ParamOptions::with_method(method).unwrap()).unwrap();
         assert_eq!(map.positions.len(), 4);
         assert!(
             map.positions.iter().all(|p| (p.norm() - 1.0).abs() < 1e-9),

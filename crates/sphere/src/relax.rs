@@ -57,7 +57,7 @@ use empiq_mesh::Vec3;
 use rayon::prelude::*;
 
 use crate::pattern::MeshPattern;
-use crate::{RelaxStart, Sweep};
+use crate::{RelaxOptions, RelaxStart, Sweep};
 use empiq_mesh::sums::{chunked_sum_of, chunked_sum_vec3};
 
 /// Sweeps between spread samples.
@@ -70,21 +70,6 @@ pub(crate) const COARSEST_VERTICES: usize = 200;
 pub(crate) const COARSEST_MAX_SWEEPS: usize = 2000;
 /// Sweep cap on the other coarse levels (they start from a prolongation).
 pub(crate) const COARSE_SWEEPS: usize = 50;
-
-/// Options of one relaxation run.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct RelaxParams {
-    /// Damping η.
-    pub eta: f64,
-    /// Update order.
-    pub sweep: Sweep,
-    /// Sweep cap on the mesh itself.
-    pub max_iters: usize,
-    /// Change threshold of the stopping rule.
-    pub tolerance: f64,
-    /// Starting point.
-    pub start: RelaxStart,
-}
 
 /// Result of the relaxation.
 pub(crate) struct RelaxOutput {
@@ -295,7 +280,7 @@ fn recentre(current: &mut [Vec3], previous: &mut [Vec3]) -> f64 {
 }
 
 /// Relaxes a coarse level until its change is at most `tolerance` or its cap.
-fn relax_level(current: &mut [Vec3], rings: &Rings, params: &RelaxParams, coarsest: bool) {
+fn relax_level(current: &mut [Vec3], rings: &Rings, params: &RelaxOptions, coarsest: bool) {
     let mut previous = current.to_vec();
     let cap = if coarsest {
         COARSEST_MAX_SWEEPS
@@ -335,7 +320,7 @@ fn prolong(fine: &Rings, step: &Coarsening, coarse_points: &[Vec3]) -> Vec<Vec3>
 
 /// The multilevel start: relax the hierarchy from the coarsest level down
 /// and return the prolongation onto the mesh's own vertices.
-fn multilevel_start(positions: &[Vec3], fine: &Rings, params: &RelaxParams) -> Vec<Vec3> {
+fn multilevel_start(positions: &[Vec3], fine: &Rings, params: &RelaxOptions) -> Vec<Vec3> {
     let mut steps: Vec<Coarsening> = Vec::new();
     let identity: Vec<u32> = (0..fine.len() as u32).collect();
     loop {
@@ -378,7 +363,7 @@ pub(crate) fn relax(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     pattern: &MeshPattern,
-    params: &RelaxParams,
+    params: &RelaxOptions,
     initial: Option<Vec<Vec3>>,
 ) -> RelaxOutput {
     let rings = Rings::of_pattern(pattern);

@@ -546,7 +546,7 @@ fn decomposition_figures(s: &mut Sample, d: &empiquency::emd::Decomposition) {
 fn kriging_crosscheck_david(runs: usize) -> Result<Sample> {
     let (mesh, sphere, x) = decomposition_input(load_validated(DAVID)?)?;
     let options = EmdOptions {
-        envelope: EnvelopeKind::KrigingLinear,
+        envelope: EnvelopeKind::KrigingLinear.into(),
         stop: StopRule::Fixed(10),
         max_imfs: 11,
         imf_stop: ImfStop::Extrema,
@@ -590,8 +590,8 @@ fn decompose_default_lion(runs: usize) -> Result<Sample> {
     };
     s.figure(
         "envelope",
-        d.options.envelope.name(),
-        d.options.envelope.name(),
+        d.options.envelope.kind().name(),
+        d.options.envelope.kind().name(),
     );
     decomposition_figures(&mut s, &d);
     Ok(s)
@@ -818,13 +818,22 @@ fn sift_rate_of(
     let mesh = validated(with_noise(subdivided(corpus_soup(relative)?, subdivisions)))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
     let background = (solver == BiharmonicSolver::Coarse).then(|| {
-        CoarseDomain::new(&mesh, &sphere, EmdOptions::default().laplacian, BACKGROUND)
-            .background_len()
+        CoarseDomain::new(
+            &mesh,
+            &sphere,
+            empiq_emd::LaplacianKind::default(),
+            BACKGROUND,
+        )
+        .background_len()
     });
     let options = EmdOptions {
+        envelope: empiq_emd::BiharmonicOptions {
+            solver,
+            ..Default::default()
+        }
+        .into(),
         stop: StopRule::Fixed(sifts),
         max_imfs: 1,
-        solver,
         ..EmdOptions::default()
     };
     let (seconds, d) = timed(1, || {
@@ -910,7 +919,7 @@ fn accuracy_against_direct<E: Envelope>(
     let exact_op = std::sync::Arc::new(BiharmonicOperator::new(
         sphere,
         mesh.triangles(),
-        EmdOptions::default().laplacian,
+        empiq_emd::LaplacianKind::default(),
         "sphere",
     )?);
     let exact = [0, 1].map(|_| Biharmonic::new(exact_op.clone(), 2));
@@ -1010,7 +1019,7 @@ fn scale_accuracy_134k(_runs: usize) -> Result<Sample> {
     let fast_op = std::sync::Arc::new(IterativeOperator::new(
         &sphere,
         mesh.triangles(),
-        EmdOptions::default().laplacian,
+        empiq_emd::LaplacianKind::default(),
         "sphere",
     )?);
     let engines = [0, 1].map(|_| BiharmonicCg::new(fast_op.clone()));
@@ -1038,7 +1047,7 @@ fn scale_accuracy_coarse_134k(_runs: usize) -> Result<Sample> {
     let domain = std::sync::Arc::new(CoarseDomain::new(
         &mesh,
         &sphere,
-        EmdOptions::default().laplacian,
+        empiq_emd::LaplacianKind::default(),
         BACKGROUND,
     ));
     let engines = [0, 1].map(|_| CoarseBiharmonic::new(domain.clone()));
@@ -1051,7 +1060,7 @@ fn scale_accuracy_coarse_134k(_runs: usize) -> Result<Sample> {
 fn coarse_accuracy_at_scale(relative: &str, subdivisions: u32, sifts: usize) -> Result<Sample> {
     let mesh = validated(with_noise(subdivided(corpus_soup(relative)?, subdivisions)))?;
     let (mesh, sphere, x) = decomposition_input(mesh)?;
-    let laplacian = EmdOptions::default().laplacian;
+    let laplacian = empiq_emd::LaplacianKind::default();
     let exact_op = std::sync::Arc::new(IterativeOperator::new(
         &sphere,
         mesh.triangles(),

@@ -138,11 +138,12 @@ fn emq_figures(s: &mut Sample, file: &EmqFile) {
     let sifts: u64 = channel.diagnostics.iter().map(|d| u64::from(d.sifts)).sum();
     s.figure("imfs", k, format!("{k} IMFs"));
     s.figure("sifts", sifts, format!("{sifts} sifts"));
-    s.figure(
-        "solver",
-        file.options.solver.name(),
-        format!("{} solver", file.options.solver),
-    );
+    let solver = file
+        .options
+        .envelope
+        .biharmonic()
+        .map_or("none", |b| b.solver.name());
+    s.figure("solver", solver, format!("{solver} solver"));
     if let Some(t) = channel.timings
         && sifts > 0
     {

@@ -8,11 +8,12 @@ use empiq_emd::{
 };
 use empiq_mesh::Vec3;
 use empiquency::job::{self, Options, Preset, SignalSource};
+use empiquency::overrides::EmdOverrides;
 
 use super::Context;
 use super::param::ParamArgs;
 use crate::emq_view;
-use crate::failure::Outcome;
+use crate::failure::{Failure, Outcome};
 use crate::load::MeshInput;
 use crate::output::print_json;
 use crate::pipeline;
@@ -84,51 +85,32 @@ pub struct EmdArgs {
 }
 
 impl EmdArgs {
-    /// The library options these flags select.
-    pub fn options(&self) -> EmdOptions {
-        let mut options = self
-            .preset
-            .map_or_else(EmdOptions::default, Preset::emd_options);
-        if let Some(e) = self.envelope {
-            options.envelope = e;
-        }
-        if let Some(d) = self.domain {
-            options.domain = d;
-        }
-        if let Some(l) = self.laplacian {
-            options.laplacian = l;
-        }
-        if let Some(s) = self.solver {
-            options.solver = s;
-        }
-        if let Some(s) = self.stop {
-            options.stop = s;
-        }
-        if let Some(n) = self.max_sifts {
-            options.max_sifts = n;
-        }
-        if let Some(n) = self.max_imfs {
-            options.max_imfs = n;
-        }
-        if let Some(rule) = self.imf_stop {
-            options.imf_stop = rule;
-        }
-        options.with_memory_limit(self.max_memory.unwrap_or_else(job::default_memory_limit))
+    /// The library options these flags select (a biharmonic flag with another
+    /// envelope is refused).
+    pub fn options(&self) -> Result<EmdOptions, Failure> {
+        let overrides = EmdOverrides {
+            envelope: self.envelope,
+            domain: self.domain,
+            laplacian: self.laplacian,
+            solver: self.solver,
+            stop: self.stop,
+            max_sifts: self.max_sifts,
+            max_imfs: self.max_imfs,
+            imf_stop: self.imf_stop,
+            max_memory: self.max_memory,
+        };
+        overrides.options(self.preset).map_err(Failure::invalid)
     }
 
     /// The library's job options these flags, with the reading and
     /// parametrisation flags, select.
-    pub fn job_options(
-        &self,
-        input: &MeshInput,
-        param: &ParamArgs,
-    ) -> Result<Options, crate::failure::Failure> {
+    pub fn job_options(&self, input: &MeshInput, param: &ParamArgs) -> Result<Options, Failure> {
         Ok(Options {
             read: input.options(),
             param: param.options_with(self.preset)?,
             signal: self.signal.clone(),
             centre: self.centre,
-            emd: self.options(),
+            emd: self.options()?,
             preset: self.preset,
         })
     }

@@ -4,7 +4,8 @@
 use std::path::PathBuf;
 
 use empiq_io::WriteOptions;
-use empiq_sphere::{Method, ParamOptions, ParamReport, RelaxStart, Sweep};
+use empiq_sphere::{Method, ParamOptions, ParamReport, RelaxStart};
+use empiquency::overrides::ParamOverrides;
 
 use super::Context;
 use crate::failure::{Failure, Outcome};
@@ -41,20 +42,20 @@ pub struct ParamArgs {
     /// conformal (default: fast FLASH map, Tutte fallback; relax under --preset paper), relax (the paper's), tutte, external.
     #[arg(long)]
     pub method: Option<Method>,
-    /// relax: damping eta in [0, 1].
-    #[arg(long, default_value_t = 0.5)]
-    pub eta: f64,
-    /// relax: maximum number of sweeps; a run that reaches it with flipped
-    /// triangles left is reported as not converged.
-    #[arg(long, default_value_t = 2000)]
-    pub max_iters: usize,
+    /// relax: damping eta in [0, 1] (default 0.5).
+    #[arg(long)]
+    pub eta: Option<f64>,
+    /// relax: maximum number of sweeps (default 2000); a run that reaches it
+    /// with flipped triangles left is reported as not converged.
+    #[arg(long)]
+    pub max_iters: Option<usize>,
     /// relax: parallel Jacobi sweeps instead of the paper's Gauss-Seidel.
     #[arg(long)]
     pub jacobi: bool,
     /// relax: starting point: tutte (default, fold-free), central (projection
     /// around the centroid) or multilevel (central, relaxed on coarser graphs first).
-    #[arg(long, default_value = "tutte", value_name = "START")]
-    pub relax_start: RelaxStart,
+    #[arg(long, value_name = "START")]
+    pub relax_start: Option<RelaxStart>,
     /// external: the sphere mesh to use (same vertex count and faces).
     #[arg(long, value_name = "SPHERE")]
     pub sphere: Option<PathBuf>,
@@ -67,28 +68,22 @@ impl ParamArgs {
     }
 
     /// Validated parametrisation options, with the method of `preset` unless
-    /// `--method` is given.
+    /// `--method` or `--sphere` is given (a relaxation flag with another
+    /// method is refused).
     pub fn options_with(&self, preset: Option<Preset>) -> Result<ParamOptions, Failure> {
-        let method = self
-            .method
-            .or(preset.map(Preset::method))
-            .unwrap_or(Method::Conformal);
-        let mut options = ParamOptions::with_method(method);
-        options.eta = self.eta;
-        options.max_iters = self.max_iters;
-        options.relax_start = self.relax_start;
-        options.sweep = if self.jacobi {
-            Sweep::Jacobi
-        } else {
-            Sweep::GaussSeidel
+        let sphere = match &self.sphere {
+            Some(path) => Some(empiq_io::read_mesh(path)?.soup),
+            None => None,
         };
-        if let Some(path) = &self.sphere {
-            options.method = Method::External;
-            options.external_sphere = Some(empiq_io::read_mesh(path)?.soup);
-        } else if method == Method::External {
-            return Err(Failure::invalid("--method external needs --sphere SPHERE"));
-        }
-        Ok(options)
+        let overrides = ParamOverrides {
+            method: self.method,
+            eta: self.eta,
+            max_iters: self.max_iters,
+            jacobi: self.jacobi,
+            relax_start: self.relax_start,
+            sphere,
+        };
+        overrides.options(preset).map_err(Failure::invalid)
     }
 }
 
