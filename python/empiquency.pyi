@@ -124,6 +124,9 @@ def decompose(
     relax_start: Optional[str] = None,
     sphere: Optional[_Points] = None,
     preset: Optional[str] = None,
+    ensemble: Optional[str] = None,
+    seed: Optional[int] = None,
+    ensemble_noise: Optional[str] = None,
     threads: Optional[int] = None,
     progress: Optional[Callable[[int, int, int], object]] = None,
 ) -> Decomposition:

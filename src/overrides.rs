@@ -8,7 +8,8 @@
 //! ignoring it. Both front ends do that here, with the same words.
 
 use empiq_emd::{
-    BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, ImfStop, LaplacianKind, StopRule,
+    BiharmonicSolver, Domain, EmdOptions, EnsembleOptions, EnvelopeKind, ImfStop, LaplacianKind,
+    NoiseDensity, StopRule,
 };
 use empiq_mesh::TriangleSoup;
 use empiq_sphere::{Method, ParamOptions, RelaxOptions, RelaxStart, Sweep};
@@ -43,6 +44,12 @@ pub struct EmdOverrides {
     pub imf_stop: Option<ImfStop>,
     /// The memory limit in bytes (default [`default_memory_limit`]).
     pub max_memory: Option<u64>,
+    /// A noise-assisted decomposition (method, trials and noise level).
+    pub ensemble: Option<EnsembleOptions>,
+    /// The ensemble's seed (default [`empiq_emd::DEFAULT_SEED`]).
+    pub seed: Option<u64>,
+    /// How the ensemble's noise is spread (default per vertex).
+    pub noise_density: Option<NoiseDensity>,
 }
 
 impl EmdOverrides {
@@ -77,6 +84,25 @@ impl EmdOverrides {
         options.max_sifts = self.max_sifts.unwrap_or(options.max_sifts);
         options.max_imfs = self.max_imfs.unwrap_or(options.max_imfs);
         options.imf_stop = self.imf_stop.unwrap_or(options.imf_stop);
+        options.ensemble = match self.ensemble {
+            Some(ensemble) => Some(EnsembleOptions {
+                seed: self.seed.unwrap_or(ensemble.seed),
+                density: self.noise_density.unwrap_or(ensemble.density),
+                ..ensemble
+            }),
+            None => {
+                let given = given(&[
+                    (self.seed.is_some(), "seed"),
+                    (self.noise_density.is_some(), "ensemble-noise"),
+                ]);
+                if !given.is_empty() {
+                    return Err(OptionError(format!(
+                        "{given} set a noise-assisted decomposition: give ensemble too"
+                    )));
+                }
+                None
+            }
+        };
         Ok(options.with_memory_limit(self.max_memory.unwrap_or_else(default_memory_limit)))
     }
 }
@@ -207,6 +233,33 @@ mod tests {
         assert_eq!(
             o.envelope.dense().unwrap().max_extrema,
             empiq_emd::dense_extrema_within(1 << 20)
+        );
+    }
+
+    #[test]
+    fn the_seed_and_the_noise_density_go_with_an_ensemble() {
+        let e = EmdOverrides {
+            seed: Some(7),
+            ..EmdOverrides::default()
+        }
+        .options(None)
+        .unwrap_err();
+        assert_eq!(
+            e.0,
+            "seed set a noise-assisted decomposition: give ensemble too"
+        );
+        let o = EmdOverrides {
+            ensemble: Some("ceemdan:20:0.1".parse().unwrap()),
+            seed: Some(7),
+            noise_density: Some(NoiseDensity::Area),
+            ..EmdOverrides::default()
+        }
+        .options(None)
+        .unwrap();
+        let ensemble = o.ensemble.unwrap();
+        assert_eq!(
+            (ensemble.trials, ensemble.seed, ensemble.density),
+            (20, 7, NoiseDensity::Area)
         );
     }
 

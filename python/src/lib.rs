@@ -451,7 +451,7 @@ fn signal_source<'py>(py: Python<'py>, signal: &Bound<'py, PyAny>) -> PyResult<S
     v, f=None, *, signal=None, centre=None, envelope=None, domain=None, envelope_laplacian=None,
     solver=None, stop=None, max_sifts=None, max_imfs=None, imf_stop=None, max_memory=None,
     method=None, eta=None, max_iters=None, jacobi=false, relax_start=None, sphere=None,
-    preset=None, threads=None, progress=None
+    preset=None, ensemble=None, seed=None, ensemble_noise=None, threads=None, progress=None
 ))]
 // One argument per Python keyword, as the command line's flags.
 #[allow(clippy::too_many_arguments)]
@@ -477,6 +477,9 @@ fn decompose<'py>(
     relax_start: Option<&str>,
     sphere: Option<&Bound<'py, PyAny>>,
     preset: Option<&str>,
+    ensemble: Option<&str>,
+    seed: Option<u64>,
+    ensemble_noise: Option<&str>,
     threads: Option<usize>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Decomposition> {
@@ -520,6 +523,9 @@ fn decompose<'py>(
         max_imfs,
         imf_stop: parse_keyword(imf_stop)?,
         max_memory,
+        ensemble: parse_keyword(ensemble)?,
+        seed,
+        noise_density: parse_keyword(ensemble_noise)?,
     };
     options.emd = overrides.options(preset).map_err(option_error)?;
     let mut interrupt: Option<PyErr> = None;

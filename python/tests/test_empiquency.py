@@ -158,6 +158,19 @@ def test_xyz_channels_have_their_own_imfs(planet_small):
     assert np.abs(d.reconstruct() - V).max() <= 1e-12 * np.abs(V).max()
 
 
+def test_an_ensemble_is_reproducible_from_its_seed_and_exactly_complete(planet_small):
+    V, F = emq.load_mesh(planet_small)
+    runs = [emq.decompose(V, F, ensemble="ceemdan:3:0.1", seed=seed, threads=t) for seed, t in [(4, 1), (4, 2), (5, 2)]]
+    ensemble = runs[0].info["options"]["ensemble"]
+    assert ensemble["method"] == "ceemdan" and ensemble["trials"] == 3 and ensemble["seed"] == 4
+    assert np.array_equal(runs[0].imfs, runs[1].imfs) and not np.array_equal(runs[0].imfs, runs[2].imfs)
+    radius = np.linalg.norm(V - np.asarray(runs[0].info["signal"]["centre"]), axis=1)
+    assert np.abs(runs[0].imfs.sum(axis=0) + runs[0].residual - radius).max() <= 1e-12 * radius.max()
+    assert all(imf["ensemble_spread"] >= 0 for imf in runs[0].info["channels"][0]["imfs"])
+    with pytest.raises(emq.OptionError, match="give ensemble too"):
+        emq.decompose(V, F, seed=3)
+
+
 def test_values_signal_and_options_by_their_command_line_names(planet_small):
     V, F = emq.load_mesh(planet_small)
     height = V[:, 2].copy()

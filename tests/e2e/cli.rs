@@ -291,6 +291,87 @@ fn the_iterative_and_coarse_solvers_run_and_are_recorded() {
 }
 
 #[test]
+fn an_ensemble_decomposition_is_recorded_as_format_2_and_reconstructs_the_input() {
+    let dir = temp_dir("ensemble");
+    let input = data("planet.obj");
+    let emq = dir.join("c.emq");
+    let emq = emq.to_str().unwrap();
+    let decompose = |seed: &str| {
+        let out = empiq(&[
+            "decompose",
+            &input,
+            "-o",
+            emq,
+            "--ensemble",
+            "ceemdan:4:0.1",
+            "--seed",
+            seed,
+            "--ensemble-noise",
+            "area",
+            "--json",
+            "-q",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        (summary, std::fs::read(emq).unwrap())
+    };
+    let (summary, bytes) = decompose("3");
+    let ensemble = &summary["options"]["ensemble"];
+    assert_eq!(ensemble["method"], "ceemdan", "{summary}");
+    assert_eq!(
+        (ensemble["trials"].as_u64(), ensemble["seed"].as_u64()),
+        (Some(4), Some(3))
+    );
+    assert_eq!(ensemble["noise_density"], "area");
+    let channel = &summary["channels"][0];
+    assert!(channel["imf_count"].as_u64().unwrap() >= 1, "{summary}");
+    assert!(channel["imfs"][0]["ensemble_spread"].as_f64().unwrap() > 0.0);
+    assert!(channel["reconstruction_error"].as_f64().unwrap() < 1e-9);
+    // Format 2.0 (bytes 8..12), so that 1.x readers refuse it.
+    assert_eq!(&bytes[8..12], &[2, 0, 0, 0]);
+    // The same seed gives the same decomposition (all but the seconds it took).
+    let (again, _) = decompose("3");
+    let without_time = |s: &serde_json::Value| {
+        let mut c = s["channels"][0].clone();
+        c.as_object_mut().unwrap().remove("seconds");
+        c
+    };
+    assert_eq!(without_time(&again), without_time(&summary));
+    let text = empiq(&["info", emq]);
+    assert!(
+        stdout(&text).contains("ensemble ceemdan:4:0.1 (seed 3, area noise)"),
+        "{}",
+        stdout(&text)
+    );
+    assert!(stdout(&text).contains("spread"), "{}", stdout(&text));
+    let rebuilt = dir.join("rebuilt.obj");
+    let out = empiq(&["reconstruct", emq, "-o", rebuilt.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    // A seed alone, or a bad ensemble, is refused.
+    let out = empiq(&["decompose", &input, "-o", emq, "--seed", "3"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("give ensemble too"),
+        "{}",
+        stderr(&out)
+    );
+    let out = empiq(&[
+        "decompose",
+        &input,
+        "-o",
+        emq,
+        "--ensemble",
+        "ceemdan:0:0.1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("at least 1 trial"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
 fn a_flag_the_chosen_envelope_or_method_does_not_take_is_refused() {
     let dir = temp_dir("refused-flags");
     let input = data("planet.obj");

@@ -67,7 +67,7 @@ pub fn print_summary(file: &EmqFile) {
         (
             "options",
             format!(
-                "{}envelope {}{}, stop {}, max {} sifts, max {} IMFs, IMF extraction rule {}",
+                "{}envelope {}{}, stop {}, max {} sifts, max {} IMFs, IMF extraction rule {}{}",
                 file.preset
                     .as_deref()
                     .map_or_else(String::new, |p| format!("preset {p}: ")),
@@ -81,7 +81,11 @@ pub fn print_summary(file: &EmqFile) {
                 o.stop,
                 o.max_sifts,
                 o.max_imfs,
-                o.imf_stop
+                o.imf_stop,
+                o.ensemble.map_or_else(String::new, |e| format!(
+                    ", ensemble {e} (seed {}, {} noise)",
+                    e.seed, e.density
+                ))
             ),
         ),
         (
@@ -109,9 +113,29 @@ pub fn print_summary(file: &EmqFile) {
         if let Some(fallback) = &c.fallback {
             println!("  note: {fallback}");
         }
+        if let Some(e) = o.ensemble {
+            println!(
+                "  ensemble: {} trials of {} with noise {} of the signal's standard deviation \
+                 ({} noise, seed {}); sifts are summed over the trials, extrema are of the \
+                 ensemble's IMFs",
+                e.trials, e.method, e.noise, e.density, e.seed
+            );
+        }
         println!(
-            "  {:>4} {:>6} {:<16} {:>15} {:>15} {:>11} {:>11} {:>8}",
-            "IMF", "sifts", "stop", "extrema first", "extrema last", "RMS", "energy", "share"
+            "  {:>4} {:>6} {:<16} {:>15} {:>15} {:>11} {:>11} {:>8}{}",
+            "IMF",
+            "sifts",
+            "stop",
+            "extrema first",
+            "extrema last",
+            "RMS",
+            "energy",
+            "share",
+            if c.ensemble_spread.is_some() {
+                "      spread"
+            } else {
+                ""
+            }
         );
         for (k, (d, share)) in c.diagnostics.iter().zip(&shares).enumerate() {
             let stop = if d.regularised {
@@ -119,8 +143,12 @@ pub fn print_summary(file: &EmqFile) {
             } else {
                 d.stop.to_string()
             };
+            let spread = c
+                .ensemble_spread
+                .as_ref()
+                .map_or_else(String::new, |s| format!(" {:>11.4e}", s[k]));
             println!(
-                "  {:>4} {:>6} {:<16} {:>15} {:>15} {:>11.4e} {:>11.4e} {:>7.2}%",
+                "  {:>4} {:>6} {:<16} {:>15} {:>15} {:>11.4e} {:>11.4e} {:>7.2}%{spread}",
                 k + 1,
                 d.sifts,
                 stop,

@@ -31,6 +31,18 @@ impl SiftProgress {
     /// `log2(maxima / 2)` IMFs remain, each taking the sifts per IMF seen so far.
     pub fn update(&self, p: &Progress) {
         let Some(bar) = &self.bar else { return };
+        if p.trials_done > 0 {
+            let stage = if p.imf == 0 {
+                "the noise's own decompositions".to_owned()
+            } else {
+                format!("IMF {}", p.imf)
+            };
+            bar.set_message(format!(
+                "ensemble, {stage}: {} trials done, {:.1} s",
+                p.trials_done, p.elapsed
+            ));
+            return;
+        }
         let remaining_imfs = (p.maxima.max(2) as f64 / 2.0).log2().max(0.0);
         let sifts_per_imf = if p.imf > 1 {
             p.sifts_done as f64 / (p.imf - 1) as f64

@@ -25,6 +25,10 @@
 //! Determinism: every reduction runs over fixed chunks ([`crate::numeric`]); envelopes
 //! are deterministic by contract; so output bits do not depend on the rayon pool.
 
+mod ensemble;
+
+pub use ensemble::EnsembleReport;
+
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
@@ -138,6 +142,9 @@ pub struct Decomposition {
     /// Why the decomposition ran on another domain than the options asked for, when
     /// it did (the parameter sphere's operator was singular); `None` otherwise.
     pub fallback: Option<String>,
+    /// The spread across trials of a noise-assisted decomposition
+    /// ([`EmdOptions::ensemble`]); `None` for plain EMD.
+    pub ensemble: Option<EnsembleReport>,
 }
 
 impl Decomposition {
@@ -215,12 +222,17 @@ pub struct Progress {
     pub elapsed: f64,
     /// Sifts per second so far (0 before the first sift completes).
     pub sift_rate: f64,
+    /// For an ensemble: the trials finished of stage `imf` (0 being the
+    /// noise's own decompositions), reported after each batch of trials; 0 for
+    /// plain EMD.
+    pub trials_done: u32,
 }
 
 /// A reusable decomposer: holds the mesh graph, the envelope engines and their
 /// factorisations, so several signals (xyz channels) share the setup cost.
 pub struct Decomposer {
-    adjacency: Adjacency,
+    /// The 1-ring graph, shared with an ensemble's trials.
+    adjacency: Arc<Adjacency>,
     options: EmdOptions,
     upper: Box<dyn Envelope>,
     lower: Box<dyn Envelope>,
@@ -238,6 +250,8 @@ pub struct Decomposer {
     /// Raised by another thread to stop the decomposition at its next sift
     /// ([`Decomposer::set_cancel_flag`]).
     cancel: Option<Arc<AtomicBool>>,
+    /// Per-vertex scales of an ensemble's noise when it is white per unit area.
+    noise_scale: Option<Arc<Vec<f64>>>,
 }
 
 /// The sphere's vectors, one per vertex of the mesh. `SpherePositions` holds
@@ -442,7 +456,11 @@ impl Decomposer {
     ) -> Result<Self, EmdError> {
         let start = Instant::now();
         options.validate()?;
-        let adjacency = Adjacency::from_mesh(mesh);
+        let adjacency = Arc::new(Adjacency::from_mesh(mesh));
+        let noise_scale = options
+            .ensemble
+            .filter(|e| e.density == crate::options::NoiseDensity::Area)
+            .map(|_| Arc::new(ensemble::area_scales(mesh)));
         Ok(Self {
             adjacency,
             options: options.clone(),
@@ -454,6 +472,7 @@ impl Decomposer {
             fallback: None,
             solver_choice: None,
             cancel: None,
+            noise_scale,
         })
     }
 
@@ -535,6 +554,9 @@ impl Decomposer {
         x: &[f64],
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<Decomposition, EmdError> {
+        if let Some(ensemble) = self.options.ensemble {
+            return self.run_ensemble(x, ensemble, progress);
+        }
         match self.run_once(x, progress) {
             Err(EmdError::SolverFailed {
                 envelope: EnvelopeKind::Biharmonic,
@@ -675,6 +697,7 @@ impl Decomposer {
                     } else {
                         0.0
                     },
+                    trials_done: 0,
                 });
 
                 if self
@@ -813,6 +836,7 @@ impl Decomposer {
             options: opts,
             timings: times,
             fallback: self.fallback.clone(),
+            ensemble: None,
         })
     }
 }

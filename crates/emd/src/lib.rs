@@ -39,8 +39,8 @@ mod solver;
 mod solver_plan;
 
 pub use decompose::{
-    Decomposer, Decomposition, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress, StopReason,
-    decompose, decompose_signal, envelope_pair, find_extrema, weighted_sum,
+    Decomposer, Decomposition, EnsembleReport, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress,
+    StopReason, decompose, decompose_signal, envelope_pair, find_extrema, weighted_sum,
 };
 pub use envelope::{Envelope, EnvelopeFit};
 pub use error::{EmdError, ParseOptionError};
@@ -48,8 +48,9 @@ pub use extrema::{Extrema, ExtremaCount};
 pub use numeric::acos_fast;
 pub use options::{
     BiharmonicOptions, BiharmonicSolver, DEFAULT_MAX_DENSE_EXTREMA, DEFAULT_MAX_SOLVER_MEMORY,
-    DEFAULT_STOP, DenseOptions, Domain, EmdOptions, EnvelopeKind, EnvelopeOptions, ImfStop,
-    LaplacianKind, RillingThresholds, StopRule,
+    DEFAULT_SEED, DEFAULT_STOP, DenseOptions, Domain, EmdOptions, EnsembleMethod, EnsembleOptions,
+    EnvelopeKind, EnvelopeOptions, ImfStop, LaplacianKind, NoiseDensity, RillingThresholds,
+    StopRule,
 };
 pub use signal::{Channel, Signal, SignalGeometry};
 pub use solver_plan::{

@@ -201,6 +201,126 @@ option_names!(ImfStop, "IMF stopping rule", {
     Extrema => "extrema",
 });
 
+/// Which noise-assisted decomposition an ensemble runs (docs/EMD.md, "Ensembles").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum EnsembleMethod {
+    /// Ensemble EMD (Wu & Huang 2009): each trial decomposes the signal plus its own
+    /// white noise; the IMFs and the residual are the trials' means, so they sum
+    /// to the signal only up to the mean noise left in them (reported, not hidden).
+    Eemd,
+    /// Complete EEMD with adaptive noise, improved (Colominas, Schlotthauer &
+    /// Torres 2014): stage k adds every trial's own k-th noise mode to the
+    /// remainder and averages the local means; exactly complete.
+    Ceemdan,
+}
+
+option_names!(EnsembleMethod, "ensemble method", {
+    Eemd => "eemd",
+    Ceemdan => "ceemdan",
+});
+
+/// How the ensemble's white noise is spread over the mesh.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum NoiseDensity {
+    /// The same variance at every vertex (the default, as in 1-D EMD, where samples
+    /// are evenly spaced).
+    #[default]
+    Vertex,
+    /// White per unit area: each vertex's variance is inversely proportional to
+    /// its area (a third of its faces' areas on the surface), so that a badly
+    /// graded mesh gets no more noise where its vertices are dense.
+    Area,
+}
+
+option_names!(NoiseDensity, "noise density", {
+    Vertex => "vertex",
+    Area => "area",
+});
+
+/// The seed of an ensemble's noise unless one is given.
+pub const DEFAULT_SEED: u64 = 2009;
+
+/// A noise-assisted decomposition: the method, its trials and their noise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnsembleOptions {
+    /// EEMD or CEEMDAN.
+    pub method: EnsembleMethod,
+    /// Noise realisations, at least 1.
+    pub trials: u32,
+    /// The noise's standard deviation relative to the signal's (for example 0.2).
+    pub noise: f64,
+    /// Keys the noise generator with the trial index (docs/EMD.md, "Ensembles").
+    pub seed: u64,
+    /// How the noise is spread over the mesh.
+    pub density: NoiseDensity,
+}
+
+impl EnsembleOptions {
+    /// Checks the trial count and the noise level.
+    pub fn validate(&self) -> Result<(), EmdError> {
+        let bad = |detail: String| {
+            Err(EmdError::InvalidOption {
+                name: "ensemble",
+                detail,
+            })
+        };
+        if self.trials == 0 {
+            return bad("needs at least 1 trial".to_owned());
+        }
+        if !(self.noise.is_finite() && self.noise > 0.0) {
+            return bad(format!("noise {} must be finite and positive", self.noise));
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for EnsembleOptions {
+    /// `METHOD:TRIALS:NOISE`, as `--ensemble` takes it (the seed and the
+    /// density are separate settings).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}:{}", self.method, self.trials, self.noise)
+    }
+}
+
+impl FromStr for EnsembleOptions {
+    type Err = ParseOptionError;
+    /// `eemd:TRIALS:NOISE` or `ceemdan:TRIALS:NOISE`, with the default seed
+    /// and density.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let err = |detail: String| ParseOptionError {
+            what: "ensemble",
+            input: s.to_owned(),
+            detail,
+        };
+        let syntax = "expected eemd:TRIALS:NOISE or ceemdan:TRIALS:NOISE, e.g. ceemdan:50:0.2";
+        let parts: Vec<&str> = s.split(':').collect();
+        let [method, trials, noise] = parts.as_slice() else {
+            return Err(err(syntax.to_owned()));
+        };
+        let method: EnsembleMethod = method
+            .parse()
+            .map_err(|e: ParseOptionError| err(e.detail))?;
+        let trials: u32 = trials.trim().parse().map_err(|e| {
+            err(format!(
+                "trials {trials:?} is not a whole number ({e}); {syntax}"
+            ))
+        })?;
+        let noise: f64 = noise
+            .trim()
+            .parse()
+            .map_err(|e| err(format!("noise {noise:?} is not a number ({e}); {syntax}")))?;
+        let options = Self {
+            method,
+            trials,
+            noise,
+            seed: DEFAULT_SEED,
+            density: NoiseDensity::default(),
+        };
+        options.validate().map_err(|e| err(e.to_string()))?;
+        Ok(options)
+    }
+}
+
 /// Thresholds of Rilling, Flandrin & Gonçalvès (2003) on σ = |mean| / amplitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RillingThresholds {
@@ -520,6 +640,8 @@ pub struct EmdOptions {
     /// determinism contract: for a fixed value the output is bit-identical whatever the
     /// size of the rayon pool; 1 means sequential factorisations.
     pub solver_tasks: usize,
+    /// A noise-assisted decomposition instead of plain EMD (`None`, the default).
+    pub ensemble: Option<EnsembleOptions>,
 }
 
 /// The library's default [`BiharmonicOptions::max_memory`]: 4 GiB. The command line
@@ -539,6 +661,7 @@ impl Default for EmdOptions {
             max_imfs: 64,
             imf_stop: ImfStop::Coarser,
             solver_tasks: 2,
+            ensemble: None,
         }
     }
 }
@@ -586,6 +709,9 @@ impl EmdOptions {
         positive("max_sifts", u64::from(self.max_sifts))?;
         positive("max_imfs", u64::from(self.max_imfs))?;
         positive("solver_tasks", self.solver_tasks as u64)?;
+        if let Some(ensemble) = &self.ensemble {
+            ensemble.validate()?;
+        }
         match self.envelope {
             EnvelopeOptions::KrigingLinear(d) | EnvelopeOptions::RbfCubic(d) => {
                 positive("max_dense_extrema", d.max_extrema as u64)?;

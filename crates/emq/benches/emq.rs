@@ -87,6 +87,7 @@ fn synthetic(v: usize, k: usize) -> EmqFile {
             signal_max_abs: 1.1,
             timings: None,
             fallback: None,
+            ensemble_spread: None,
         }],
         options: EmdOptions::default(),
         preset: None,

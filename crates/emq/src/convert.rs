@@ -8,9 +8,9 @@
 
 use empiq_emd::{
     BiharmonicOptions, BiharmonicSolver, Channel, DEFAULT_MAX_DENSE_EXTREMA, Decomposition,
-    DenseOptions, Domain, EmdOptions, EnvelopeKind, EnvelopeOptions, ExtremaCount, ImfDiagnostics,
-    ImfStop, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry, StopReason,
-    StopRule,
+    DenseOptions, Domain, EmdOptions, EnsembleOptions, EnvelopeKind, EnvelopeOptions, ExtremaCount,
+    ImfDiagnostics, ImfStop, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry,
+    StopReason, StopRule,
 };
 use empiq_mesh::{SphereMesh, SpherePositions, TriangleSoup, Vec3};
 use empiq_sphere::{
@@ -18,8 +18,8 @@ use empiq_sphere::{
 };
 
 use crate::wire::{
-    ChannelMeta, ExtremaMeta, FallbackMeta, ImfMeta, OptionsMeta, ParamDiagnosticsMeta,
-    QualityMeta, ReportMeta, SignalMeta, StopMeta, TimingsMeta,
+    ChannelMeta, EnsembleMeta, ExtremaMeta, FallbackMeta, ImfMeta, OptionsMeta,
+    ParamDiagnosticsMeta, QualityMeta, ReportMeta, SignalMeta, StopMeta, TimingsMeta,
 };
 use crate::{ChannelData, EmqError, EmqFile, Provenance, SignalDescriptor};
 
@@ -96,6 +96,7 @@ impl EmqFile {
                 signal_max_abs: d.signal_max_abs,
                 timings: Some(d.timings),
                 fallback: d.fallback.clone(),
+                ensemble_spread: d.ensemble.as_ref().map(|e| e.spread.clone()),
             });
         }
         Ok(EmqFile {
@@ -218,6 +219,12 @@ impl ChannelData {
             options: options.clone(),
             timings: self.timings.unwrap_or_default(),
             fallback: self.fallback.clone(),
+            ensemble: self
+                .ensemble_spread
+                .as_ref()
+                .map(|spread| empiq_emd::EnsembleReport {
+                    spread: spread.clone(),
+                }),
         }
     }
 }
@@ -315,6 +322,7 @@ pub(super) fn channel_to_wire(c: &ChannelData) -> ChannelMeta {
             total: t.total,
         }),
         fallback: c.fallback.clone(),
+        ensemble_spread: c.ensemble_spread.clone(),
     }
 }
 
@@ -349,6 +357,13 @@ pub(super) fn options_to_wire(o: &EmdOptions) -> OptionsMeta {
         preset: None,
         solver_tasks: count(o.solver_tasks),
         max_dense_extrema: count(DEFAULT_MAX_DENSE_EXTREMA),
+        ensemble: o.ensemble.map(|e| EnsembleMeta {
+            method: e.method.to_string(),
+            trials: e.trials,
+            noise: e.noise,
+            seed: e.seed,
+            density: e.density.to_string(),
+        }),
     }
 }
 
@@ -499,6 +514,16 @@ pub(super) fn channel_from_wire(
             total: t.total,
         }),
         fallback: c.fallback.clone(),
+        ensemble_spread: match &c.ensemble_spread {
+            Some(spread) if spread.len() != c.imfs.len() => {
+                return Err(format!(
+                    "channels[{index}].ensemble_spread has {} values for {} IMFs",
+                    spread.len(),
+                    c.imfs.len()
+                ));
+            }
+            other => other.clone(),
+        },
     })
 }
 
@@ -564,6 +589,22 @@ pub(super) fn options_from_wire(o: &OptionsMeta) -> Result<EmdOptions, String> {
                 .map_err(|e| format!("options.imf_stop: {e}"))?,
         },
         solver_tasks: size(o.solver_tasks, "options.solver_tasks")?,
+        ensemble: match &o.ensemble {
+            None => None,
+            Some(e) => Some(EnsembleOptions {
+                method: e
+                    .method
+                    .parse()
+                    .map_err(|e| format!("options.ensemble.method: {e}"))?,
+                trials: e.trials,
+                noise: e.noise,
+                seed: e.seed,
+                density: e
+                    .density
+                    .parse()
+                    .map_err(|e| format!("options.ensemble.density: {e}"))?,
+            }),
+        },
     };
     options.validate().map_err(|e| format!("options: {e}"))?;
     Ok(options)

@@ -24,8 +24,8 @@ use empiq_mesh::Vec3;
 use crate::convert::{channel_from_wire, options_from_wire, report_from_wire, signal_from_wire};
 use crate::encode::{CHUNK_BYTES, first_non_finite};
 use crate::layout::{
-    ENTRY_LEN, Entry, FORMAT_MAJOR, HEADER_CRC_COVERS, HEADER_LEN, MAGIC, SECTION_ALIGN,
-    SectionKind, field, u16_at, u32_at, u64_at,
+    ENSEMBLE_MAJOR, ENTRY_LEN, Entry, FORMAT_MAJOR, HEADER_CRC_COVERS, HEADER_LEN, MAGIC,
+    SECTION_ALIGN, SectionKind, field, u16_at, u32_at, u64_at,
 };
 use crate::wire::{Meta, SignalMeta};
 use crate::{EmqError, EmqFile};
@@ -203,7 +203,7 @@ impl<R: Read> Reader<'_, R> {
         if have >= field::MINOR + 2 {
             let major = u16_at(&head, field::MAJOR);
             let minor = u16_at(&head, field::MINOR);
-            if major != FORMAT_MAJOR {
+            if major != FORMAT_MAJOR && major != ENSEMBLE_MAJOR {
                 return Err(EmqError::UnsupportedVersion {
                     file: file.to_owned(),
                     major,

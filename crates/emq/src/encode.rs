@@ -33,8 +33,8 @@ enum Data<'a> {
 
 /// The sections in file order with their table entries (CRCs still zero).
 struct Plan<'a> {
-    /// The minor version the header states.
-    minor: u16,
+    /// The (major, minor) version the header states.
+    version: (u16, u16),
     entries: Vec<Entry>,
     data: Vec<Data<'a>>,
     payload_offset: u64,
@@ -273,7 +273,7 @@ fn plan<'a>(file: &'a EmqFile, target: &str) -> Result<Plan<'a>, EmqError> {
         end = offset + length;
     }
     Ok(Plan {
-        minor: layout::minor_for(file),
+        version: layout::version_for(file),
         entries,
         data,
         payload_offset,
@@ -330,7 +330,7 @@ fn write_plan<W: Write + Seek>(w: &mut W, plan: &Plan<'_>) -> std::io::Result<()
 
     let mut head = Vec::with_capacity(plan.payload_offset as usize);
     head.extend_from_slice(&layout::header_bytes(
-        plan.minor,
+        plan.version,
         plan.file_length,
         entries.len() as u32,
         payload.finalize(),

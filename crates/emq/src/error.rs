@@ -214,6 +214,6 @@ fn describe_version(major: u16) -> &'static str {
     if major == 0 {
         "version 0 does not exist; the header is damaged"
     } else {
-        "the file was written by a newer empiquency; this build reads format 1.x only (upgrade to read it)"
+        "the file was written by a newer empiquency; this build reads formats 1.x and 2.x (upgrade to read it)"
     }
 }

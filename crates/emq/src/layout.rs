@@ -13,11 +13,27 @@
 /// and the CR LF / EOF / LF sequence catch 7-bit and text-mode transfers (as PNG).
 pub const MAGIC: [u8; 8] = [0x89, b'E', b'M', b'Q', b'\r', b'\n', 0x1a, b'\n'];
 
-/// The major format version this build writes and reads.
+/// The major format version of plain decompositions, which this build writes
+/// and reads.
 pub const FORMAT_MAJOR: u16 = 1;
-/// The highest minor format version this build writes (it reads every 1.x). It
-/// writes the lowest minor that holds a file's contents (`minor_for`).
+/// The highest minor format version of major 1 this build writes (it reads
+/// every 1.x). It writes the lowest minor that holds a file's contents
+/// (`minor_for`).
 pub const FORMAT_MINOR: u16 = 4;
+/// The major version of noise-assisted decompositions (2.0): their IMFs and
+/// residual are ensemble means, not an exact sifting split, so a 1.x reader,
+/// which would take them as lossless, refuses them by their major version.
+pub const ENSEMBLE_MAJOR: u16 = 2;
+
+/// The (major, minor) version `file` is written as: 2.0 for an ensemble
+/// (which holds everything of 1.4), else 1.[`minor_for`].
+pub fn version_for(file: &crate::EmqFile) -> (u16, u16) {
+    if file.options.ensemble.is_some() {
+        (ENSEMBLE_MAJOR, 0)
+    } else {
+        (FORMAT_MAJOR, minor_for(file))
+    }
+}
 
 /// The lowest minor version that holds `file` (`docs/emq-format.md`): 1.4 added
 /// the parametrisation's `on_sphere` (a mesh that was its own sphere); 1.3 added
@@ -271,14 +287,14 @@ pub fn align_up(x: u64) -> u64 {
 /// The fixed header of a file this version writes, CRC fields zero (the
 /// writer fills them once the payload is known).
 pub fn header_bytes(
-    minor: u16,
+    (major, minor): (u16, u16),
     file_length: u64,
     section_count: u32,
     payload_crc: u32,
 ) -> [u8; HEADER_LEN] {
     let mut h = [0u8; HEADER_LEN];
     h[0..8].copy_from_slice(&MAGIC);
-    h[field::MAJOR..field::MAJOR + 2].copy_from_slice(&FORMAT_MAJOR.to_le_bytes());
+    h[field::MAJOR..field::MAJOR + 2].copy_from_slice(&major.to_le_bytes());
     h[field::MINOR..field::MINOR + 2].copy_from_slice(&minor.to_le_bytes());
     // No flag is defined in 1.0.
     h[field::FLAGS..field::FLAGS + 4].copy_from_slice(&0u32.to_le_bytes());
@@ -320,7 +336,7 @@ mod tests {
 
     #[test]
     fn header_fields_sit_where_the_spec_says() {
-        let h = header_bytes(FORMAT_MINOR, 1000, 3, 0x0102_0304);
+        let h = header_bytes((FORMAT_MAJOR, FORMAT_MINOR), 1000, 3, 0x0102_0304);
         assert_eq!(&h[0..8], &MAGIC);
         assert_eq!(u16_at(&h, field::MAJOR), FORMAT_MAJOR);
         assert_eq!(u16_at(&h, field::MINOR), FORMAT_MINOR);

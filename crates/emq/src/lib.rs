@@ -52,7 +52,7 @@ use empiq_mesh::Vec3;
 use empiq_sphere::ParamReport;
 
 pub use error::EmqError;
-pub use layout::{FORMAT_MAJOR, FORMAT_MINOR, MAGIC};
+pub use layout::{ENSEMBLE_MAJOR, FORMAT_MAJOR, FORMAT_MINOR, MAGIC};
 pub use summary::{energy_shares, summary_json};
 pub use time::{creation_time_now, rfc3339_utc};
 
@@ -149,6 +149,8 @@ pub struct ChannelData {
     /// Why this channel was decomposed on another domain than the options asked
     /// for, when it was (since 1.3).
     pub fallback: Option<String>,
+    /// Per IMF, the spread across an ensemble's trials (2.0; `None` for plain EMD).
+    pub ensemble_spread: Option<Vec<f64>>,
 }
 
 impl ChannelData {

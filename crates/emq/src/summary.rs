@@ -40,7 +40,8 @@ pub fn summary_json(file: &EmqFile) -> Value {
                 .diagnostics
                 .iter()
                 .zip(&shares)
-                .map(|(d, share)| {
+                .enumerate()
+                .map(|(k, (d, share))| {
                     json!({
                         "sifts": d.sifts,
                         "stop_reason": d.stop.to_string(),
@@ -52,6 +53,8 @@ pub fn summary_json(file: &EmqFile) -> Value {
                         "energy": d.energy,
                         "energy_share_of_imfs_percent": share,
                         "regularised": d.regularised,
+                        // An ensemble's spread across its trials; null for plain EMD.
+                        "ensemble_spread": c.ensemble_spread.as_ref().map(|s| s[k]),
                     })
                 })
                 .collect();
@@ -101,6 +104,13 @@ pub fn summary_json(file: &EmqFile) -> Value {
             "max_imfs": o.max_imfs,
             "imf_stop": o.imf_stop.to_string(),
             "preset": file.preset,
+            "ensemble": o.ensemble.map(|e| json!({
+                "method": e.method.to_string(),
+                "trials": e.trials,
+                "noise": e.noise,
+                "seed": e.seed,
+                "noise_density": e.density.to_string(),
+            })),
         },
         "provenance": {
             "tool_version": file.provenance.tool_version,

@@ -181,6 +181,9 @@ pub struct ChannelMeta {
     /// otherwise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fallback: Option<String>,
+    /// Per IMF, the ensemble's spread across trials (2.0, ensemble files only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ensemble_spread: Option<Vec<f64>>,
 }
 
 /// `empiq_emd::ExtremaCount`.
@@ -241,6 +244,21 @@ pub struct TimingsMeta {
     pub total: f64,
 }
 
+/// `empiq_emd::EnsembleOptions` (2.0).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct EnsembleMeta {
+    /// "eemd" or "ceemdan".
+    pub method: String,
+    /// Noise realisations.
+    pub trials: u32,
+    /// The noise's standard deviation relative to the signal's.
+    pub noise: f64,
+    /// The noise generator's seed.
+    pub seed: u64,
+    /// "vertex" or "area".
+    pub density: String,
+}
+
 /// `empiq_emd::EmdOptions`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct OptionsMeta {
@@ -273,6 +291,9 @@ pub struct OptionsMeta {
     pub solver_tasks: u64,
     /// Largest dense envelope.
     pub max_dense_extrema: u64,
+    /// The noise-assisted decomposition (2.0; absent for plain EMD).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ensemble: Option<EnsembleMeta>,
 }
 
 /// `empiq_emd::StopRule`.

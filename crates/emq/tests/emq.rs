@@ -182,6 +182,7 @@ fn golden_content() -> EmqFile {
             signal_max_abs: 1.3,
             timings: None,
             fallback: None,
+            ensemble_spread: None,
         }],
         options: EmdOptions {
             // The golden 1.0 file also records domain "surface"; a dense envelope
@@ -196,6 +197,7 @@ fn golden_content() -> EmqFile {
             max_imfs: 2,
             imf_stop: empiq_emd::ImfStop::Coarser,
             solver_tasks: 1,
+            ensemble: None,
         },
         preset: None,
         provenance: Provenance {
@@ -244,6 +246,7 @@ fn awkward_xyz() -> EmqFile {
             total: 3.5,
         }),
         fallback: (shift == 1).then(|| "the sphere's solve failed; on the surface".to_owned()),
+        ensemble_spread: None,
     };
     EmqFile {
         positions,
@@ -1001,6 +1004,37 @@ fn a_newer_minor_with_unknown_fields_and_sections_is_readable() {
 }
 
 #[test]
+fn an_ensemble_is_written_as_2_0_and_reads_back_with_its_spread() {
+    let mut file = golden_content();
+    file.options.ensemble = Some(empiq_emd::EnsembleOptions {
+        method: empiq_emd::EnsembleMethod::Ceemdan,
+        trials: 50,
+        noise: 0.1,
+        seed: u64::MAX,
+        density: empiq_emd::NoiseDensity::Area,
+    });
+    for c in &mut file.channels {
+        c.ensemble_spread = Some((0..c.imf_count()).map(|k| 0.25 / (k + 1) as f64).collect());
+    }
+    let bytes = encode_emq(&file).unwrap();
+    let (major, minor, _) = spec::split(&bytes);
+    assert_eq!((major, minor), (empiq_emq::ENSEMBLE_MAJOR, 0));
+    let back = decode_emq(&bytes, "ensemble.emq").unwrap();
+    assert_eq!(back.options, file.options);
+    assert_eq!(
+        back.channels[0].ensemble_spread,
+        file.channels[0].ensemble_spread
+    );
+    assert_bit_identical(&file, &back);
+    // Plain decompositions stay 1.x, so every 1.x reader reads them.
+    assert_eq!(spec::split(&encode_emq(&golden_content()).unwrap()).0, 1);
+    // A spread that does not match the IMF count is refused, naming the channel.
+    file.channels[0].ensemble_spread = Some(vec![0.1]);
+    let e = decode_emq(&encode_emq(&file).unwrap(), "bad.emq").unwrap_err();
+    assert!(e.to_string().contains("channels[0].ensemble_spread"), "{e}");
+}
+
+#[test]
 fn a_coarse_decomposition_is_written_as_1_2_and_reads_back() {
     let mut file = golden_content();
     file.options.envelope = empiq_emd::BiharmonicOptions {
@@ -1070,13 +1104,13 @@ fn a_mesh_that_was_its_own_sphere_is_written_as_1_4_and_reads_back() {
 fn a_newer_major_is_refused_with_a_clear_message() {
     let bytes = encode_emq(&golden_content()).unwrap();
     let (_, _, sections) = spec::split(&bytes);
-    let newer = spec::assemble(2, 0, 48, &sections);
+    let newer = spec::assemble(3, 0, 48, &sections);
     let e = decode_emq(&newer, "future.emq").unwrap_err();
     assert!(
         matches!(
             e,
             EmqError::UnsupportedVersion {
-                major: 2,
+                major: 3,
                 minor: 0,
                 ..
             }
@@ -1085,7 +1119,7 @@ fn a_newer_major_is_refused_with_a_clear_message() {
     );
     let msg = e.to_string();
     assert!(
-        msg.contains("format 2.0") && msg.contains("newer") && msg.contains("1.x"),
+        msg.contains("format 3.0") && msg.contains("newer") && msg.contains("1.x and 2.x"),
         "{msg}"
     );
     // Only the magic and the version are read: the rest may be anything.

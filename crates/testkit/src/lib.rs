@@ -130,19 +130,79 @@ pub struct BandSignal {
     pub fine: Vec<f64>,
 }
 
+/// 1 + `fine` + 0.2·Ŷ5^2: a fine component over the band tests' coarse band.
+fn over_the_coarse_band(points: &[Vec3], fine: &[f64]) -> Vec<f64> {
+    let coarse = normalised_band(points, |p| real_harmonic(5, 2, p));
+    fine.iter()
+        .zip(&coarse)
+        .map(|(f, c)| 1.0 + f + 0.2 * c)
+        .collect()
+}
+
 /// Builds the band signal on the given sphere points.
 pub fn band_signal(points: &[Vec3]) -> BandSignal {
     let fine: Vec<f64> = normalised_band(points, |p| real_harmonic(24, 12, p))
         .iter()
         .map(|x| 0.05 * x)
         .collect();
-    let coarse = normalised_band(points, |p| real_harmonic(5, 2, p));
-    let signal = fine
+    BandSignal {
+        signal: over_the_coarse_band(points, &fine),
+        fine,
+    }
+}
+
+/// The mode-mixing test: a fine band present on one hemisphere only, tapered
+/// smoothly across the equator, over a coarse band everywhere:
+/// x = 1 + 0.05·w(z)·Ŷ30^15 + 0.2·Ŷ5^2, with w rising from 0 at z = −0.25 to 1 at
+/// z = 0.25 (a smoothstep) and each band at RMS 1 before scaling.
+pub struct MixingSignal {
+    /// The full signal.
+    pub signal: Vec<f64>,
+    /// Its windowed fine component 0.05·w·Ŷ30^15.
+    pub fine: Vec<f64>,
+    /// The window w per vertex.
+    pub window: Vec<f64>,
+}
+
+/// Builds the mode-mixing signal on the given sphere points.
+pub fn mixing_signal(points: &[Vec3]) -> MixingSignal {
+    let window: Vec<f64> = points
         .iter()
-        .zip(&coarse)
-        .map(|(f, c)| 1.0 + f + 0.2 * c)
+        .map(|p| {
+            let t = ((p.normalize().z + 0.25) / 0.5).clamp(0.0, 1.0);
+            t * t * (3.0 - 2.0 * t)
+        })
         .collect();
-    BandSignal { signal, fine }
+    let fine: Vec<f64> = normalised_band(points, |p| real_harmonic(30, 15, p))
+        .iter()
+        .zip(&window)
+        .map(|(f, w)| 0.05 * w * f)
+        .collect();
+    MixingSignal {
+        signal: over_the_coarse_band(points, &fine),
+        fine,
+        window,
+    }
+}
+
+/// How well IMF 1 holds the windowed fine band: (its correlation with the band,
+/// the share of its energy on the vertices where the band is absent (w = 0),
+/// its regression amplitude on the band, 1 when the band is all there).
+pub fn mixing_score(imf1: Option<&[f64]>, signal: &MixingSignal) -> (f64, f64, f64) {
+    let Some(imf1) = imf1 else {
+        return (0.0, 0.0, 0.0);
+    };
+    let total: f64 = imf1.iter().map(|x| x * x).sum();
+    let outside: f64 = imf1
+        .iter()
+        .zip(&signal.window)
+        .filter(|&(_, &w)| w == 0.0)
+        .map(|(x, _)| x * x)
+        .sum();
+    let fine_energy: f64 = signal.fine.iter().map(|x| x * x).sum();
+    let along: f64 = imf1.iter().zip(&signal.fine).map(|(a, b)| a * b).sum();
+    let leak = if total > 0.0 { outside / total } else { 0.0 };
+    (correlation(imf1, &signal.fine), leak, along / fine_energy)
 }
 
 /// Pearson correlation of two equally long vectors.

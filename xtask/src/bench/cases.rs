@@ -194,6 +194,18 @@ pub fn all() -> Vec<Case> {
                 super::cli_cases::cli_preset_paper,
             )
         },
+        Case {
+            time_limit_seconds: 1500,
+            ..case(
+                "ceemdan-lion",
+                "CEEMDAN on lion's radius (50,002 V), 50 trials, noise 0.1, default envelope: the noise's decompositions, then every stage's local means; with the cost the setup and noise reuse save",
+                Some(60.0),
+                Some(2 * GB),
+                "",
+                1,
+                ceemdan_lion,
+            )
+        },
         case(
             "decompose-default-lion",
             "decompose lion radius with the default options, sphere from param",
@@ -597,6 +609,65 @@ fn decompose_default_lion(runs: usize) -> Result<Sample> {
     Ok(s)
 }
 
+/// CEEMDAN on lion: the run, where its time goes (the noise's own
+/// decompositions, then each stage's local means), and what a naïve ensemble
+/// would cost that rebuilt the decomposer for every trial and decomposed the
+/// noise again at every stage: trials × (stages + 1) setups more, and the noise
+/// phase once per stage instead of once.
+fn ceemdan_lion(runs: usize) -> Result<Sample> {
+    let (mesh, sphere, x) = decomposition_input(load_validated(LION)?)?;
+    let trials = 50;
+    let options = EmdOptions {
+        ensemble: Some("ceemdan:50:0.1".parse()?),
+        ..EmdOptions::default()
+    };
+    let mut stage_ends: Vec<(usize, f64)> = Vec::new();
+    let (seconds, d) = timed(runs, || {
+        stage_ends.clear();
+        Ok(decompose(&mesh, &sphere, &x, &options, &mut |p| {
+            if p.trials_done == trials {
+                stage_ends.push((p.imf, p.elapsed));
+            }
+        })?)
+    })?;
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    decomposition_figures(&mut s, &d);
+    let spread = d
+        .ensemble
+        .as_ref()
+        .map(|e| e.spread.clone())
+        .unwrap_or_default();
+    ensure!(spread.len() == d.imf_count(), "a spread per IMF");
+    let noise_phase = stage_ends.first().map_or(0.0, |&(_, t)| t);
+    let stages = d.imf_count();
+    let setup = d.timings.setup;
+    let total = d.timings.total;
+    let naive = total
+        + setup * (trials * (stages as u32 + 1)) as f64
+        + noise_phase * stages.saturating_sub(1) as f64;
+    s.figure("trials", trials, format!("{trials} trials"));
+    s.figure(
+        "phases",
+        json!({"noise": noise_phase, "stages": total - noise_phase, "setup": setup}),
+        format!(
+            "noise decompositions {noise_phase:.1} s, {stages} stages {:.1} s, setup {setup:.2} s",
+            total - noise_phase
+        ),
+    );
+    s.figure(
+        "naive_seconds",
+        naive,
+        format!(
+            "naïve ensemble ≈{naive:.0} s ({:.1}× the reuse)",
+            naive / total.max(1e-9)
+        ),
+    );
+    Ok(s)
+}
+
 /// IMFs in the `.emq` benchmark file.
 const EMQ_IMFS: usize = 12;
 
@@ -660,6 +731,7 @@ pub(super) fn emq_file() -> Result<EmqFile> {
         options: options.clone(),
         timings: Default::default(),
         fallback: None,
+        ensemble: None,
     };
     let provenance = Provenance {
         tool_version: "xtask bench".to_owned(),

@@ -4,7 +4,8 @@
 use std::path::PathBuf;
 
 use empiq_emd::{
-    BiharmonicSolver, Domain, EmdOptions, EnvelopeKind, ImfStop, LaplacianKind, StopRule,
+    BiharmonicSolver, Domain, EmdOptions, EnsembleOptions, EnvelopeKind, ImfStop, LaplacianKind,
+    NoiseDensity, StopRule,
 };
 use empiq_mesh::Vec3;
 use empiquency::job::{self, Options, Preset, SignalSource};
@@ -82,6 +83,15 @@ pub struct EmdArgs {
     /// output whatever the limit.
     #[arg(long, value_parser = empiq_emd::parse_bytes)]
     pub max_memory: Option<u64>,
+    /// A noise-assisted decomposition: eemd:TRIALS:NOISE (ensemble EMD) or ceemdan:TRIALS:NOISE (complete, exactly lossless), NOISE being the noise's standard deviation relative to the signal's, e.g. ceemdan:50:0.1.
+    #[arg(long)]
+    pub ensemble: Option<EnsembleOptions>,
+    /// The ensemble's noise seed (default 2009); the same seed gives the same bits on any number of threads.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// The ensemble's noise: vertex (default: the same variance at every vertex) or area (white per unit area, for badly graded meshes).
+    #[arg(long = "ensemble-noise")]
+    pub noise_density: Option<NoiseDensity>,
 }
 
 impl EmdArgs {
@@ -98,6 +108,9 @@ impl EmdArgs {
             max_imfs: self.max_imfs,
             imf_stop: self.imf_stop,
             max_memory: self.max_memory,
+            ensemble: self.ensemble,
+            seed: self.seed,
+            noise_density: self.noise_density,
         };
         overrides.options(self.preset).map_err(Failure::invalid)
     }

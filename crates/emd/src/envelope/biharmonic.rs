@@ -443,6 +443,8 @@ fn checked_operators(
 /// Biharmonic envelope engine: shares an operator, owns its factor and scratch.
 pub struct Biharmonic {
     op: Arc<BiharmonicOperator>,
+    /// faer tasks per factorisation.
+    tasks: usize,
     par: Par,
     values: Vec<f64>,
     factor: Vec<f64>,
@@ -462,6 +464,7 @@ impl Biharmonic {
         let n = op.n;
         let scratch = op.engine_scratch(par);
         Self {
+            tasks: solver_tasks,
             par,
             values: vec![0.0; op.entry_q.len()],
             factor: vec![0.0; op.symbolic.len_val()],
@@ -567,6 +570,11 @@ impl Biharmonic {
 impl Envelope for Biharmonic {
     fn kind(&self) -> EnvelopeKind {
         EnvelopeKind::Biharmonic
+    }
+
+    fn fresh(&self) -> Option<Box<dyn Envelope>> {
+        let engine = Biharmonic::new(self.op.clone(), self.tasks);
+        Some(Box::new(engine.with_few_constraints(self.few_limit)))
     }
 
     fn fit(

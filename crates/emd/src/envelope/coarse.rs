@@ -403,6 +403,11 @@ impl Envelope for CoarseBiharmonic {
         EnvelopeKind::Biharmonic
     }
 
+    fn fresh(&self) -> Option<Box<dyn Envelope>> {
+        let engine = CoarseBiharmonic::new(self.domain.clone());
+        Some(Box::new(engine.with_smoothing_steps(self.smoothing)))
+    }
+
     fn fit(
         &mut self,
         vertices: &[u32],

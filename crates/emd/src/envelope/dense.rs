@@ -124,6 +124,8 @@ pub struct DenseEnvelope<K: Kernel> {
     points: Arc<[[f64; 3]]>,
     points_soa: PointsSoa,
     max_extrema: usize,
+    /// faer tasks per factorisation.
+    tasks: usize,
     par: Par,
     matrix: Vec<f64>,
     solution: Vec<f64>,
@@ -165,6 +167,7 @@ impl<K: Kernel> DenseEnvelope<K> {
             points_soa: PointsSoa::new(&points),
             points,
             max_extrema,
+            tasks: solver_tasks,
             par: par_of(solver_tasks),
             matrix: Vec::new(),
             solution: Vec::new(),
@@ -463,6 +466,14 @@ pub(crate) fn antipodal_pairs(points: &[[f64; 3]]) -> usize {
 impl<K: Kernel> Envelope for DenseEnvelope<K> {
     fn kind(&self) -> EnvelopeKind {
         K::KIND
+    }
+
+    fn fresh(&self) -> Option<Box<dyn Envelope>> {
+        Some(Box::new(Self::from_points(
+            self.points.clone(),
+            self.max_extrema,
+            self.tasks,
+        )))
     }
 
     fn fit(

@@ -709,6 +709,12 @@ impl Envelope for BiharmonicCg {
         EnvelopeKind::Biharmonic
     }
 
+    fn fresh(&self) -> Option<Box<dyn Envelope>> {
+        let mut engine = BiharmonicCg::new(self.op.clone());
+        engine.few_limit = self.few_limit;
+        Some(Box::new(engine))
+    }
+
     fn fit(
         &mut self,
         vertices: &[u32],

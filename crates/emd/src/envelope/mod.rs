@@ -107,6 +107,15 @@ pub trait Envelope: Send {
     /// that iterate from a starting guess; the default ignores it. It must not change
     /// what the next fit returns beyond the engine's own tolerance.
     fn warm_start_hint(&mut self, _guess: &[f64]) {}
+
+    /// An engine of the same kind and settings over the same shared setup
+    /// (operator, factor pattern, points), with no state from earlier fits:
+    /// what each trial of an ensemble runs with, so that a trial's result does
+    /// not depend on which fits ran before it. `None` (the default) for engines
+    /// that cannot start afresh; an ensemble over them is refused.
+    fn fresh(&self) -> Option<Box<dyn Envelope>> {
+        None
+    }
 }
 
 /// The constrained vertices of a fit, as an ascending list and as per-vertex flags
