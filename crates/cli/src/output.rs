@@ -42,8 +42,5 @@ pub fn write_png(
     path: &std::path::Path,
     image: &empiq_render::Image,
 ) -> Result<(), crate::failure::Failure> {
-    let png = image.encode_png();
-    Ok(empiq_io::atomic::write_atomic(path, |w| {
-        std::io::Write::write_all(w, &png)
-    })?)
+    Ok(empiq_io::atomic::write_bytes(path, &image.encode_png())?)
 }

@@ -205,6 +205,13 @@ where
     Ok(value)
 }
 
+/// Writes `bytes` to `path` through [`write_atomic`]: the same atomic
+/// replacement, `-` for standard output, links written through and
+/// `--no-clobber` honoured.
+pub fn write_bytes(path: impl AsRef<Path>, bytes: &[u8]) -> Result<()> {
+    write_atomic(path, |w| std::io::Write::write_all(w, bytes))
+}
+
 /// Creates a fresh temporary file `.<name>.<pid>.<n>.tmp` beside the target.
 fn create_temp(dir: &Path, file_name: &std::ffi::OsStr) -> std::io::Result<(File, PathBuf)> {
     let mut last_err = None;

@@ -138,10 +138,10 @@ fn write_npy(file: &EmqFile, path: &Path) -> Result<(), Failure> {
     } else {
         vec![file.channels.len(), k + 1, v]
     };
-    let bytes = npy_bytes(&shape, &values);
-    Ok(empiq_io::atomic::write_atomic(path, |w| {
-        w.write_all(&bytes)
-    })?)
+    Ok(empiq_io::atomic::write_bytes(
+        path,
+        &npy_bytes(&shape, &values),
+    )?)
 }
 
 fn write_csv(file: &EmqFile, path: &Path) -> Result<(), Failure> {
