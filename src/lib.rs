@@ -10,6 +10,7 @@ pub mod figures;
 pub mod filter;
 pub mod job;
 pub mod selection;
+pub mod viewer;
 
 pub use job::{Error, Job, Options, decompose_file};
 

@@ -43,6 +43,7 @@ enum Command {
     Filter(commands::filter::Args),
     Export(commands::export::Args),
     Render(commands::render::Args),
+    View(commands::view::Args),
     Demo(commands::demo::Args),
     Completions(CompletionsArgs),
     Man(ManArgs),
@@ -105,6 +106,7 @@ fn main() {
         Command::Filter(args) => commands::filter::run(&args, &context),
         Command::Export(args) => commands::export::run(&args, &context),
         Command::Render(args) => commands::render::run(&args, &context),
+        Command::View(args) => commands::view::run(&args, &context),
         Command::Demo(args) => commands::demo::run(&args, &context),
         Command::Completions(args) => {
             let mut script = Vec::new();

@@ -19,7 +19,7 @@ use empiquency::figures::{self, Figure, FigureOptions};
 /// Run the whole workflow on the bundled planet mesh and write every output.
 #[derive(clap::Args)]
 #[command(
-    after_help = "Writes DIR/planet.obj (the input), planet.emq, planet-reconstructed.obj,\nplanet-filtered.ply, planet-geometry-smoothed.ply, imfs.png, progressive.png and filter.png.\n\nExample:\n  empiq demo -o demo-output"
+    after_help = "Writes DIR/planet.obj (the input), planet.emq, planet-reconstructed.obj,\nplanet-filtered.ply, planet-geometry-smoothed.ply, planet.glb (glTF, one morph\ntarget per IMF), planet.html (the interactive viewer), imfs.png, progressive.png\nand filter.png.\n\nExample:\n  empiq demo -o demo-output"
 )]
 pub struct Args {
     /// The folder to write into (created if missing).
@@ -89,6 +89,18 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         &file.triangles,
     )?;
 
+    let (mesh, _) = empiquency::export::gltf_mesh(&file, false, None)?;
+    empiq_io::gltf::write_gltf(
+        dir.join("planet.glb"),
+        &mesh,
+        empiq_io::gltf::GltfForm::Binary,
+    )?;
+    super::view::write_page(
+        &file,
+        &dir.join("planet.html"),
+        &empiquency::viewer::ViewerOptions::default(),
+    )?;
+
     let mut written = Vec::new();
     for (name, figure) in [
         ("imfs.png", Figure::Imfs),
@@ -141,6 +153,8 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
             "planet-reconstructed.obj",
             "planet-filtered.ply",
             "planet-geometry-smoothed.ply",
+            "planet.glb",
+            "planet.html",
         ] {
             println!("  {}", dir.join(name).display());
         }

@@ -10,6 +10,7 @@ pub mod info;
 pub mod param;
 pub mod reconstruct;
 pub mod render;
+pub mod view;
 
 /// Settings shared by every subcommand.
 pub struct Context {
