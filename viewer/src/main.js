@@ -170,9 +170,9 @@ function main() {
   const scene = new Scene();
   const camera = new PerspectiveCamera(30, 1, 0.01, 100);
   scene.add(camera);
-  scene.add(new HemisphereLight(0xffffff, 0x444444, 1.2));
-  const light = new DirectionalLight(0xffffff, 1.8);
-  light.position.set(0.5, 0.8, 1);
+  scene.add(new HemisphereLight(0xffffff, 0x333333, 0.7));
+  const light = new DirectionalLight(0xffffff, 2.4);
+  light.position.set(-0.6, 0.8, 0.7);
   camera.add(light);
 
   const index = new BufferAttribute(arrays.indices, 1);
