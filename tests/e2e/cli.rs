@@ -1329,6 +1329,10 @@ fn quiet_prints_nothing_on_stdout_for_every_command() {
                 "64x64".into(),
             ],
         ),
+        (
+            0,
+            vec!["view".into(), emq_s.clone(), "-o".into(), path("v.html")],
+        ),
         (0, vec!["demo".into(), "-o".into(), path("demo")]),
     ];
     for (code, mut args) in runs {
@@ -1406,6 +1410,7 @@ fn completions_and_the_manual_page_name_every_subcommand() {
         "filter",
         "export",
         "render",
+        "view",
         "demo",
     ];
     for shell in ["bash", "zsh", "fish", "powershell", "elvish"] {
@@ -1617,6 +1622,52 @@ fn every_command_exits_as_documented() {
                 out("i.png"),
             ],
         ),
+        (
+            0,
+            vec!["view".into(), emq.clone(), "-o".into(), out("v.html")],
+        ),
+        (
+            2,
+            vec!["view".into(), corrupt.clone(), "-o".into(), out("v.html")],
+        ),
+        (
+            2,
+            vec![
+                "view".into(),
+                emq.clone(),
+                "-o".into(),
+                "-".into(),
+                "--json".into(),
+            ],
+        ),
+        (
+            2,
+            vec![
+                "view".into(),
+                emq.clone(),
+                "-o".into(),
+                out("v.html"),
+                "--no-such-flag".into(),
+            ],
+        ),
+        (
+            1,
+            vec![
+                "view".into(),
+                missing_emq.clone(),
+                "-o".into(),
+                out("v.html"),
+            ],
+        ),
+        (
+            1,
+            vec![
+                "view".into(),
+                emq.clone(),
+                "-o".into(),
+                dir.join("no-such-dir/v.html").display().to_string(),
+            ],
+        ),
         (1, vec!["demo".into(), "-o".into(), planet.clone()]),
         (0, vec!["completions".into(), "bash".into()]),
         (2, vec!["completions".into(), "tcsh".into()]),
@@ -1680,6 +1731,7 @@ fn every_subcommand_takes_dash_and_writes_through_symlinks() {
             b"ply\n",
         ),
         (vec!["decompose", &planet, "-o", "-"], b"\x89EMQ"),
+        (vec!["view", &emq, "-o", "-"], b"<!DOCTYPE html>"),
     ] {
         let out = expect(0, &args);
         assert!(
@@ -1695,6 +1747,7 @@ fn every_subcommand_takes_dash_and_writes_through_symlinks() {
         ("r.ply", vec!["reconstruct", emq.as_str(), "-o"]),
         ("f.ply", vec!["filter", emq.as_str(), "-o"]),
         ("e.npy", vec!["export", emq.as_str(), "-o"]),
+        ("v.html", vec!["view", emq.as_str(), "-o"]),
         (
             "i.png",
             vec!["render", emq.as_str(), "--size", "96x96", "-o"],
@@ -1722,5 +1775,68 @@ fn every_subcommand_takes_dash_and_writes_through_symlinks() {
             "{name}: the target was not written"
         );
     }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `demo` writes the glTF (read back by the `gltf` crate, one morph target per
+/// IMF) and the viewer page beside its other outputs; `view` writes the same
+/// page, byte for byte, and a truncated `.emq` gets the decoder's error.
+#[test]
+fn demo_writes_the_glb_and_the_viewer_page_that_view_writes() {
+    let dir = temp_dir("demo-view");
+    let demo = dir.join("demo");
+    expect(0, &["demo", "-o", demo.to_str().unwrap(), "-q"]);
+    let info: serde_json::Value = serde_json::from_slice(
+        &expect(
+            0,
+            &["info", demo.join("planet.emq").to_str().unwrap(), "--json"],
+        )
+        .stdout,
+    )
+    .unwrap();
+    let k = info["channels"][0]["imf_count"].as_u64().unwrap() as usize;
+    let (positions, targets, _) =
+        gltf_morphed(&std::fs::read(demo.join("planet.glb")).unwrap(), 1.0);
+    assert_eq!(targets, k);
+    assert_eq!(positions.len(), info["vertices"].as_u64().unwrap() as usize);
+    let page = std::fs::read(demo.join("planet.html")).unwrap();
+    let emq = demo.join("planet.emq");
+    let out = expect(0, &["view", emq.to_str().unwrap(), "-o", "-"]);
+    assert!(out.stdout == page, "view and demo wrote different pages");
+    let text = String::from_utf8(page).unwrap();
+    assert!(
+        text.contains(&format!("\"imfs\":{k},")),
+        "the header names {k} IMFs"
+    );
+    let summary: serde_json::Value = serde_json::from_slice(
+        &expect(
+            0,
+            &[
+                "view",
+                emq.to_str().unwrap(),
+                "-o",
+                dir.join("p.html").to_str().unwrap(),
+                "--json",
+            ],
+        )
+        .stdout,
+    )
+    .unwrap();
+    assert_eq!(summary["bytes"], text.len());
+    assert_eq!(summary["imfs"], k);
+    let bytes = std::fs::read(&emq).unwrap();
+    let truncated = dir.join("truncated.emq");
+    std::fs::write(&truncated, &bytes[..bytes.len() / 2]).unwrap();
+    let out = expect(
+        2,
+        &[
+            "view",
+            truncated.to_str().unwrap(),
+            "-o",
+            dir.join("t.html").to_str().unwrap(),
+        ],
+    );
+    assert!(stderr(&out).contains("truncated"), "{}", stderr(&out));
+    assert!(!dir.join("t.html").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
