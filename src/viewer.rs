@@ -263,7 +263,7 @@ select { width: 100%; }
 .range { display: flex; justify-content: space-between; font-variant-numeric: tabular-nums; }
 .buttons { display: flex; gap: 6px; flex-wrap: wrap; }
 button { background: #3a414c; color: #e6e6e6; border: 1px solid #56606e; border-radius: 3px; padding: 4px 8px; }
-button:hover { background: #465061; }
+button:hover { background: rgb(70, 80, 97); }
 "#;
 
 /// A colour map as `COLORMAP_ENTRIES` sRGB triples, sampled from empiq-render's.
@@ -285,7 +285,7 @@ struct Blob {
 
 impl Blob {
     fn entry(&mut self, kind: &str, start: usize, count: usize) -> Value {
-        while self.bytes.len() % 4 != 0 {
+        while !self.bytes.len().is_multiple_of(4) {
             self.bytes.push(0);
         }
         json!({ "type": kind, "offset": start, "count": count })

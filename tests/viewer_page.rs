@@ -123,7 +123,7 @@ fn a_file_over_the_vertex_limit_is_refused_with_the_limit_and_the_count() {
     let text = error.to_string();
     assert!(text.contains("600") && text.contains("642"), "{text}");
     assert!(error.is_invalid_input());
-    assert!(MAX_VERTICES >= 100_000, "the lion (50k) and more fit");
+    const { assert!(MAX_VERTICES >= 100_000, "the lion (50k) and more fit") };
 }
 
 #[test]

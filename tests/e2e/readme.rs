@@ -22,7 +22,9 @@ const INPUTS: &[(&str, &str)] = &[
 ];
 
 /// Extensions of the files a command line can name.
-const FILE_EXTENSIONS: &[&str] = &["obj", "ply", "off", "stl", "emq", "png", "npy", "csv"];
+const FILE_EXTENSIONS: &[&str] = &[
+    "obj", "ply", "off", "stl", "emq", "png", "npy", "csv", "glb", "html",
+];
 
 /// The lines of the first fenced block after the `## Using it` heading,
 /// continuation lines (`\` at the end) joined, comments and blank lines dropped.
