@@ -150,17 +150,19 @@ pub fn viewer_html(
         file.signal,
         SignalDescriptor::Radius { .. } | SignalDescriptor::Xyz
     );
+    // IMF 1 of the first channel that has one (an xyz channel may have none).
+    let first_with_imfs = file.channels.iter().position(|c| c.imf_count() > 0);
     let default_colour = if k == 0 {
         notes.push("the file has no IMFs: the page shows the residual alone".to_owned());
-        "residual:0"
+        "residual:0".to_owned()
     } else if geometric {
-        "imf:0:1"
+        format!("imf:{}:1", first_with_imfs.unwrap_or(0))
     } else {
         notes.push(format!(
             "a {} signal is not a position: the gains recolour the reconstructed value",
             file.signal.kind_name()
         ));
-        "signal"
+        "signal".to_owned()
     };
     if file.channels.iter().any(|c| c.imf_count() != k) {
         notes.push(format!(

@@ -316,6 +316,8 @@ impl Driver {
             if state["ready"] == true {
                 return;
             }
+            let failed = state["errors"].as_array().is_some_and(|e| !e.is_empty());
+            assert!(!failed, "the page failed: {}", state["errors"]);
             assert!(
                 started.elapsed() < Duration::from_secs(60),
                 "the page did not draw a frame in 60 s: {}",
@@ -688,6 +690,105 @@ fn the_lion_page_is_under_6_mb_and_draws_its_first_frame_quickly() {
     );
     let errors = page_errors(&driver);
     assert!(errors.is_empty(), "the page logged errors: {errors:?}");
+    drop(driver);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The xyz signal moves the geometry with the sliders (each channel's IMF k in
+/// one morph target); a values signal keeps the mesh and recolours the
+/// reconstructed value. Both draw without errors.
+#[test]
+fn xyz_and_values_pages_draw_and_their_sliders_change_the_picture() {
+    if !browser_available("xyz_and_values_pages_draw_and_their_sliders_change_the_picture") {
+        return;
+    }
+    let dir = temp_dir("signals");
+    let planet = root().join("data/planet-small.obj");
+    let planet = planet.to_str().unwrap();
+    let heights: String = std::fs::read_to_string(planet)
+        .unwrap()
+        .lines()
+        .filter_map(|l| l.strip_prefix("v "))
+        .map(|l| {
+            // A field with detail at two scales, so that it has IMFs.
+            let p: Vec<f64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            let v = p[2] + 0.2 * (17.0 * p[0]).sin() * (13.0 * p[1]).sin();
+            format!("{v}\n")
+        })
+        .collect();
+    let values = dir.join("height.txt");
+    std::fs::write(&values, heights).unwrap();
+    let signals = [
+        ("xyz".to_owned(), "xyz"),
+        (format!("values:{}", values.display()), "values"),
+    ];
+    let _one = BROWSER.lock().unwrap_or_else(|e| e.into_inner());
+    let driver = Driver::start(dir.join("profile"));
+    for (signal, kind) in &signals {
+        let emq = dir.join(format!("{kind}.emq"));
+        let page = dir.join(format!("{kind}.html"));
+        empiq(&[
+            "decompose",
+            planet,
+            "-o",
+            emq.to_str().unwrap(),
+            "--signal",
+            signal,
+            "-q",
+        ]);
+        empiq(&[
+            "view",
+            emq.to_str().unwrap(),
+            "-o",
+            page.to_str().unwrap(),
+            "-q",
+        ]);
+        driver.navigate(&file_url(&page));
+        driver.wait_until_ready();
+        let header = driver
+            .execute("return JSON.parse(document.getElementById('empiq-header').textContent);");
+        assert_eq!(header["signal"]["kind"], *kind);
+        let canvas = driver.element("#view");
+        // From 1 (the input) to 3: at 0 an xyz mesh may shrink to its
+        // residual, a near-constant point.
+        let slider = driver.element("#gain-1");
+        let before = driver.element_screenshot(&canvas);
+        driver.send_keys(&slider, key::END);
+        driver.settle();
+        let after = driver.element_screenshot(&canvas);
+        let changed = before
+            .rgb
+            .iter()
+            .zip(&after.rgb)
+            .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
+            .count();
+        let drawn = before.foreground().iter().filter(|f| **f).count();
+        eprintln!(
+            "viewer: {kind}: {changed} of {drawn} drawn pixels changed with IMF 1 from 1 to 3"
+        );
+        assert!(
+            drawn > before.width * before.height / 10,
+            "{kind}: {drawn} pixels drawn"
+        );
+        assert!(
+            changed > drawn / 50,
+            "{kind}: only {changed} pixels changed"
+        );
+        if *kind == "values" {
+            // No displacement: the silhouette stays where it was.
+            let (a, b) = (before.foreground(), after.foreground());
+            let moved = a.iter().zip(&b).filter(|(x, y)| x != y).count();
+            assert!(
+                moved < drawn / 200,
+                "values: {moved} silhouette pixels moved"
+            );
+        }
+        let errors = page_errors(&driver);
+        assert!(
+            errors.is_empty(),
+            "{kind}: the page logged errors: {errors:?}"
+        );
+    }
     drop(driver);
     std::fs::remove_dir_all(&dir).unwrap();
 }
