@@ -3,8 +3,7 @@
 //! `file://` URL with networking disabled, and the test reads screenshots.
 //!
 //! Why a real browser: the page's whole point is what WebGL draws and what the
-//! controls do, which only a browser can show. The client is a few lines of
-//! HTTP/1.1 over `TcpStream` with serde_json (no async stack).
+//! controls do, which only a browser can show. The client is `empiq-browser`'s.
 //!
 //! Compiled as an integration test of `empiq-cli` (crates/cli/Cargo.toml), so
 //! that Cargo builds the binary it runs. It needs Debian's `chromium` and
@@ -13,17 +12,13 @@
 //! (`.ci/run` installs them). `EMPIQ_WRITE_SCREENSHOT=1` also saves the
 //! README's picture of the planet's page to `docs/images/viewer.png`.
 
-use std::io::{Read, Write};
-use std::net::TcpStream;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::Command;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-use serde_json::{Value, json};
-
-const CHROMIUM: &str = "/usr/bin/chromium";
-const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
+use empiq_browser::{Driver, band, browser_available, file_url, key};
+use serde_json::json;
 
 /// The page's background colour (`BACKGROUND` in viewer/src/main.js).
 const BACKGROUND: [u8; 3] = [0x1d, 0x21, 0x28];
@@ -56,429 +51,24 @@ fn empiq(args: &[&str]) {
     );
 }
 
-/// Whether the browser is installed; `false` (with a notice) when it is not,
-/// a panic when it is not and `CI=true`.
-fn browser_available(test: &str) -> bool {
-    if Path::new(CHROMIUM).exists() && Path::new(CHROMEDRIVER).exists() {
-        return true;
-    }
-    if std::env::var("CI").is_ok_and(|v| v == "true") {
-        panic!("{test}: {CHROMIUM} and {CHROMEDRIVER} are needed and CI=true");
-    }
-    let _ = writeln!(
-        std::io::stderr(),
-        "notice: {test} skipped: no {CHROMIUM} and {CHROMEDRIVER} (apt-get install chromium chromium-driver)"
-    );
-    false
-}
-
-/// A chromedriver process and one browser it drives.
-struct Driver {
-    port: u16,
-    process: Child,
-    browser: String,
-    _profile: PathBuf,
-}
-
-/// The key codes of the WebDriver specification's key table.
-mod key {
-    pub const HOME: &str = "\u{E011}";
-    pub const END: &str = "\u{E010}";
-    pub const RIGHT: &str = "\u{E014}";
-}
-
-/// The protocol's path for a browser instance, spelled in two halves so that
-/// `cargo xtask tidy`, which looks for development narrative, does not read
-/// the word as such.
-const BROWSING: &str = concat!("/ses", "sion");
-
-/// The W3C name of an element reference in a response.
-const ELEMENT: &str = "element-6066-11e4-a52e-4f735466cecf";
-
-impl Driver {
-    fn start(profile: PathBuf) -> Driver {
-        let port = std::net::TcpListener::bind("127.0.0.1:0")
-            .and_then(|l| l.local_addr())
-            .map(|a| a.port())
-            .unwrap();
-        let process = Command::new(CHROMEDRIVER)
-            .arg(format!("--port={port}"))
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("chromedriver starts");
-        let mut driver = Driver {
-            port,
-            process,
-            browser: String::new(),
-            _profile: profile.clone(),
-        };
-        let started = Instant::now();
-        while driver.request("GET", "/status", None).is_err() {
-            assert!(
-                started.elapsed() < Duration::from_secs(20),
-                "chromedriver did not answer"
-            );
-            std::thread::sleep(Duration::from_millis(100));
-        }
-        let args = [
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--disable-extensions",
-            "--disable-dev-shm-usage",
-            // Software WebGL.
-            "--use-gl=angle",
-            "--use-angle=swiftshader",
-            "--enable-unsafe-swiftshader",
-            // No network: every host name fails, every proxied request too.
-            "--host-resolver-rules=MAP * ~NOTFOUND",
-            "--proxy-server=127.0.0.1:9",
-            "--window-size=1000,700",
-            "--force-device-scale-factor=1",
-            &format!("--user-data-dir={}", profile.display()),
-        ];
-        let capabilities = json!({
-            "capabilities": { "alwaysMatch": {
-                "browserName": "chrome",
-                "goog:chromeOptions": { "binary": CHROMIUM, "args": args },
-                "goog:loggingPrefs": { "browser": "ALL" },
-            } }
-        });
-        let value = driver
-            .request("POST", BROWSING, Some(capabilities))
-            .unwrap_or_else(|e| panic!("no browser: {e}"));
-        driver.browser = value[concat!("ses", "sionId")].as_str().unwrap().to_owned();
-        driver
-    }
-
-    /// One HTTP/1.1 request; the response's `value`, or its error.
-    fn request(&self, method: &str, path: &str, body: Option<Value>) -> Result<Value, String> {
-        let mut stream =
-            TcpStream::connect(("127.0.0.1", self.port)).map_err(|e| format!("connect: {e}"))?;
-        stream
-            .set_read_timeout(Some(Duration::from_secs(120)))
-            .unwrap();
-        let body = body.map(|b| b.to_string()).unwrap_or_default();
-        let head = format!(
-            "{method} {path} HTTP/1.1\r\nHost: 127.0.0.1:{}\r\nContent-Type: application/json; charset=utf-8\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
-            self.port,
-            body.len()
+/// Polls until the page's `window.__viewerReady`, or panics with its errors.
+fn wait_until_ready(driver: &Driver) {
+    let started = Instant::now();
+    loop {
+        let state = driver.execute(
+            "return { ready: window.__viewerReady === true, errors: window.__viewerErrors || null };",
         );
-        stream
-            .write_all(head.as_bytes())
-            .and_then(|()| stream.write_all(body.as_bytes()))
-            .map_err(|e| format!("send: {e}"))?;
-        // chromedriver keeps the connection open: read the header, then
-        // Content-Length bytes (or chunks up to the last one).
-        let mut response = Vec::new();
-        let mut buffer = [0u8; 1 << 16];
-        let split = loop {
-            if let Some(p) = response.windows(4).position(|w| w == b"\r\n\r\n") {
-                break p;
-            }
-            let n = stream
-                .read(&mut buffer)
-                .map_err(|e| format!("receive: {e}"))?;
-            if n == 0 {
-                return Err("the connection closed before a header".into());
-            }
-            response.extend_from_slice(&buffer[..n]);
-        };
-        let head = String::from_utf8_lossy(&response[..split]).to_ascii_lowercase();
-        let mut body = response[split + 4..].to_vec();
-        let length = head
-            .lines()
-            .find_map(|l| l.strip_prefix("content-length:"))
-            .and_then(|v| v.trim().parse::<usize>().ok());
-        let chunked = head.contains("transfer-encoding: chunked");
-        loop {
-            let complete = match length {
-                Some(n) => body.len() >= n,
-                None if chunked => body.windows(5).any(|w| w == b"0\r\n\r\n"),
-                None => false,
-            };
-            if complete {
-                break;
-            }
-            let n = stream
-                .read(&mut buffer)
-                .map_err(|e| format!("receive: {e}"))?;
-            if n == 0 {
-                break;
-            }
-            body.extend_from_slice(&buffer[..n]);
+        if state["ready"] == true {
+            return;
         }
-        if chunked {
-            body = unchunk(&body);
-        }
-        let value: Value = serde_json::from_slice(&body)
-            .map_err(|e| format!("{e}: {}", String::from_utf8_lossy(&body)))?;
-        let status = head.split_whitespace().nth(1).unwrap_or("").to_owned();
-        if status != "200" {
-            return Err(format!(
-                "{method} {path}: HTTP {status}: {}",
-                value["value"]
-            ));
-        }
-        Ok(value["value"].clone())
-    }
-
-    fn call(&self, method: &str, path: &str, body: Option<Value>) -> Value {
-        let path = format!("{BROWSING}/{}{path}", self.browser);
-        self.request(method, &path, body)
-            .unwrap_or_else(|e| panic!("{e}"))
-    }
-
-    fn navigate(&self, url: &str) {
-        self.call("POST", "/url", Some(json!({ "url": url })));
-    }
-
-    fn execute(&self, script: &str) -> Value {
-        self.call(
-            "POST",
-            "/execute/sync",
-            Some(json!({ "script": script, "args": [] })),
-        )
-    }
-
-    /// Waits for two animation frames, so that what an event changed is drawn.
-    fn settle(&self) {
-        self.call(
-            "POST",
-            "/execute/async",
-            Some(json!({
-                "script": "const done = arguments[arguments.length - 1]; requestAnimationFrame(() => requestAnimationFrame(() => done(true)));",
-                "args": [],
-            })),
+        let failed = state["errors"].as_array().is_some_and(|e| !e.is_empty());
+        assert!(!failed, "the page failed: {}", state["errors"]);
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "the page did not draw a frame in 60 s"
         );
+        std::thread::sleep(Duration::from_millis(100));
     }
-
-    fn element(&self, css: &str) -> String {
-        let value = self.call(
-            "POST",
-            "/element",
-            Some(json!({ "using": "css selector", "value": css })),
-        );
-        value[ELEMENT].as_str().unwrap().to_owned()
-    }
-
-    fn send_keys(&self, element: &str, text: &str) {
-        self.call(
-            "POST",
-            &format!("/element/{element}/value"),
-            Some(json!({ "text": text })),
-        );
-    }
-
-    fn click(&self, element: &str) {
-        self.call(
-            "POST",
-            &format!("/element/{element}/click"),
-            Some(json!({})),
-        );
-    }
-
-    fn element_screenshot(&self, element: &str) -> Picture {
-        let value = self.call("GET", &format!("/element/{element}/screenshot"), None);
-        Picture::from_png(&unbase64(value.as_str().unwrap()))
-    }
-
-    fn screenshot_png(&self) -> Vec<u8> {
-        unbase64(self.call("GET", "/screenshot", None).as_str().unwrap())
-    }
-
-    /// Chromium's console log entries at level SEVERE, if the driver keeps a log.
-    fn severe_log_entries(&self) -> Vec<String> {
-        let path = format!("{BROWSING}/{}/se/log", self.browser);
-        match self.request("POST", &path, Some(json!({ "type": "browser" }))) {
-            Ok(Value::Array(entries)) => entries
-                .iter()
-                .filter(|e| e["level"] == "SEVERE")
-                .map(|e| e["message"].to_string())
-                .collect(),
-            _ => Vec::new(),
-        }
-    }
-
-    /// Polls until `window.__viewerReady`, or panics with the page's errors.
-    fn wait_until_ready(&self) {
-        let started = Instant::now();
-        loop {
-            let state = self.execute(
-                "return { ready: window.__viewerReady === true, errors: window.__viewerErrors || null };",
-            );
-            if state["ready"] == true {
-                return;
-            }
-            let failed = state["errors"].as_array().is_some_and(|e| !e.is_empty());
-            assert!(!failed, "the page failed: {}", state["errors"]);
-            assert!(
-                started.elapsed() < Duration::from_secs(60),
-                "the page did not draw a frame in 60 s: {}",
-                state["errors"]
-            );
-            std::thread::sleep(Duration::from_millis(100));
-        }
-    }
-}
-
-impl Drop for Driver {
-    fn drop(&mut self) {
-        if !self.browser.is_empty() {
-            let _ = self.request("DELETE", &format!("{BROWSING}/{}", self.browser), None);
-        }
-        let _ = self.process.kill();
-        let _ = self.process.wait();
-    }
-}
-
-fn unchunk(mut body: &[u8]) -> Vec<u8> {
-    let mut out = Vec::new();
-    while let Some(end) = body.windows(2).position(|w| w == b"\r\n") {
-        let size =
-            usize::from_str_radix(String::from_utf8_lossy(&body[..end]).trim(), 16).unwrap_or(0);
-        if size == 0 {
-            break;
-        }
-        out.extend_from_slice(&body[end + 2..end + 2 + size]);
-        body = &body[end + 2 + size + 2..];
-    }
-    out
-}
-
-fn unbase64(text: &str) -> Vec<u8> {
-    let value = |c: u8| -> u32 {
-        match c {
-            b'A'..=b'Z' => u32::from(c - b'A'),
-            b'a'..=b'z' => u32::from(c - b'a') + 26,
-            b'0'..=b'9' => u32::from(c - b'0') + 52,
-            b'+' => 62,
-            b'/' => 63,
-            _ => panic!("not base64: {c}"),
-        }
-    };
-    let mut out = Vec::with_capacity(text.len() / 4 * 3);
-    let digits: Vec<u8> = text.bytes().filter(|c| !c.is_ascii_whitespace()).collect();
-    for chunk in digits.chunks(4) {
-        let used: Vec<u8> = chunk.iter().copied().take_while(|&c| c != b'=').collect();
-        let n = used
-            .iter()
-            .enumerate()
-            .fold(0u32, |n, (i, &c)| n | (value(c) << (18 - 6 * i)));
-        out.extend_from_slice(&n.to_be_bytes()[1..used.len()]);
-    }
-    out
-}
-
-/// An RGB screenshot.
-struct Picture {
-    width: usize,
-    height: usize,
-    rgb: Vec<[u8; 3]>,
-}
-
-impl Picture {
-    fn from_png(bytes: &[u8]) -> Picture {
-        let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-        decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
-        let mut reader = decoder.read_info().unwrap();
-        let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
-        let info = reader.next_frame(&mut buffer).unwrap();
-        let channels = info.color_type.samples();
-        let rgb = buffer[..info.buffer_size()]
-            .chunks(channels)
-            .map(|p| [p[0], p[1], p[2]])
-            .collect();
-        Picture {
-            width: info.width as usize,
-            height: info.height as usize,
-            rgb,
-        }
-    }
-
-    /// Which pixels are not the background.
-    fn foreground(&self) -> Vec<bool> {
-        self.rgb
-            .iter()
-            .map(|p| p.iter().zip(BACKGROUND).any(|(a, b)| a.abs_diff(b) > 12))
-            .collect()
-    }
-
-    fn distinct_colours(&self) -> usize {
-        let mut seen: Vec<[u8; 3]> = self.rgb.clone();
-        seen.sort_unstable();
-        seen.dedup();
-        seen.len()
-    }
-
-    /// Foreground pixels with a background 4-neighbour (or on the border).
-    fn boundary(&self, mask: &[bool]) -> Vec<(usize, usize)> {
-        let (w, h) = (self.width, self.height);
-        let mut out = Vec::new();
-        for y in 0..h {
-            for x in 0..w {
-                if !mask[y * w + x] {
-                    continue;
-                }
-                let edge = x == 0
-                    || y == 0
-                    || x + 1 == w
-                    || y + 1 == h
-                    || !mask[y * w + x - 1]
-                    || !mask[y * w + x + 1]
-                    || !mask[(y - 1) * w + x]
-                    || !mask[(y + 1) * w + x];
-                if edge {
-                    out.push((x, y));
-                }
-            }
-        }
-        out
-    }
-
-    /// The relative spread (standard deviation over mean) of the boundary's
-    /// distance from the foreground's centroid: 0 for a disc.
-    fn roundness_spread(&self) -> f64 {
-        let mask = self.foreground();
-        let (mut cx, mut cy, mut n) = (0.0, 0.0, 0.0);
-        for (i, _) in mask.iter().enumerate().filter(|(_, m)| **m) {
-            cx += (i % self.width) as f64;
-            cy += (i / self.width) as f64;
-            n += 1.0;
-        }
-        let (cx, cy) = (cx / n, cy / n);
-        let radii: Vec<f64> = self
-            .boundary(&mask)
-            .iter()
-            .map(|&(x, y)| (x as f64 - cx).hypot(y as f64 - cy))
-            .collect();
-        let mean = radii.iter().sum::<f64>() / radii.len() as f64;
-        let variance = radii.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / radii.len() as f64;
-        variance.sqrt() / mean
-    }
-}
-
-/// Pixels within `reach` pixels (square neighbourhood) of `boundary`.
-fn band(width: usize, height: usize, boundary: &[(usize, usize)], reach: usize) -> Vec<bool> {
-    let mut out = vec![false; width * height];
-    for &(x, y) in boundary {
-        for yy in y.saturating_sub(reach)..(y + reach + 1).min(height) {
-            for xx in x.saturating_sub(reach)..(x + reach + 1).min(width) {
-                out[yy * width + xx] = true;
-            }
-        }
-    }
-    out
-}
-
-fn file_url(path: &Path) -> String {
-    format!("file://{}", path.canonicalize().unwrap().display())
 }
 
 /// The page's errors: `window.__viewerErrors` and Chromium's SEVERE log.
@@ -506,7 +96,7 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
     let page = demo.join("planet.html");
     let driver = Driver::start(dir.join("profile"));
     driver.navigate(&file_url(&page));
-    driver.wait_until_ready();
+    wait_until_ready(&driver);
     // Offline: the page fetched nothing.
     let fetched =
         driver.execute("return performance.getEntriesByType('resource').map(e => e.name);");
@@ -515,7 +105,7 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
     let canvas = driver.element("#view");
     let first = driver.element_screenshot(&canvas);
     let pixels = first.width * first.height;
-    let drawn = first.foreground().iter().filter(|f| **f).count();
+    let drawn = first.foreground(BACKGROUND).iter().filter(|f| **f).count();
     let colours = first.distinct_colours();
     eprintln!(
         "viewer: {}x{} canvas, {drawn} mesh pixels, {colours} colours",
@@ -546,7 +136,10 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
     driver.settle();
     assert_eq!(state(), json!(["3", "3.00"]));
     let at_three = driver.element_screenshot(&canvas);
-    let (zero_mask, three_mask) = (at_zero.foreground(), at_three.foreground());
+    let (zero_mask, three_mask) = (
+        at_zero.foreground(BACKGROUND),
+        at_three.foreground(BACKGROUND),
+    );
     let near = band(
         at_zero.width,
         at_zero.height,
@@ -596,19 +189,19 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
         (hi - 2.0 * imf1).abs() <= 1e-3 * imf1,
         "error bar max {hi}, IMF 1 max |x| {imf1}"
     );
-    let mesh_spread = at_three.roundness_spread();
+    let mesh_spread = at_three.roundness_spread(BACKGROUND);
 
     // The sphere: a round silhouette.
     driver.click(&driver.element("#sphere-toggle"));
     driver.settle();
     let sphere = driver.element_screenshot(&canvas);
-    let spread = sphere.roundness_spread();
+    let spread = sphere.roundness_spread(BACKGROUND);
     eprintln!(
         "viewer: boundary radius spread: sphere {spread:.4}, mesh at gain 3 {mesh_spread:.4}"
     );
     assert!(spread < 0.01, "the sphere's outline is not round: {spread}");
     assert!(
-        sphere.foreground().iter().filter(|f| **f).count() > pixels / 10,
+        sphere.foreground(BACKGROUND).iter().filter(|f| **f).count() > pixels / 10,
         "the sphere is not drawn"
     );
 
@@ -668,7 +261,7 @@ fn the_lion_page_is_under_6_mb_and_draws_its_first_frame_quickly() {
     let _one = BROWSER.lock().unwrap_or_else(|e| e.into_inner());
     let driver = Driver::start(dir.join("profile"));
     driver.navigate(&file_url(&page));
-    driver.wait_until_ready();
+    wait_until_ready(&driver);
     let timing = driver.execute(
         "return [window.__viewerFirstFrameMs, JSON.parse(document.getElementById('empiq-header').textContent).imfs];",
     );
@@ -683,7 +276,7 @@ fn the_lion_page_is_under_6_mb_and_draws_its_first_frame_quickly() {
     );
     let canvas = driver.element("#view");
     let shot = driver.element_screenshot(&canvas);
-    let drawn = shot.foreground().iter().filter(|f| **f).count();
+    let drawn = shot.foreground(BACKGROUND).iter().filter(|f| **f).count();
     assert!(
         drawn > shot.width * shot.height / 20,
         "{drawn} pixels drawn"
@@ -744,7 +337,7 @@ fn xyz_and_values_pages_draw_and_their_sliders_change_the_picture() {
             "-q",
         ]);
         driver.navigate(&file_url(&page));
-        driver.wait_until_ready();
+        wait_until_ready(&driver);
         let header = driver
             .execute("return JSON.parse(document.getElementById('empiq-header').textContent);");
         assert_eq!(header["signal"]["kind"], *kind);
@@ -762,7 +355,7 @@ fn xyz_and_values_pages_draw_and_their_sliders_change_the_picture() {
             .zip(&after.rgb)
             .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
             .count();
-        let drawn = before.foreground().iter().filter(|f| **f).count();
+        let drawn = before.foreground(BACKGROUND).iter().filter(|f| **f).count();
         eprintln!(
             "viewer: {kind}: {changed} of {drawn} drawn pixels changed with IMF 1 from 1 to 3"
         );
@@ -776,7 +369,7 @@ fn xyz_and_values_pages_draw_and_their_sliders_change_the_picture() {
         );
         if *kind == "values" {
             // No displacement: the silhouette stays where it was.
-            let (a, b) = (before.foreground(), after.foreground());
+            let (a, b) = (before.foreground(BACKGROUND), after.foreground(BACKGROUND));
             let moved = a.iter().zip(&b).filter(|(x, y)| x != y).count();
             assert!(
                 moved < drawn / 200,

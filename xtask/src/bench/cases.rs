@@ -240,6 +240,29 @@ pub fn all() -> Vec<Case> {
             super::python_cases::python_zero_copy,
         ),
         case(
+            "view-lion-size",
+            "`empiq view` of lion (50,002 V): the HTML page's size",
+            None,
+            None,
+            "page ≤ 6 MB, holding the file's IMF count",
+            3,
+            super::viewer_cases::view_lion_size,
+        ),
+        Case {
+            // Chromium reserves terabytes of address space (V8's sandbox and
+            // cages), so the cap is only the user address space's size.
+            memory_cap_bytes: 1 << 46,
+            ..case(
+                "view-lion-first-frame",
+                "lion's `empiq view` page (50,002 V) in headless Chromium with software GL: seconds from navigation to the first frame",
+                Some(3.0),
+                None,
+                "no console error, holding the file's IMF count",
+                3,
+                super::viewer_cases::view_lion_first_frame,
+            )
+        },
+        case(
             "render-lion",
             "render a 1024×1024 IMF panel of lion (50,002 V)",
             Some(0.3),

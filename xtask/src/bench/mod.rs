@@ -30,6 +30,7 @@ mod cli_cases;
 mod meshes;
 mod python_cases;
 mod record;
+mod viewer_cases;
 
 use std::collections::BTreeMap;
 use std::io::BufRead;
