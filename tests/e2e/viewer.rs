@@ -205,6 +205,23 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
         "the sphere is not drawn"
     );
 
+    // Orbit: a drag across the canvas turns the view (the sphere looks the
+    // same from everywhere, so back to the mesh first).
+    driver.click(&driver.element("#sphere-toggle"));
+    driver.settle();
+    let unturned = driver.element_screenshot(&canvas);
+    driver.drag(&canvas, 150, 40);
+    driver.settle();
+    let turned = driver.element_screenshot(&canvas);
+    let moved = unturned
+        .rgb
+        .iter()
+        .zip(&turned.rgb)
+        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
+        .count();
+    eprintln!("viewer: a drag changed {moved} pixels");
+    assert!(moved > pixels / 20, "dragging changed only {moved} pixels");
+
     // Reset: gains 1, IMF 1 colours, the mesh, the first camera: the first picture.
     driver.click(&driver.element("#reset"));
     driver.settle();

@@ -254,6 +254,32 @@ impl Driver {
         );
     }
 
+    /// Drags a mouse with its left button from the centre of `element` by
+    /// (`dx`, `dy`) pixels, in ten moves (WebDriver pointer actions).
+    pub fn drag(&self, element: &str, dx: i64, dy: i64) {
+        let origin = json!({ ELEMENT: element });
+        let mut steps = vec![
+            json!({ "type": "pointerMove", "duration": 0, "origin": origin, "x": 0, "y": 0 }),
+            json!({ "type": "pointerDown", "button": 0 }),
+        ];
+        for i in 1..=10 {
+            steps.push(json!({
+                "type": "pointerMove", "duration": 20, "origin": origin,
+                "x": dx * i / 10, "y": dy * i / 10,
+            }));
+        }
+        steps.push(json!({ "type": "pointerUp", "button": 0 }));
+        self.call(
+            "POST",
+            "/actions",
+            Some(json!({ "actions": [{
+                "type": "pointer", "id": "mouse",
+                "parameters": { "pointerType": "mouse" }, "actions": steps,
+            }] })),
+        );
+        self.call("DELETE", "/actions", None);
+    }
+
     /// Clicks `element` with a real pointer.
     pub fn click(&self, element: &str) {
         self.call(
