@@ -238,6 +238,20 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
         "{differing} pixels differ after reset"
     );
 
+    // Screenshot: the button hands a PNG of the canvas to a download link
+    // (whose click is recorded here instead of saving a file).
+    driver.execute(
+        "window.__downloads = []; HTMLAnchorElement.prototype.click = function () { window.__downloads.push([this.download, this.href]); }; return 0;",
+    );
+    driver.click(&driver.element("#screenshot"));
+    let downloads = driver.execute("return window.__downloads;");
+    assert_eq!(downloads[0][0], "planet.png", "{downloads}");
+    let href = downloads[0][1].as_str().unwrap();
+    let png = empiq_browser::unbase64(href.strip_prefix("data:image/png;base64,").unwrap());
+    let saved = empiq_browser::Picture::from_png(&png);
+    assert_eq!((saved.width, saved.height), (first.width, first.height));
+    assert!(saved.foreground(BACKGROUND).iter().filter(|f| **f).count() > pixels / 10);
+
     let errors = page_errors(&driver);
     assert!(errors.is_empty(), "the page logged errors: {errors:?}");
     drop(driver);
