@@ -162,18 +162,9 @@ pub fn gltf_mesh(
             (base, targets)
         }
     };
-    let name = file
-        .provenance
-        .input_file
-        .as_deref()
-        .and_then(|p| std::path::Path::new(p).file_stem())
-        .map_or_else(
-            || "empiquency".to_owned(),
-            |s| s.to_string_lossy().into_owned(),
-        );
     Ok((
         GltfMesh {
-            name,
+            name: mesh_name(file),
             positions,
             triangles: file.triangles.clone(),
             colours: Some(colours),
@@ -183,4 +174,17 @@ pub fn gltf_mesh(
         },
         notes,
     ))
+}
+
+/// The name a decomposition goes by in other tools: the input mesh's file
+/// stem, or "empiquency" when the file does not record it.
+pub(crate) fn mesh_name(file: &EmqFile) -> String {
+    file.provenance
+        .input_file
+        .as_deref()
+        .and_then(|p| std::path::Path::new(p).file_stem())
+        .map_or_else(
+            || "empiquency".to_owned(),
+            |s| s.to_string_lossy().into_owned(),
+        )
 }

@@ -84,7 +84,10 @@ pub fn viewer_html(
         ));
     }
     let mut notes = Vec::new();
-    let title = options.title.clone().unwrap_or_else(|| stem(file));
+    let title = options
+        .title
+        .clone()
+        .unwrap_or_else(|| crate::export::mesh_name(file));
     let mut blob = Blob::default();
     let mut arrays = serde_json::Map::new();
     arrays.insert(
@@ -214,18 +217,6 @@ pub fn viewer_html(
     html.push_str(BUNDLE.trim_end());
     html.push_str("\n</script>\n</body>\n</html>\n");
     Ok((html, notes))
-}
-
-/// The input file's stem, or "empiquency".
-fn stem(file: &EmqFile) -> String {
-    file.provenance
-        .input_file
-        .as_deref()
-        .and_then(|p| std::path::Path::new(p).file_stem())
-        .map_or_else(
-            || "empiquency".to_owned(),
-            |s| s.to_string_lossy().into_owned(),
-        )
 }
 
 /// Runs before the bundle: every error the page meets is kept in
