@@ -136,3 +136,36 @@ fn a_values_signal_has_no_displacement_and_colours_the_reconstruction() {
     assert_eq!(header["default_colour"], "signal");
     assert!(notes.iter().any(|n| n.contains("recolour")), "{notes:?}");
 }
+
+/// An xyz channel may have no IMFs: the page's first colouring is IMF 1 of the
+/// first channel that has one (colouring by a missing IMF broke the page).
+#[test]
+fn an_xyz_page_colours_by_the_first_channel_that_has_an_imf() {
+    let mut file = planet();
+    let with_imfs = file.channels[0].clone();
+    let mut without = with_imfs.clone();
+    without.imfs.clear();
+    without.diagnostics.clear();
+    file.signal = empiquency::emq::SignalDescriptor::Xyz;
+    file.channels = ["x", "y", "z"]
+        .iter()
+        .map(|name| {
+            let mut c = if *name == "y" {
+                with_imfs.clone()
+            } else {
+                without.clone()
+            };
+            c.name = (*name).to_owned();
+            c
+        })
+        .collect();
+    let (html, notes) = viewer_html(&file, &ViewerOptions::default()).unwrap();
+    let header: serde_json::Value = serde_json::from_str(script(&html, "empiq-header")).unwrap();
+    assert_eq!(header["default_colour"], "imf:1:1");
+    assert_eq!(header["channels"][0]["imf_count"], 0);
+    assert_eq!(header["arrays"]["channel0.imfs"]["count"], 0);
+    assert!(
+        notes.iter().any(|n| n.contains("different IMF counts")),
+        "{notes:?}"
+    );
+}
