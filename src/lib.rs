@@ -11,6 +11,7 @@ pub mod filter;
 pub mod job;
 pub mod overrides;
 pub mod selection;
+pub mod viewer;
 
 pub use job::{Error, Job, Options, decompose_file};
 
