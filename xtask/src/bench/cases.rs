@@ -225,6 +225,15 @@ pub fn all() -> Vec<Case> {
             emq_write,
         ),
         case(
+            "export-glb-1.6m",
+            "`.glb` export (residual, normals, colours, 12 morph targets, attributes) of the 12-IMF turbineblade ×2 file (≈1.59M V): build the glTF mesh and write it atomically",
+            None,
+            None,
+            "≤ 2 × a raw atomic write of the same bytes",
+            3,
+            export_glb,
+        ),
+        case(
             "emq-read",
             ".emq read + validate, turbineblade ×2 (≈1.59M V), 12 IMFs",
             None,
@@ -825,6 +834,49 @@ fn emq_write(runs: usize) -> Result<Sample> {
         seconds,
         ..Sample::default()
     };
+    emq_figures(
+        &mut s,
+        file.vertex_count(),
+        bytes.len(),
+        &raw,
+        "atomic write",
+    );
+    Ok(s)
+}
+
+fn export_glb(runs: usize) -> Result<Sample> {
+    use empiquency::io::gltf::{GltfForm, encode_glb, write_gltf};
+    let file = emq_file()?;
+    let path = emq_path()?.with_extension("glb");
+    let (mesh, _) = empiquency::export::gltf_mesh(&file, false, None)?;
+    let bytes = encode_glb(&mesh);
+    drop(mesh);
+    let measured = (|| -> Result<_> {
+        let (raw, ()) = timed(runs, || {
+            empiquency::io::atomic::write_atomic(&path, |w| std::io::Write::write_all(w, &bytes))?;
+            Ok(())
+        })?;
+        let (seconds, ()) = timed(runs, || {
+            let (mesh, _) = empiquency::export::gltf_mesh(&file, false, None)?;
+            Ok(write_gltf(&path, &mesh, GltfForm::Binary)?)
+        })?;
+        Ok((raw, seconds, std::fs::read(&path)?))
+    })();
+    let _ = std::fs::remove_file(&path);
+    let (raw, seconds, written) = measured?;
+    ensure!(
+        written == bytes,
+        "the export wrote other bytes than encode_glb"
+    );
+    let mut s = Sample {
+        seconds,
+        ..Sample::default()
+    };
+    s.figure(
+        "morph_targets",
+        file.channels[0].imf_count(),
+        format!("{} morph targets", file.channels[0].imf_count()),
+    );
     emq_figures(
         &mut s,
         file.vertex_count(),
