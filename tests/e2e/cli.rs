@@ -1264,7 +1264,9 @@ fn the_gltf_export_of_xyz_and_of_values_signals() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Runs empiq with `input` on its standard input.
+/// Runs empiq with `input` on its standard input. A command that refuses
+/// before reading (no `--format` for `-`) may exit before the input is
+/// written, so a broken pipe is not an error here; the exit code tells.
 fn empiq_with_stdin(args: &[&str], input: &[u8]) -> Output {
     use std::io::Write;
     let mut child = Command::new(env!("CARGO_BIN_EXE_empiq"))
@@ -1274,7 +1276,10 @@ fn empiq_with_stdin(args: &[&str], input: &[u8]) -> Output {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("the empiq binary runs");
-    child.stdin.take().unwrap().write_all(input).unwrap();
+    match child.stdin.take().unwrap().write_all(input) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => panic!("writing stdin: {e}"),
+        _ => {}
+    }
     child.wait_with_output().unwrap()
 }
 
