@@ -102,12 +102,7 @@ pub fn gltf_mesh(
         attributes.push((format!("{prefix}RESIDUAL"), c.residual.clone()));
     }
     let v = file.vertex_count();
-    let k = file
-        .channels
-        .iter()
-        .map(|c| c.imf_count())
-        .max()
-        .unwrap_or(0);
+    let k = file.max_imf_count();
     let (positions, targets) = match (&file.signal, on_sphere) {
         (_, true) | (SignalDescriptor::Values | SignalDescriptor::Property { .. }, _) => (
             if on_sphere {

@@ -200,21 +200,12 @@ fn imf_title(file: &EmqFile, k: usize) -> String {
     )
 }
 
-/// The most IMFs any channel has: the figures draw IMFs 1 to this.
-fn max_imf_count(file: &EmqFile) -> usize {
-    file.channels
-        .iter()
-        .map(|c| c.imf_count())
-        .max()
-        .unwrap_or(0)
-}
-
 /// "the file has 3 IMFs (1 to 3)", or for several channels the most any has.
 fn has_imfs(file: &EmqFile) -> String {
     if file.channels.len() == 1 {
         return crate::selection::Count::of_file(file.channels[0].imf_count()).has();
     }
-    match max_imf_count(file) {
+    match file.max_imf_count() {
         0 => "no channel has IMFs (only residuals)".to_owned(),
         k => format!("its channels have at most {k} IMFs (1 to {k})"),
     }
@@ -272,7 +263,7 @@ pub fn distances(a: &[Vec3], b: &[Vec3]) -> Vec<f64> {
 }
 
 fn progressive_panels(file: &EmqFile) -> Result<Vec<PanelData>, Error> {
-    let k = max_imf_count(file);
+    let k = file.max_imf_count();
     let full = positions_with(file, |_| 1.0, 1.0)?;
     let mut panels = Vec::with_capacity(k + 1);
     // Panel j adds IMFs j+1..=k (1-based) to the residual: j = k is the residual alone.
@@ -406,7 +397,7 @@ pub fn render_figure(
         view: figure.view,
         ..RenderOptions::default()
     };
-    let k = max_imf_count(file);
+    let k = file.max_imf_count();
     let mut notes = Vec::new();
     let (data, columns, shared) = match figure.figure {
         Figure::Imfs => {

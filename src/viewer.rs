@@ -136,12 +136,7 @@ pub fn viewer_html(
     };
     arrays.insert("indices".into(), indices);
 
-    let k = file
-        .channels
-        .iter()
-        .map(|c| c.imf_count())
-        .max()
-        .unwrap_or(0);
+    let k = file.max_imf_count();
     let signal = match &file.signal {
         SignalDescriptor::Radius { centre, .. } => {
             json!({ "kind": "radius", "centre": [centre.x, centre.y, centre.z] })
@@ -189,7 +184,7 @@ pub fn viewer_html(
         "arrays": Value::Object(arrays),
     });
     let header = header.to_string().replace('<', "\\u003c");
-    let data = base64(&blob.bytes);
+    let data = empiq_io::base64::encode(&blob.bytes);
 
     let mut html = String::with_capacity(data.len() + BUNDLE.len() + header.len() + 4096);
     html.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
@@ -277,64 +272,38 @@ struct Blob {
 }
 
 impl Blob {
-    fn entry(&mut self, kind: &str, start: usize, count: usize) -> Value {
+    /// Appends `values` as `kind` ("f32", "u32", "u16"), each little-endian by
+    /// `bytes`, pads to the next multiple of 4, and returns the array's entry.
+    fn array<T, const N: usize>(
+        &mut self,
+        kind: &str,
+        values: impl Iterator<Item = T>,
+        bytes: fn(T) -> [u8; N],
+    ) -> Value {
+        let start = self.bytes.len();
+        let mut count = 0;
+        for x in values {
+            self.bytes.extend_from_slice(&bytes(x));
+            count += 1;
+        }
         while !self.bytes.len().is_multiple_of(4) {
             self.bytes.push(0);
         }
         json!({ "type": kind, "offset": start, "count": count })
     }
 
+    /// Values as float32 (the page's precision, see the module doc).
     fn f32s(&mut self, values: impl Iterator<Item = f64>) -> Value {
-        let start = self.bytes.len();
-        let mut count = 0;
-        for x in values {
-            self.bytes.extend_from_slice(&(x as f32).to_le_bytes());
-            count += 1;
-        }
-        self.entry("f32", start, count)
+        self.array("f32", values.map(|x| x as f32), f32::to_le_bytes)
     }
 
     fn u32s(&mut self, values: impl Iterator<Item = u32>) -> Value {
-        let start = self.bytes.len();
-        let mut count = 0;
-        for x in values {
-            self.bytes.extend_from_slice(&x.to_le_bytes());
-            count += 1;
-        }
-        self.entry("u32", start, count)
+        self.array("u32", values, u32::to_le_bytes)
     }
 
     fn u16s(&mut self, values: impl Iterator<Item = u16>) -> Value {
-        let start = self.bytes.len();
-        let mut count = 0;
-        for x in values {
-            self.bytes.extend_from_slice(&x.to_le_bytes());
-            count += 1;
-        }
-        self.entry("u16", start, count)
+        self.array("u16", values, u16::to_le_bytes)
     }
-}
-
-/// Standard base64 with padding (RFC 4648), as the page's `atob` reads it.
-fn base64(bytes: &[u8]) -> String {
-    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let b = [
-            chunk[0],
-            chunk.get(1).copied().unwrap_or(0),
-            chunk.get(2).copied().unwrap_or(0),
-        ];
-        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        for (i, shift) in [18, 12, 6, 0].into_iter().enumerate() {
-            if i <= chunk.len() {
-                out.push(char::from(ALPHABET[((n >> shift) & 63) as usize]));
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
 }
 
 /// Text safe inside an HTML element.
@@ -355,22 +324,6 @@ fn html_escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_matches_rfc_4648_vectors() {
-        for (raw, encoded) in [
-            ("", ""),
-            ("f", "Zg=="),
-            ("fo", "Zm8="),
-            ("foo", "Zm9v"),
-            ("foob", "Zm9vYg=="),
-            ("fooba", "Zm9vYmE="),
-            ("foobar", "Zm9vYmFy"),
-        ] {
-            assert_eq!(base64(raw.as_bytes()), encoded, "{raw:?}");
-        }
-        assert_eq!(base64(&[0xff, 0xfe, 0xfd]), "//79");
-    }
 
     #[test]
     fn the_embedded_texts_cannot_end_their_element_early() {

@@ -230,6 +230,15 @@ impl EmqFile {
         self.triangles.len()
     }
 
+    /// The most IMFs any channel has (channels of xyz may differ).
+    pub fn max_imf_count(&self) -> usize {
+        self.channels
+            .iter()
+            .map(ChannelData::imf_count)
+            .max()
+            .unwrap_or(0)
+    }
+
     /// The mesh fingerprint stored in the provenance: see [`mesh_crc32`].
     pub fn mesh_crc32(&self) -> u32 {
         mesh_crc32(&self.positions, &self.triangles)

@@ -66,6 +66,7 @@
 //! [`write_mesh`]) and replace files atomically (see [`atomic`]).
 
 pub mod atomic;
+pub mod base64;
 mod error;
 mod format;
 pub mod gltf;

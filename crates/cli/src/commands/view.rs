@@ -62,7 +62,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
             "bytes": bytes,
             "vertices": file.vertex_count(),
             "faces": file.face_count(),
-            "imfs": file.channels.iter().map(|c| c.imf_count()).max().unwrap_or(0),
+            "imfs": file.max_imf_count(),
             "notes": notes,
         }));
     } else {
