@@ -144,6 +144,14 @@ impl Moments {
     }
 }
 
+/// Every stop reason, in declaration order: the index of a trial's tally.
+const REASONS: [StopReason; 4] = [
+    StopReason::Converged,
+    StopReason::FixedCount,
+    StopReason::MaxSifts,
+    StopReason::TooFewExtrema,
+];
+
 /// What one IMF's trials did, summed.
 #[derive(Default, Clone)]
 struct TrialTally {
@@ -157,7 +165,11 @@ struct TrialTally {
 impl TrialTally {
     fn add(&mut self, d: &ImfDiagnostics) {
         self.sifts += d.sifts;
-        self.stops[stop_index(d.stop)] += 1;
+        let index = REASONS
+            .iter()
+            .position(|&r| r == d.stop)
+            .expect("every reason");
+        self.stops[index] += 1;
         self.regularised |= d.regularised;
         self.max_nugget = self.max_nugget.max(d.max_nugget);
         self.max_interpolation_error = self.max_interpolation_error.max(d.max_interpolation_error);
@@ -165,23 +177,8 @@ impl TrialTally {
 
     /// The most frequent stop reason (ties to the first in declaration order).
     fn stop(&self) -> StopReason {
-        const REASONS: [StopReason; 4] = [
-            StopReason::Converged,
-            StopReason::FixedCount,
-            StopReason::MaxSifts,
-            StopReason::TooFewExtrema,
-        ];
         let best = (0..4).fold(0, |b, i| if self.stops[i] > self.stops[b] { i } else { b });
         REASONS[best]
-    }
-}
-
-fn stop_index(stop: StopReason) -> usize {
-    match stop {
-        StopReason::Converged => 0,
-        StopReason::FixedCount => 1,
-        StopReason::MaxSifts => 2,
-        StopReason::TooFewExtrema => 3,
     }
 }
 
@@ -308,8 +305,8 @@ impl Decomposer {
                 self.ceemdan(x, &ensemble, &trial_options, &noise, &mut reporter)?
             }
         };
-        let mut options = self.options_used();
-        options.ensemble = Some(ensemble);
+        // The options used hold `ensemble` already (only the trials run without).
+        let options = self.options_used();
         Ok(self.assemble(x, imfs, residual, tallies, spread, options, start))
     }
 
