@@ -150,14 +150,9 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
     let silhouette_moved = (0..zero_mask.len())
         .filter(|&i| near[i] && zero_mask[i] != three_mask[i])
         .count();
+    let recoloured_mask = at_zero.changed(&at_three, 24);
     let recoloured = (0..zero_mask.len())
-        .filter(|&i| {
-            near[i]
-                && at_zero.rgb[i]
-                    .iter()
-                    .zip(at_three.rgb[i])
-                    .any(|(a, b)| a.abs_diff(b) > 24)
-        })
+        .filter(|&i| near[i] && recoloured_mask[i])
         .count();
     eprintln!(
         "viewer: IMF 1 gain 0 -> 3: {silhouette_moved} silhouette pixels moved, {recoloured} of {in_band} band pixels changed"
@@ -213,12 +208,7 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
     driver.drag(&canvas, 150, 40);
     driver.settle();
     let turned = driver.element_screenshot(&canvas);
-    let moved = unturned
-        .rgb
-        .iter()
-        .zip(&turned.rgb)
-        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
-        .count();
+    let moved = unturned.count_changed(&turned, 24);
     eprintln!("viewer: a drag changed {moved} pixels");
     assert!(moved > pixels / 20, "dragging changed only {moved} pixels");
 
@@ -227,12 +217,7 @@ fn the_demo_page_draws_the_planet_and_its_controls_work_offline() {
     driver.settle();
     assert_eq!(state(), json!(["1", "1.00"]));
     let reset = driver.element_screenshot(&canvas);
-    let differing = first
-        .rgb
-        .iter()
-        .zip(&reset.rgb)
-        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 8))
-        .count();
+    let differing = first.count_changed(&reset, 8);
     assert!(
         differing < pixels / 200,
         "{differing} pixels differ after reset"
@@ -380,12 +365,7 @@ fn xyz_and_values_pages_draw_and_their_sliders_change_the_picture() {
         driver.send_keys(&slider, key::END);
         driver.settle();
         let after = driver.element_screenshot(&canvas);
-        let changed = before
-            .rgb
-            .iter()
-            .zip(&after.rgb)
-            .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
-            .count();
+        let changed = before.count_changed(&after, 24);
         let drawn = before.foreground(BACKGROUND).iter().filter(|f| **f).count();
         eprintln!(
             "viewer: {kind}: {changed} of {drawn} drawn pixels changed with IMF 1 from 1 to 3"

@@ -401,6 +401,24 @@ impl Picture {
             .collect()
     }
 
+    /// Which pixels differ from the same pixel of `other` (of the same size) by
+    /// more than `tolerance` in a channel.
+    pub fn changed(&self, other: &Picture, tolerance: u8) -> Vec<bool> {
+        self.rgb
+            .iter()
+            .zip(&other.rgb)
+            .map(|(a, b)| a.iter().zip(b).any(|(x, y)| x.abs_diff(*y) > tolerance))
+            .collect()
+    }
+
+    /// How many pixels differ from `other` by more than `tolerance` in a channel.
+    pub fn count_changed(&self, other: &Picture, tolerance: u8) -> usize {
+        self.changed(other, tolerance)
+            .iter()
+            .filter(|c| **c)
+            .count()
+    }
+
     /// How many different colours the picture has.
     pub fn distinct_colours(&self) -> usize {
         let mut seen: Vec<[u8; 3]> = self.rgb.clone();

@@ -812,24 +812,37 @@ fn emq_figures(s: &mut Sample, v: usize, size: usize, raw: &[f64], what: &str) {
     }
 }
 
+/// Times `write` (which must leave exactly `bytes` at `path`) against a raw
+/// atomic write of `bytes`, `runs` times each, then removes the file:
+/// (raw seconds, `write` seconds).
+fn against_raw_atomic_write(
+    runs: usize,
+    path: &std::path::Path,
+    bytes: &[u8],
+    what: &str,
+    mut write: impl FnMut() -> Result<()>,
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let measured = (|| -> Result<_> {
+        let (raw, ()) = timed(runs, || {
+            empiquency::io::atomic::write_atomic(path, |w| std::io::Write::write_all(w, bytes))?;
+            Ok(())
+        })?;
+        let (seconds, ()) = timed(runs, &mut write)?;
+        Ok((raw, seconds, std::fs::read(path)?))
+    })();
+    let _ = std::fs::remove_file(path);
+    let (raw, seconds, written) = measured?;
+    ensure!(written == bytes, "{what} wrote other bytes than expected");
+    Ok((raw, seconds))
+}
+
 fn emq_write(runs: usize) -> Result<Sample> {
     let file = emq_file()?;
     let path = emq_path()?;
     let bytes = emq::encode_emq(&file)?;
-    let measured = (|| -> Result<_> {
-        let (raw, ()) = timed(runs, || {
-            empiquency::io::atomic::write_atomic(&path, |w| std::io::Write::write_all(w, &bytes))?;
-            Ok(())
-        })?;
-        let (seconds, ()) = timed(runs, || Ok(emq::write_emq(&path, &file)?))?;
-        Ok((raw, seconds, std::fs::read(&path)?))
-    })();
-    let _ = std::fs::remove_file(&path);
-    let (raw, seconds, written) = measured?;
-    ensure!(
-        written == bytes,
-        "write_emq wrote other bytes than encode_emq"
-    );
+    let (raw, seconds) = against_raw_atomic_write(runs, &path, &bytes, "write_emq", || {
+        Ok(emq::write_emq(&path, &file)?)
+    })?;
     let mut s = Sample {
         seconds,
         ..Sample::default()
@@ -851,23 +864,10 @@ fn export_glb(runs: usize) -> Result<Sample> {
     let (mesh, _) = empiquency::export::gltf_mesh(&file, false, None)?;
     let bytes = encode_glb(&mesh);
     drop(mesh);
-    let measured = (|| -> Result<_> {
-        let (raw, ()) = timed(runs, || {
-            empiquency::io::atomic::write_atomic(&path, |w| std::io::Write::write_all(w, &bytes))?;
-            Ok(())
-        })?;
-        let (seconds, ()) = timed(runs, || {
-            let (mesh, _) = empiquency::export::gltf_mesh(&file, false, None)?;
-            Ok(write_gltf(&path, &mesh, GltfForm::Binary)?)
-        })?;
-        Ok((raw, seconds, std::fs::read(&path)?))
-    })();
-    let _ = std::fs::remove_file(&path);
-    let (raw, seconds, written) = measured?;
-    ensure!(
-        written == bytes,
-        "the export wrote other bytes than encode_glb"
-    );
+    let (raw, seconds) = against_raw_atomic_write(runs, &path, &bytes, "the export", || {
+        let (mesh, _) = empiquency::export::gltf_mesh(&file, false, None)?;
+        Ok(write_gltf(&path, &mesh, GltfForm::Binary)?)
+    })?;
     let mut s = Sample {
         seconds,
         ..Sample::default()
