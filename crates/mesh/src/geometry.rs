@@ -76,3 +76,22 @@ pub fn bounding_box(positions: &[Vec3]) -> Option<(Vec3, Vec3)> {
 pub fn bounding_box_diagonal(positions: &[Vec3]) -> f64 {
     bounding_box(positions).map_or(0.0, |(lo, hi)| (hi - lo).norm())
 }
+
+/// Puts back the `original` position of every vertex that no triangle uses:
+/// such a vertex belongs to no surface, so a decomposition passes it through
+/// and a rebuild must write it as it was read, bit for bit.
+pub fn restore_unused_vertices(triangles: &[[u32; 3]], original: &[Vec3], positions: &mut [Vec3]) {
+    let mut used = vec![false; positions.len()];
+    for t in triangles {
+        for &v in t {
+            if let Some(u) = used.get_mut(v as usize) {
+                *u = true;
+            }
+        }
+    }
+    for ((p, o), u) in positions.iter_mut().zip(original).zip(used) {
+        if !u {
+            *p = *o;
+        }
+    }
+}

@@ -19,7 +19,7 @@ use rayon::prelude::*;
 use sprs::CsMat;
 
 use crate::soup::Vec3;
-use crate::validate::SphereMesh;
+use crate::surface::SurfaceMesh;
 
 /// The cotangent Laplacian of a triangle mesh with the given positions.
 ///
@@ -108,8 +108,9 @@ pub(crate) fn laplacian_from_pairs(n: usize, pairs: &[(u32, u32, f64)]) -> CsMat
     CsMat::new((n, n), indptr, indices, data)
 }
 
-/// The uniform (graph) Laplacian with weights `1 / deg(i)`.
-pub fn uniform_laplacian(mesh: &SphereMesh) -> CsMat<f64> {
+/// The uniform (graph) Laplacian with weights `1 / deg(i)`; the row of a vertex
+/// that no face uses is zero (it has no neighbours to move towards).
+pub fn uniform_laplacian(mesh: &SurfaceMesh) -> CsMat<f64> {
     let n = mesh.vertex_count();
     let (starts, ring) = mesh.adjacency();
     let mut indptr = Vec::with_capacity(n + 1);
@@ -121,12 +122,17 @@ pub fn uniform_laplacian(mesh: &SphereMesh) -> CsMat<f64> {
             .iter()
             .map(|&u| u as usize)
             .collect();
+        let isolated = row.is_empty();
         let w = 1.0 / row.len() as f64;
         row.push(v);
         row.sort_unstable();
         for c in row {
             indices.push(c);
-            data.push(if c == v { -1.0 } else { w });
+            data.push(match (c == v, isolated) {
+                (true, true) => 0.0,
+                (true, false) => -1.0,
+                (false, _) => w,
+            });
         }
         indptr.push(indices.len());
     }

@@ -25,6 +25,7 @@ pub mod smoothing;
 mod soup;
 mod sphere_positions;
 pub mod sums;
+mod surface;
 mod validate;
 mod weld;
 
@@ -33,8 +34,9 @@ pub use ids::{EdgeId, FaceId, HalfedgeId, VertexId};
 pub use laplacian::{cotangent_laplacian, lumped_mass, uniform_laplacian};
 pub use soup::{TriangleSoup, Vec3};
 pub use sphere_positions::{SpherePositions, SpherePositionsError, UNIT_TOLERANCE};
+pub use surface::{SurfaceComponent, SurfaceMesh, SurfaceShape};
 pub use validate::{
-    Examples, MAX_EXAMPLES, NonManifoldEdge, OrientationConflict, PositionsError, Problem,
-    SphereMesh, TopologyReport, ValidationError, Warning, analyze,
+    Examples, MAX_EXAMPLES, MeshKind, NonManifoldEdge, OrientationConflict, PositionsError,
+    Problem, SphereMesh, TopologyReport, ValidationError, Warning, analyze,
 };
 pub use weld::{WeldReport, weld};

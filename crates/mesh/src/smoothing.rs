@@ -12,7 +12,7 @@
 use rayon::prelude::*;
 
 use crate::soup::Vec3;
-use crate::validate::SphereMesh;
+use crate::surface::SurfaceMesh;
 
 /// Smallest number of vertices worth a parallel step.
 const PARALLEL_MIN: usize = 4096;
@@ -20,10 +20,11 @@ const PARALLEL_MIN: usize = 4096;
 /// `iterations` steps of `f ← f + λ Δ f` (uniform weights) on a scalar field.
 ///
 /// `λ` in (0, 1] keeps every value inside the range of its neighbours (a
-/// maximum principle), so the smoothing never overshoots. Panics if `values`
+/// maximum principle), so the smoothing never overshoots. A vertex that no
+/// face uses keeps its value. Panics if `values`
 /// does not have one entry per vertex.
 pub fn smooth_scalar(
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     values: &[f64],
     iterations: usize,
     lambda: f64,
@@ -34,8 +35,13 @@ pub fn smooth_scalar(
     for _ in 0..iterations {
         let step = |(v, out): (usize, &mut f64)| {
             let ring = mesh.neighbours(v as u32);
-            let mean = ring.iter().map(|&u| current[u as usize]).sum::<f64>() / ring.len() as f64;
-            *out = current[v] + lambda * (mean - current[v]);
+            *out = if ring.is_empty() {
+                current[v]
+            } else {
+                let mean =
+                    ring.iter().map(|&u| current[u as usize]).sum::<f64>() / ring.len() as f64;
+                current[v] + lambda * (mean - current[v])
+            };
         };
         if values.len() >= PARALLEL_MIN {
             next.par_iter_mut().enumerate().for_each(step);
@@ -49,7 +55,7 @@ pub fn smooth_scalar(
 
 /// The same smoothing applied to vertex positions (umbrella smoothing).
 pub fn smooth_positions(
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     positions: &[Vec3],
     iterations: usize,
     lambda: f64,
@@ -66,12 +72,16 @@ pub fn smooth_positions(
 
 /// The RMS Laplacian energy `sqrt(mean_v |Δ p_v|²)` with the uniform
 /// Laplacian: how far, on average, each vertex sits from the centroid of its
-/// 1-ring. Noise and fine detail raise it; smoothing lowers it.
-pub fn rms_laplacian(mesh: &SphereMesh, positions: &[Vec3]) -> f64 {
+/// 1-ring (0 for a vertex that no face uses). Noise and fine detail raise it;
+/// smoothing lowers it.
+pub fn rms_laplacian(mesh: &SurfaceMesh, positions: &[Vec3]) -> f64 {
     let n = mesh.vertex_count().max(1);
     let total: f64 = (0..mesh.vertex_count())
         .map(|v| {
             let ring = mesh.neighbours(v as u32);
+            if ring.is_empty() {
+                return 0.0;
+            }
             let mean = ring
                 .iter()
                 .fold(Vec3::zeros(), |acc, &u| acc + positions[u as usize])

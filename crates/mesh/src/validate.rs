@@ -1,4 +1,5 @@
-//! Topology analysis and the validation that builds a [`SphereMesh`].
+//! Topology analysis and the validations that build a [`SphereMesh`] or a
+//! [`SurfaceMesh`].
 //!
 //! [`analyze`] never fails: it measures a triangle soup (counts, components,
 //! boundary loops, Euler characteristic, genus) and lists every [`Problem`] that
@@ -7,12 +8,15 @@
 //! runs it and, only when there is no problem, builds the half-edge structure.
 //! Holding a `SphereMesh` therefore proves "closed, manifold, consistently
 //! oriented, one component, genus 0, finite coordinates"; parametrisation and EMD
-//! take it as their input so they never re-check.
+//! take it as their input so they never re-check. [`SurfaceMesh::from_soup`]
+//! runs the same analysis and refuses only the problems that leave no operator
+//! defined ([`Problem::blocks_surface`]).
 
 use std::fmt;
 
 use crate::halfedge::{EdgeGroups, HalfEdgeTopology};
 use crate::soup::{TriangleSoup, Vec3};
+use crate::surface::SurfaceMesh;
 
 /// How many offending indices a problem keeps as examples (the count is always exact).
 pub const MAX_EXAMPLES: usize = 8;
@@ -105,6 +109,24 @@ pub enum Problem {
     },
     /// A closed, manifold, connected surface with handles.
     Genus(i64),
+}
+
+impl Problem {
+    /// Whether the problem also keeps the soup from being an edge-manifold
+    /// surface ([`SurfaceMesh`]): no operator is defined on it. Boundaries,
+    /// handles, several components, pinched vertices, unused vertices and
+    /// mixed orientation do not.
+    pub fn blocks_surface(&self) -> bool {
+        matches!(
+            self,
+            Problem::NoFaces
+                | Problem::NonFiniteCoordinates(_)
+                | Problem::IndexOutOfRange { .. }
+                | Problem::RepeatedIndex(_)
+                | Problem::NonManifoldEdges(_)
+                | Problem::DuplicateFaces(_)
+        )
+    }
 }
 
 /// A non-fatal observation.
@@ -314,6 +336,17 @@ impl TopologyReport {
     /// Whether the soup is a closed, manifold, oriented, connected genus-0 surface.
     pub fn is_sphere(&self) -> bool {
         self.problems.is_empty()
+    }
+
+    /// Whether the soup is an edge-manifold surface ([`SurfaceMesh`]): none of
+    /// its problems is one that [`Problem::blocks_surface`].
+    pub fn is_surface(&self) -> bool {
+        self.surface_problems().next().is_none()
+    }
+
+    /// The problems that keep the soup from being a [`SurfaceMesh`].
+    pub fn surface_problems(&self) -> impl Iterator<Item = &Problem> {
+        self.problems.iter().filter(|p| p.blocks_surface())
     }
 }
 
@@ -673,18 +706,42 @@ fn zero_area_faces(positions: &[Vec3], tris: &[[u32; 3]], ids: &[u32]) -> Exampl
     zero
 }
 
-/// Why a soup could not become a [`SphereMesh`]: the full analysis, whose
-/// `problems` list every reason.
+/// Which proof a validation was asked for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MeshKind {
+    /// A closed genus-0 surface ([`SphereMesh`]).
+    Sphere,
+    /// An edge-manifold surface of any shape ([`SurfaceMesh`]).
+    Surface,
+}
+
+/// Why a soup could not become a [`SphereMesh`] or a [`SurfaceMesh`]: the full
+/// analysis, whose `problems` list every reason.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ValidationError {
     /// The analysis; its `problems` are not empty. (Boxed: errors stay small.)
     pub report: Box<TopologyReport>,
+    /// What the soup was validated as: the message lists only the problems
+    /// that stop that kind.
+    pub wanted: MeshKind,
 }
 
 impl fmt::Display for ValidationError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let reasons: Vec<String> = self.report.problems.iter().map(|p| p.to_string()).collect();
-        write!(f, "not a closed genus-0 surface: {}", reasons.join("; "))
+        let (what, reasons): (&str, Vec<String>) = match self.wanted {
+            MeshKind::Sphere => (
+                "a closed genus-0 surface",
+                self.report.problems.iter().map(|p| p.to_string()).collect(),
+            ),
+            MeshKind::Surface => (
+                "an edge-manifold surface",
+                self.report
+                    .surface_problems()
+                    .map(|p| p.to_string())
+                    .collect(),
+            ),
+        };
+        write!(f, "not {what}: {}", reasons.join("; "))
     }
 }
 
@@ -692,14 +749,21 @@ impl std::error::Error for ValidationError {}
 
 /// A closed, manifold, consistently oriented, connected genus-0 triangle mesh
 /// with finite coordinates. Only validation ([`SphereMesh::from_soup`]) builds it.
+///
+/// It is a [`SurfaceMesh`] with a proof of its shape and the half-edge
+/// structure that the parametrisation walks; it dereferences to the surface, so
+/// every operation that needs no sphere takes either.
 #[derive(Clone, Debug)]
 pub struct SphereMesh {
-    positions: Vec<Vec3>,
-    triangles: Vec<[u32; 3]>,
+    surface: SurfaceMesh,
     topology: HalfEdgeTopology,
-    adjacency_start: Vec<u32>,
-    adjacency: Vec<u32>,
-    warnings: Vec<Warning>,
+}
+
+impl std::ops::Deref for SphereMesh {
+    type Target = SurfaceMesh;
+    fn deref(&self) -> &SurfaceMesh {
+        &self.surface
+    }
 }
 
 impl SphereMesh {
@@ -709,82 +773,30 @@ impl SphereMesh {
         if !report.is_sphere() {
             return Err(ValidationError {
                 report: Box::new(report),
+                wanted: MeshKind::Sphere,
             });
         }
         let topology =
             HalfEdgeTopology::from_groups(soup.positions.len(), &soup.triangles, &groups);
         let (adjacency_start, adjacency) = ring_adjacency(&topology);
-        Ok(SphereMesh {
-            positions: soup.positions,
-            triangles: soup.triangles,
-            topology,
-            adjacency_start,
-            adjacency,
-            warnings: report.warnings,
-        })
+        let surface =
+            SurfaceMesh::assemble(soup, &report, groups.len(), adjacency_start, adjacency);
+        Ok(SphereMesh { surface, topology })
     }
 
     /// The same connectivity with other vertex positions (for example the
     /// parameter sphere, or a reconstruction). Fails on a count mismatch or a
     /// non-finite coordinate, naming the vertex.
     pub fn with_positions(&self, positions: Vec<Vec3>) -> Result<SphereMesh, PositionsError> {
-        if positions.len() != self.positions.len() {
-            return Err(PositionsError::CountMismatch {
-                expected: self.positions.len(),
-                found: positions.len(),
-            });
-        }
-        if let Some(v) = positions
-            .iter()
-            .position(|p| !p.iter().all(|c| c.is_finite()))
-        {
-            return Err(PositionsError::NonFinite { vertex: v });
-        }
         Ok(SphereMesh {
-            positions,
-            ..self.clone()
+            surface: self.surface.with_positions(positions)?,
+            topology: self.topology.clone(),
         })
     }
 
-    /// Number of vertices.
-    pub fn vertex_count(&self) -> usize {
-        self.positions.len()
-    }
-    /// Number of triangles.
-    pub fn face_count(&self) -> usize {
-        self.triangles.len()
-    }
-    /// Number of edges (`V + F - 2` for genus 0).
-    pub fn edge_count(&self) -> usize {
-        self.topology.edge_count()
-    }
-    /// Vertex positions.
-    pub fn positions(&self) -> &[Vec3] {
-        &self.positions
-    }
-    /// Triangles, counter-clockwise seen from outside.
-    pub fn triangles(&self) -> &[[u32; 3]] {
-        &self.triangles
-    }
     /// The half-edge connectivity.
     pub fn topology(&self) -> &HalfEdgeTopology {
         &self.topology
-    }
-    /// Non-fatal observations made during validation (zero-area faces).
-    pub fn warnings(&self) -> &[Warning] {
-        &self.warnings
-    }
-    /// The 1-ring neighbours of `v`, counter-clockwise: the flat fast path for
-    /// per-vertex loops (extrema, smoothing).
-    #[inline]
-    pub fn neighbours(&self, v: u32) -> &[u32] {
-        let v = v as usize;
-        &self.adjacency[self.adjacency_start[v] as usize..self.adjacency_start[v + 1] as usize]
-    }
-    /// The whole 1-ring adjacency in compressed-row form: `(starts, neighbours)`,
-    /// with `starts.len() == V + 1`.
-    pub fn adjacency(&self) -> (&[u32], &[u32]) {
-        (&self.adjacency_start, &self.adjacency)
     }
     /// Edges as vertex pairs, smaller id first, in edge id order.
     pub fn edges(&self) -> impl Iterator<Item = [u32; 2]> + '_ {
@@ -792,9 +804,13 @@ impl SphereMesh {
             .edges()
             .map(|e| self.topology.edge_vertices(e).map(|v| v.0))
     }
-    /// The soup this mesh was built from (a copy).
-    pub fn to_soup(&self) -> TriangleSoup {
-        TriangleSoup::new(self.positions.clone(), self.triangles.clone())
+    /// The surface, without the proof of its shape.
+    pub fn surface(&self) -> &SurfaceMesh {
+        &self.surface
+    }
+    /// The surface, without the proof of its shape.
+    pub fn into_surface(self) -> SurfaceMesh {
+        self.surface
     }
 }
 
