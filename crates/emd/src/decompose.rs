@@ -26,14 +26,16 @@
 //! are deterministic by contract; so output bits do not depend on the rayon pool.
 
 mod ensemble;
+mod pieces;
 
 pub use ensemble::EnsembleReport;
+pub use pieces::SurfaceDecomposer;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use empiq_mesh::{SphereMesh, SpherePositions, Vec3};
+use empiq_mesh::{SpherePositions, SurfaceMesh, Vec3};
 use rayon::prelude::*;
 
 use crate::envelope::coarse::BACKGROUND;
@@ -272,53 +274,90 @@ pub type EnvelopePair = (Box<dyn Envelope>, Box<dyn Envelope>);
 
 /// Builds the upper and lower engines of `options.envelope` for a mesh and its sphere.
 pub fn envelope_pair(
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     sphere: &SpherePositions,
     options: &EmdOptions,
 ) -> Result<EnvelopePair, EmdError> {
-    Ok(planned_envelope_pair(mesh, sphere, options)?.0)
+    Ok(planned_envelope_pair(mesh, Some(sphere), options)?.0)
 }
 
-/// [`envelope_pair`] and, for the biharmonic envelope, the solver it chose.
+/// Refuses an envelope setting that needs the parameter sphere on a mesh without one.
+fn needs_sphere(name: &'static str, what: String) -> EmdError {
+    EmdError::InvalidOption {
+        name,
+        detail: format!(
+            "{what}, and this mesh has no parameter sphere: decompose it with the biharmonic \
+             envelope on the surface domain"
+        ),
+    }
+}
+
+/// [`envelope_pair`] (with no sphere: the surface domain only) and, for the
+/// biharmonic envelope, the solver it chose.
 fn planned_envelope_pair(
-    mesh: &SphereMesh,
-    sphere: &SpherePositions,
+    mesh: &SurfaceMesh,
+    sphere: Option<&SpherePositions>,
     options: &EmdOptions,
 ) -> Result<(EnvelopePair, Option<SolverChoice>), EmdError> {
-    let unit = unit_sphere(sphere, mesh.vertex_count())?;
+    let unit = sphere
+        .map(|s| unit_sphere(s, mesh.vertex_count()))
+        .transpose()?;
     let tasks = options.solver_tasks;
+    let dense_sphere = || {
+        unit.ok_or_else(|| {
+            needs_sphere(
+                "envelope",
+                format!(
+                    "the {} envelope measures distances on the parameter sphere",
+                    options.envelope
+                ),
+            )
+        })
+    };
     let dense = |pair: EnvelopePair| (pair, None);
     Ok(match options.envelope {
-        EnvelopeOptions::KrigingLinear(d) => dense((
-            Box::new(DenseEnvelope::<GreatCircleKernel>::new(
-                unit,
-                d.max_extrema,
-                tasks,
-            )),
-            Box::new(DenseEnvelope::<GreatCircleKernel>::new(
-                unit,
-                d.max_extrema,
-                tasks,
-            )),
-        )),
-        EnvelopeOptions::RbfCubic(d) => dense((
-            Box::new(DenseEnvelope::<CubicChordKernel>::new(
-                unit,
-                d.max_extrema,
-                tasks,
-            )),
-            Box::new(DenseEnvelope::<CubicChordKernel>::new(
-                unit,
-                d.max_extrema,
-                tasks,
-            )),
-        )),
+        EnvelopeOptions::KrigingLinear(d) => {
+            let unit = dense_sphere()?;
+            dense((
+                Box::new(DenseEnvelope::<GreatCircleKernel>::new(
+                    unit,
+                    d.max_extrema,
+                    tasks,
+                )),
+                Box::new(DenseEnvelope::<GreatCircleKernel>::new(
+                    unit,
+                    d.max_extrema,
+                    tasks,
+                )),
+            ))
+        }
+        EnvelopeOptions::RbfCubic(d) => {
+            let unit = dense_sphere()?;
+            dense((
+                Box::new(DenseEnvelope::<CubicChordKernel>::new(
+                    unit,
+                    d.max_extrema,
+                    tasks,
+                )),
+                Box::new(DenseEnvelope::<CubicChordKernel>::new(
+                    unit,
+                    d.max_extrema,
+                    tasks,
+                )),
+            ))
+        }
         EnvelopeOptions::Biharmonic(b) => {
-            let (pair, choice) = match b.domain {
-                Domain::Sphere => {
+            let (pair, choice) = match (b.domain, unit) {
+                (Domain::Sphere, Some(unit)) => {
                     biharmonic_pair(unit, mesh.triangles(), Some(mesh), "sphere", &b, tasks)?
                 }
-                Domain::Surface => biharmonic_pair(
+                (Domain::Sphere, None) => {
+                    return Err(needs_sphere(
+                        "domain",
+                        "domain sphere fits the envelopes on the parameter sphere".to_owned(),
+                    ));
+                }
+                (Domain::Surface, _) => biharmonic_pair(
                     mesh.positions(),
                     mesh.triangles(),
                     None,
@@ -342,7 +381,7 @@ fn planned_envelope_pair(
 fn biharmonic_pair(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
-    sphere_of: Option<&SphereMesh>,
+    sphere_of: Option<&SurfaceMesh>,
     domain: &'static str,
     options: &BiharmonicOptions,
     tasks: usize,
@@ -427,8 +466,24 @@ impl Decomposer {
     /// Prepares a decomposer: validates the options and the sphere, builds the 1-ring
     /// graph and the envelope engines (for biharmonic: Q and its symbolic Cholesky).
     pub fn new(
-        mesh: &SphereMesh,
+        mesh: &SurfaceMesh,
         sphere: &SpherePositions,
+        options: &EmdOptions,
+    ) -> Result<Self, EmdError> {
+        Self::build(mesh, Some(sphere), options)
+    }
+
+    /// A decomposer of a mesh without a parameter sphere: only the biharmonic
+    /// envelope on [`Domain::Surface`] runs there; other options are refused
+    /// with [`EmdError::InvalidOption`]. The mesh is taken as one piece (see
+    /// [`SurfaceDecomposer`] for meshes of several components).
+    pub fn on_surface(mesh: &SurfaceMesh, options: &EmdOptions) -> Result<Self, EmdError> {
+        Self::build(mesh, None, options)
+    }
+
+    fn build(
+        mesh: &SurfaceMesh,
+        sphere: Option<&SpherePositions>,
         options: &EmdOptions,
     ) -> Result<Self, EmdError> {
         let start = Instant::now();
@@ -449,7 +504,7 @@ impl Decomposer {
     /// A decomposer with caller-provided engines (for example a custom [`Envelope`]);
     /// `options.envelope` is then only recorded.
     pub fn with_envelopes(
-        mesh: &SphereMesh,
+        mesh: &SurfaceMesh,
         options: &EmdOptions,
         upper: Box<dyn Envelope>,
         lower: Box<dyn Envelope>,
@@ -948,7 +1003,7 @@ fn orthogonality_index(x: &[f64], imfs: &[f64], residual: &[f64], k: usize) -> f
 
 /// One-shot decomposition of a per-vertex signal; see [`Decomposer`] to reuse the setup.
 pub fn decompose(
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     sphere: &SpherePositions,
     signal: &[f64],
     options: &EmdOptions,
@@ -959,7 +1014,7 @@ pub fn decompose(
 
 /// Finds the maxima and minima of a per-vertex signal on the mesh (tie-break by
 /// vertex index, see docs/EMD.md).
-pub fn find_extrema(mesh: &SphereMesh, h: &[f64]) -> Result<crate::Extrema, EmdError> {
+pub fn find_extrema(mesh: &SurfaceMesh, h: &[f64]) -> Result<crate::Extrema, EmdError> {
     check_signal(h, mesh.vertex_count(), "signal")?;
     let adjacency = Adjacency::from_mesh(mesh);
     let mut e = crate::Extrema::default();
@@ -969,7 +1024,7 @@ pub fn find_extrema(mesh: &SphereMesh, h: &[f64]) -> Result<crate::Extrema, EmdE
 
 /// Decomposes a signal's channels with one shared setup.
 pub fn decompose_signal(
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     sphere: &SpherePositions,
     signal: &Signal,
     options: &EmdOptions,

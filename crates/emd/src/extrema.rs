@@ -12,7 +12,7 @@
 //! The graph is the mesh's compressed 1-ring adjacency, copied once; the scans
 //! run in parallel over vertices and collect indices in ascending order.
 
-use empiq_mesh::SphereMesh;
+use empiq_mesh::SurfaceMesh;
 use rayon::prelude::*;
 
 /// The vertex 1-ring graph in compressed-row form.
@@ -45,7 +45,7 @@ const IS_MIN: u8 = 2;
 
 impl Adjacency {
     /// Copies the 1-ring graph of a validated mesh.
-    pub(crate) fn from_mesh(mesh: &SphereMesh) -> Self {
+    pub(crate) fn from_mesh(mesh: &SurfaceMesh) -> Self {
         let (starts, ring) = mesh.adjacency();
         Self {
             offsets: starts.to_vec(),
@@ -156,7 +156,9 @@ mod tests {
                 .collect(),
             t,
         );
-        Adjacency::from_mesh(&SphereMesh::from_soup(soup).expect("octahedron is a sphere"))
+        Adjacency::from_mesh(
+            &empiq_mesh::SphereMesh::from_soup(soup).expect("octahedron is a sphere"),
+        )
     }
 
     fn sorted(ring: &[u32]) -> Vec<u32> {

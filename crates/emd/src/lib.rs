@@ -40,7 +40,8 @@ mod solver_plan;
 
 pub use decompose::{
     Decomposer, Decomposition, EnsembleReport, EnvelopePair, ImfDiagnostics, PhaseTimes, Progress,
-    StopReason, decompose, decompose_signal, envelope_pair, find_extrema, weighted_sum,
+    StopReason, SurfaceDecomposer, decompose, decompose_signal, envelope_pair, find_extrema,
+    weighted_sum,
 };
 pub use envelope::{Envelope, EnvelopeFit};
 pub use error::{EmdError, ParseOptionError};

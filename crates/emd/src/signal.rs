@@ -10,7 +10,7 @@
 //! Filtering a channel and calling [`Signal::positions`] gives the filtered mesh.
 
 use empiq_mesh::geometry::surface_centroid;
-use empiq_mesh::{SphereMesh, Vec3};
+use empiq_mesh::{SurfaceMesh, Vec3};
 
 use crate::error::EmdError;
 
@@ -50,7 +50,7 @@ pub struct Signal {
 
 impl Signal {
     /// The radius signal about `centre`, or about the area-weighted surface centroid.
-    pub fn radius(mesh: &SphereMesh, centre: Option<Vec3>) -> Result<Self, EmdError> {
+    pub fn radius(mesh: &SurfaceMesh, centre: Option<Vec3>) -> Result<Self, EmdError> {
         let positions = mesh.positions();
         let centre = centre.unwrap_or_else(|| surface_centroid(positions, mesh.triangles()));
         if let Some(k) = centre.iter().position(|x| !x.is_finite()) {
@@ -77,7 +77,7 @@ impl Signal {
     }
 
     /// The three coordinate channels x, y, z.
-    pub fn xyz(mesh: &SphereMesh) -> Self {
+    pub fn xyz(mesh: &SurfaceMesh) -> Self {
         let channel = |name: &str, k: usize| Channel {
             name: name.to_owned(),
             values: mesh.positions().iter().map(|p| p[k]).collect(),
@@ -89,7 +89,7 @@ impl Signal {
     }
 
     /// Arbitrary per-vertex values; fails on a length mismatch or a non-finite value.
-    pub fn values(mesh: &SphereMesh, name: &str, values: Vec<f64>) -> Result<Self, EmdError> {
+    pub fn values(mesh: &SurfaceMesh, name: &str, values: Vec<f64>) -> Result<Self, EmdError> {
         check_signal(&values, mesh.vertex_count(), "signal")?;
         Ok(Self {
             channels: vec![Channel {

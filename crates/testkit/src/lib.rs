@@ -14,7 +14,7 @@
 //! assert!((empiq_testkit::rms(&fine) - 1.0).abs() < 1e-12);
 //! ```
 
-use empiq_mesh::{SphereMesh, SpherePositions, TriangleSoup, Vec3, shapes};
+use empiq_mesh::{SphereMesh, SpherePositions, SurfaceMesh, TriangleSoup, Vec3, shapes};
 
 /// A validated icosphere of the given level (level 5 = 10,242 vertices).
 pub fn icosphere(level: u32) -> SphereMesh {
@@ -277,4 +277,121 @@ pub fn smooth_random_field(points: &[Vec3], seed: u64, noise_level: f64) -> Vec<
                 + noise_level * j
         })
         .collect()
+}
+
+/// A torus of revolution (major radius 1, minor radius 0.4) from a jittered
+/// `around × across` grid of its angles: each grid angle moves by up to
+/// `jitter` of a cell, seeded, and the cells are split into two triangles,
+/// counter-clockwise seen from outside. Returns the mesh and each vertex's
+/// angles (u around the axis, v around the tube), in radians.
+pub fn jittered_torus(
+    around: usize,
+    across: usize,
+    jitter: f64,
+    seed: u64,
+) -> (SurfaceMesh, Vec<(f64, f64)>) {
+    let mut rng = shapes::SplitMix64::new(seed);
+    let tau = std::f64::consts::TAU;
+    let (du, dv) = (tau / around as f64, tau / across as f64);
+    let mut angles = Vec::with_capacity(around * across);
+    for i in 0..around {
+        for j in 0..across {
+            let u = (i as f64 + jitter * (rng.next_f64() - 0.5)) * du;
+            let v = (j as f64 + jitter * (rng.next_f64() - 0.5)) * dv;
+            angles.push((u, v));
+        }
+    }
+    let positions = angles
+        .iter()
+        .map(|&(u, v)| {
+            let ring = 1.0 + 0.4 * v.cos();
+            Vec3::new(ring * u.cos(), ring * u.sin(), 0.4 * v.sin())
+        })
+        .collect();
+    let id = |i: usize, j: usize| ((i % around) * across + j % across) as u32;
+    let mut triangles = Vec::with_capacity(2 * around * across);
+    for i in 0..around {
+        for j in 0..across {
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            triangles.push([a, b, c]);
+            triangles.push([a, c, d]);
+        }
+    }
+    let mesh = SurfaceMesh::from_soup(TriangleSoup::new(positions, triangles))
+        .expect("a jittered torus grid is an edge-manifold surface");
+    (mesh, angles)
+}
+
+/// The faces of `mesh` whose three vertices all pass `keep`, as a mesh of
+/// their own with the vertices renumbered in order (an open patch cut from
+/// a closed surface); also returns each kept vertex's index in `mesh`.
+pub fn cut(mesh: &SurfaceMesh, keep: impl Fn(&Vec3) -> bool) -> (SurfaceMesh, Vec<u32>) {
+    let kept: Vec<bool> = mesh.positions().iter().map(&keep).collect();
+    let triangles: Vec<[u32; 3]> = mesh
+        .triangles()
+        .iter()
+        .filter(|t| t.iter().all(|&v| kept[v as usize]))
+        .copied()
+        .collect();
+    let mut used = vec![false; mesh.vertex_count()];
+    for t in &triangles {
+        for &v in t {
+            used[v as usize] = true;
+        }
+    }
+    let original: Vec<u32> = (0..mesh.vertex_count() as u32)
+        .filter(|&v| used[v as usize])
+        .collect();
+    let mut local = vec![u32::MAX; mesh.vertex_count()];
+    for (i, &v) in original.iter().enumerate() {
+        local[v as usize] = i as u32;
+    }
+    let positions = original
+        .iter()
+        .map(|&v| mesh.positions()[v as usize])
+        .collect();
+    let triangles = triangles
+        .iter()
+        .map(|t| t.map(|v| local[v as usize]))
+        .collect();
+    let patch = SurfaceMesh::from_soup(TriangleSoup::new(positions, triangles))
+        .expect("faces of a surface are a surface");
+    (patch, original)
+}
+
+/// Vertices at most `rings` edges from a boundary vertex (those of the open
+/// edges: an edge with one face).
+pub fn near_boundary(mesh: &SurfaceMesh, rings: usize) -> Vec<bool> {
+    let mut count = std::collections::HashMap::new();
+    for t in mesh.triangles() {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            *count.entry((a.min(b), a.max(b))).or_insert(0u32) += 1;
+        }
+    }
+    let mut near = vec![false; mesh.vertex_count()];
+    let mut frontier: Vec<u32> = Vec::new();
+    for (&(a, b), &c) in &count {
+        if c == 1 {
+            for v in [a, b] {
+                if !near[v as usize] {
+                    near[v as usize] = true;
+                    frontier.push(v);
+                }
+            }
+        }
+    }
+    for _ in 0..rings {
+        let mut next = Vec::new();
+        for &v in &frontier {
+            for &u in mesh.neighbours(v) {
+                if !near[u as usize] {
+                    near[u as usize] = true;
+                    next.push(u);
+                }
+            }
+        }
+        frontier = next;
+    }
+    near
 }

@@ -85,7 +85,7 @@ pub(crate) fn trial_noise(seed: u64, trial: u64, n: usize, scale: Option<&[f64]>
 
 /// Per-vertex noise scales of white noise per unit area: √(mean area / area of v),
 /// with the lumped (barycentric) vertex areas of the surface.
-pub(crate) fn area_scales(mesh: &SphereMesh) -> Vec<f64> {
+pub(crate) fn area_scales(mesh: &SurfaceMesh) -> Vec<f64> {
     let areas = empiq_mesh::laplacian::lumped_mass(mesh.positions(), mesh.triangles());
     let mean = areas.iter().sum::<f64>() / areas.len().max(1) as f64;
     areas

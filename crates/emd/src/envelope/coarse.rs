@@ -53,7 +53,7 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use empiq_mesh::{SphereMesh, Vec3};
+use empiq_mesh::{SurfaceMesh, Vec3};
 use rayon::prelude::*;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
@@ -188,7 +188,7 @@ impl CoarseDomain {
     /// The domain of `mesh` on its unit-sphere positions `sphere`, with about
     /// `background` background vertices.
     pub fn new(
-        mesh: &SphereMesh,
+        mesh: &SurfaceMesh,
         sphere: &[Vec3],
         laplacian: LaplacianKind,
         background: usize,
@@ -230,7 +230,7 @@ impl CoarseDomain {
 
 /// Vertices at least `d` mesh edges apart, greedily in vertex order, with d chosen
 /// for about `target` of them (a packing of d-balls holds about V / (0.87 d²)).
-fn spread_subset(mesh: &SphereMesh, target: usize) -> (Vec<u32>, usize) {
+fn spread_subset(mesh: &SurfaceMesh, target: usize) -> (Vec<u32>, usize) {
     let n = mesh.vertex_count();
     let d = ((n as f64 / (0.87 * target.max(1) as f64)).sqrt().round() as usize).max(1);
     // Per vertex: the chosen vertex whose ball of radius d − 1 took it, if any.
@@ -264,7 +264,7 @@ fn spread_subset(mesh: &SphereMesh, target: usize) -> (Vec<u32>, usize) {
 
 /// For every vertex, a vertex of `sources` fewest mesh edges away (ties: the first
 /// reached in breadth-first order from the sources in ascending order).
-fn nearest_in(mesh: &SphereMesh, sources: &[u32]) -> Vec<u32> {
+fn nearest_in(mesh: &SurfaceMesh, sources: &[u32]) -> Vec<u32> {
     let mut nearest = vec![u32::MAX; mesh.vertex_count()];
     let mut queue = std::collections::VecDeque::new();
     for &s in sources {
@@ -639,7 +639,7 @@ mod tests {
     use crate::envelope::Biharmonic;
     use crate::envelope::iterative::tests::bumpy;
     use crate::envelope::relative_l2_difference;
-    use empiq_mesh::shapes;
+    use empiq_mesh::{SphereMesh, shapes};
 
     /// Deterministic pseudo-random unit vectors.
     fn scattered(count: usize, seed: u64) -> Vec<Vec3> {
