@@ -30,6 +30,8 @@ class CheckReport:
     ok: bool
     genus: Optional[int]
     problems: list[str]
+    decomposable: bool
+    surface_problems: list[str]
     warnings: list[str]
     vertices: int
     faces: int
@@ -60,8 +62,9 @@ class Decomposition:
     @property
     def channels(self) -> dict[str, Channel]: ...
     @property
-    def sphere(self) -> np.ndarray:
-        """(n, 3) unit vectors of the parameter sphere."""
+    def sphere(self) -> Optional[np.ndarray]:
+        """(n, 3) unit vectors of the parameter sphere; None for a mesh that is
+        not a closed genus-0 surface (decomposed on the surface)."""
     @property
     def vertices(self) -> np.ndarray: ...
     @property
@@ -130,7 +133,8 @@ def decompose(
     threads: Optional[int] = None,
     progress: Optional[Callable[[int, int, int], object]] = None,
 ) -> Decomposition:
-    """Decomposes a closed genus-0 mesh with the command line's options and defaults."""
+    """Decomposes an edge-manifold mesh with the command line's options and defaults
+    (a mesh that is not closed genus 0 on the surface, each component on its own)."""
 
 def load(path: _Path) -> Decomposition:
     """Reads an .emq file."""

@@ -87,6 +87,9 @@ pub fn gltf_mesh(
     on_sphere: bool,
     color_imf: Option<usize>,
 ) -> Result<(GltfMesh, Vec<String>), Error> {
+    if on_sphere {
+        file.require_sphere("a glTF of the sphere (--on sphere)")?;
+    }
     let (colours, notes) = vertex_colours(file, color_imf)?;
     let several = file.channels.len() > 1;
     let mut attributes = Vec::new();

@@ -226,9 +226,15 @@ fn no_such_imf(file: &EmqFile, index: usize) -> Error {
     }
 }
 
+/// The parameter sphere's positions, or a refusal for a file without one.
+fn sphere_positions(file: &EmqFile) -> Result<Vec<Vec3>, Error> {
+    file.require_sphere("drawing on the sphere (--on sphere)")?;
+    Ok(file.sphere.clone())
+}
+
 fn imf_panel(file: &EmqFile, k: usize, on: Surface) -> Result<PanelData, Error> {
     let positions = match on {
-        Surface::Sphere => file.sphere.clone(),
+        Surface::Sphere => sphere_positions(file)?,
         Surface::Mesh => positions_with(file, |i| if i == k { 1.0 } else { 0.0 }, 1.0)?,
     };
     Ok(PanelData {
@@ -241,7 +247,7 @@ fn imf_panel(file: &EmqFile, k: usize, on: Surface) -> Result<PanelData, Error> 
 
 fn residual_panel(file: &EmqFile, on: Surface) -> Result<PanelData, Error> {
     let positions = match on {
-        Surface::Sphere => file.sphere.clone(),
+        Surface::Sphere => sphere_positions(file)?,
         Surface::Mesh => positions_with(file, |_| 0.0, 1.0)?,
     };
     let values = if file.channels.len() == 1 {
@@ -291,7 +297,7 @@ fn filter_panels(
     smoothing: Smoothing,
     notes: &mut Vec<String>,
 ) -> Result<Vec<PanelData>, Error> {
-    let mesh = file.to_sphere_mesh()?;
+    let mesh = file.to_surface_mesh()?;
     let f = filter::apply(file, &mesh, imfs, smoothing)?;
     let (iters, lambda) = (smoothing.iterations, smoothing.lambda);
     notes.extend(f.notes.iter().cloned());

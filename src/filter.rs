@@ -8,7 +8,7 @@
 
 use empiq_emq::EmqFile;
 use empiq_mesh::smoothing::{smooth_positions, smooth_scalar};
-use empiq_mesh::{SphereMesh, Vec3};
+use empiq_mesh::{SurfaceMesh, Vec3};
 
 use crate::job::Error;
 use crate::selection::{self, Count, Selection};
@@ -42,7 +42,7 @@ impl Default for Smoothing {
 /// others and the residual as they are.
 pub fn smooth_imfs(
     file: &EmqFile,
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     chosen: &[Vec<bool>],
     smoothing: Smoothing,
 ) -> Result<Vec<Vec3>, Error> {
@@ -92,7 +92,7 @@ pub fn smooth_imfs(
 }
 
 /// The whole geometry smoothed the same way, for comparison with [`smooth_imfs`].
-pub fn smooth_geometry(mesh: &SphereMesh, smoothing: Smoothing) -> Vec<Vec3> {
+pub fn smooth_geometry(mesh: &SurfaceMesh, smoothing: Smoothing) -> Vec<Vec3> {
     smooth_positions(
         mesh,
         mesh.positions(),
@@ -147,7 +147,7 @@ impl Filtered {
 /// note saying which) of `file`, whose validated mesh is `mesh`.
 pub fn apply(
     file: &EmqFile,
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     imfs: Option<&str>,
     smoothing: Smoothing,
 ) -> Result<Filtered, Error> {

@@ -23,10 +23,13 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use empiq_emd::{Decomposer, Decomposition, EmdError, EmdOptions, Progress, Signal, SolverChoice};
+use empiq_emd::{
+    Decomposer, Decomposition, Domain, EmdError, EmdOptions, Progress, Signal, SolverChoice,
+    SurfaceDecomposer,
+};
 use empiq_emq::{EmqError, EmqFile, Provenance, SignalDescriptor};
 use empiq_io::{IoError, LoadedMesh, MeshFormat};
-use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, WeldReport};
+use empiq_mesh::{SphereMesh, SurfaceMesh, TriangleSoup, Vec3, WeldReport};
 use empiq_sphere::{ParamError, ParamOptions, RelaxOptions, SphericalParametrization};
 
 /// A named set of options, each overridable afterwards.
@@ -169,6 +172,11 @@ pub struct Options {
     pub emd: EmdOptions,
     /// The preset these options came from, recorded in the `.emq` file.
     pub preset: Option<Preset>,
+    /// The settings given that need a parameter sphere, as the front end
+    /// names them (`method`, `sphere`, `domain sphere`;
+    /// [`crate::overrides::sphere_settings`]). A mesh without a sphere refuses
+    /// them; when none is given, such a mesh is decomposed on the surface.
+    pub sphere_settings: Vec<String>,
 }
 
 impl Default for Options {
@@ -180,6 +188,7 @@ impl Default for Options {
             centre: None,
             emd: EmdOptions::default().with_memory_limit(default_memory_limit()),
             preset: None,
+            sphere_settings: Vec::new(),
         }
     }
 }
@@ -371,19 +380,66 @@ pub fn read_mesh(path: &Path, read: &ReadOptions) -> Result<ReadMesh, Error> {
     let mesh = SphereMesh::from_soup(loaded.soup.clone()).map_err(|source| Error::Mesh {
         path: path.to_path_buf(),
         source,
-        hint: if loaded.format == MeshFormat::Stl && read.weld.is_none() {
-            " (an STL file is a triangle soup: weld it)"
-        } else {
-            ""
-        },
+        hint: stl_hint(&loaded, read),
     })?;
     Ok(ReadMesh { mesh, loaded, weld })
+}
+
+/// The hint after a validation error of an STL file read without welding.
+fn stl_hint(loaded: &LoadedMesh, read: &ReadOptions) -> &'static str {
+    if loaded.format == MeshFormat::Stl && read.weld.is_none() {
+        " (an STL file is a triangle soup: weld it)"
+    } else {
+        ""
+    }
+}
+
+/// A mesh the job can decompose: closed genus 0, which has a parameter
+/// sphere, or any other edge-manifold surface, decomposed on the surface.
+#[derive(Clone, Debug)]
+pub enum JobMesh {
+    /// A closed genus-0 surface.
+    Sphere(SphereMesh),
+    /// An edge-manifold surface of another shape (open, several components,
+    /// any genus).
+    Surface(SurfaceMesh),
+}
+
+impl JobMesh {
+    /// Validates a soup: as a closed genus-0 surface if it is one, else as an
+    /// edge-manifold surface. The error (of the second) lists only the
+    /// problems that leave no operator defined; `hint` follows it.
+    pub fn from_soup(path: &Path, soup: TriangleSoup, hint: &'static str) -> Result<Self, Error> {
+        let failed = |source| Error::Mesh {
+            path: path.to_path_buf(),
+            source,
+            hint,
+        };
+        match SphereMesh::from_soup(soup.clone()) {
+            Ok(mesh) => Ok(Self::Sphere(mesh)),
+            Err(e) if e.report.is_surface() => {
+                Ok(Self::Surface(SurfaceMesh::from_soup(soup).map_err(failed)?))
+            }
+            Err(e) => Err(failed(empiq_mesh::ValidationError {
+                wanted: empiq_mesh::MeshKind::Surface,
+                ..e
+            })),
+        }
+    }
+
+    /// The surface, with or without its sphere proof.
+    pub fn surface(&self) -> &SurfaceMesh {
+        match self {
+            Self::Sphere(mesh) => mesh,
+            Self::Surface(mesh) => mesh,
+        }
+    }
 }
 
 /// Builds the signal of a validated mesh read from `loaded`.
 pub fn build_signal(
     path: &Path,
-    mesh: &SphereMesh,
+    mesh: &SurfaceMesh,
     loaded: &LoadedMesh,
     source: &SignalSource,
     centre: Option<Vec3>,
@@ -467,11 +523,12 @@ pub fn read_values(path: &Path, vertex_count: usize) -> Result<Vec<f64>, Error> 
 /// decomposition per channel.
 pub struct Job {
     /// The validated mesh.
-    pub mesh: SphereMesh,
+    pub mesh: SurfaceMesh,
     /// The file as read.
     pub loaded: LoadedMesh,
-    /// The parameter sphere.
-    pub param: SphericalParametrization,
+    /// The parameter sphere; `None` for a mesh that is not a closed genus-0
+    /// surface, which was decomposed on the surface.
+    pub param: Option<SphericalParametrization>,
     /// The signal and how to rebuild positions from it.
     pub signal: Signal,
     /// One decomposition per channel.
@@ -490,7 +547,8 @@ pub fn decompose_file(
     observer: Option<Observer<'_>>,
 ) -> Result<Job, Error> {
     let path = path.as_ref();
-    let ReadMesh { mesh, loaded, .. } = read_mesh(path, &options.read)?;
+    let (loaded, _) = read_soup(path, &options.read)?;
+    let mesh = JobMesh::from_soup(path, loaded.soup.clone(), stl_hint(&loaded, &options.read))?;
     decompose_loaded(path, mesh, loaded, options, observer)
 }
 
@@ -506,11 +564,7 @@ pub fn decompose_soup(
     observer: Option<Observer<'_>>,
 ) -> Result<Job, Error> {
     let path = Path::new(name);
-    let mesh = SphereMesh::from_soup(soup.clone()).map_err(|source| Error::Mesh {
-        path: path.to_path_buf(),
-        source,
-        hint: "",
-    })?;
+    let mesh = JobMesh::from_soup(path, soup.clone(), "")?;
     let loaded = LoadedMesh {
         soup,
         vertex_properties: Vec::new(),
@@ -524,7 +578,7 @@ pub fn decompose_soup(
 /// The job after reading: `path` names the input in errors.
 fn decompose_loaded(
     path: &Path,
-    mesh: SphereMesh,
+    mesh: JobMesh,
     loaded: LoadedMesh,
     options: &Options,
     observer: Option<Observer<'_>>,
@@ -546,40 +600,10 @@ fn decompose_loaded(
             }
         }
     };
-    let signal = build_signal(path, &mesh, &loaded, &options.signal, options.centre)?;
-    let dense_extrema = refuse_oversized_dense_envelopes(path, &mesh, &signal, &options.emd)?;
-    observe(&Event::Ready {
-        vertices: mesh.vertex_count(),
-        channels: signal.channels.len(),
-        dense_extrema,
-    })?;
-
-    observe(&Event::Phase("parametrising onto the sphere"))?;
-    let param =
-        empiq_sphere::parametrize(&mesh, &options.param).map_err(|source| Error::Param {
-            path: path.to_path_buf(),
-            source,
-        })?;
-    let flips = param.report.quality.flipped_triangles;
-    if flips > 0 && options.preset.is_some() {
-        return Err(Error::Refused {
-            path: path.to_path_buf(),
-            message: format!(
-                "the {} map ended with {flips} flipped triangles after {} sweeps; Kriging on a \
-                 folded sphere is meaningless, so the paper preset does not sift on it: use \
-                 --method conformal (fold-free) beside --preset paper",
-                param.report.method, param.report.iterations
-            ),
-        });
-    }
-    if flips > 0 {
-        observe(&Event::Warning(format!(
-            "the parameter sphere has {flips} flipped triangles ({} method)",
-            param.report.method
-        )))?;
-    }
-
-    observe(&Event::Phase("preparing the envelopes"))?;
+    let refused = |message: String| Error::Refused {
+        path: path.to_path_buf(),
+        message,
+    };
     let decompose_failed = |source| match source {
         EmdError::Cancelled => Error::Cancelled,
         source => Error::Decompose {
@@ -587,21 +611,89 @@ fn decompose_loaded(
             source,
         },
     };
-    let mut decomposer =
-        Decomposer::new(&mesh, &param.positions, &options.emd).map_err(decompose_failed)?;
-    if let Some(choice) = decomposer.solver_choice() {
-        observe(&Event::Solver(choice))?;
-    }
-    decomposer.set_cancel_flag(cancel.clone());
-    let decompositions = decomposer
-        .decompose_signal(&signal, &mut |p| {
-            // A refusal raises the flag; the decomposer stops before the sift.
-            let _ = observe(&Event::Sift(p));
-        })
-        .map_err(decompose_failed)?;
-    if let Some(fallback) = decompositions.iter().find_map(|d| d.fallback.as_deref()) {
-        observe(&Event::Note(fallback.to_owned()))?;
-    }
+    let signal = build_signal(
+        path,
+        mesh.surface(),
+        &loaded,
+        &options.signal,
+        options.centre,
+    )?;
+
+    let (mesh, param, decompositions) = match mesh {
+        JobMesh::Sphere(mesh) => {
+            let dense_extrema =
+                refuse_oversized_dense_envelopes(path, &mesh, &signal, &options.emd)?;
+            observe(&Event::Ready {
+                vertices: mesh.vertex_count(),
+                channels: signal.channels.len(),
+                dense_extrema,
+            })?;
+            observe(&Event::Phase("parametrising onto the sphere"))?;
+            let param = empiq_sphere::parametrize(&mesh, &options.param).map_err(|source| {
+                Error::Param {
+                    path: path.to_path_buf(),
+                    source,
+                }
+            })?;
+            let flips = param.report.quality.flipped_triangles;
+            if flips > 0 && options.preset.is_some() {
+                return Err(refused(format!(
+                    "the {} map ended with {flips} flipped triangles after {} sweeps; Kriging on \
+                     a folded sphere is meaningless, so the paper preset does not sift on it: \
+                     use --method conformal (fold-free) beside --preset paper",
+                    param.report.method, param.report.iterations
+                )));
+            }
+            if flips > 0 {
+                observe(&Event::Warning(format!(
+                    "the parameter sphere has {flips} flipped triangles ({} method)",
+                    param.report.method
+                )))?;
+            }
+            observe(&Event::Phase("preparing the envelopes"))?;
+            let mut decomposer =
+                Decomposer::new(&mesh, &param.positions, &options.emd).map_err(decompose_failed)?;
+            if let Some(choice) = decomposer.solver_choice() {
+                observe(&Event::Solver(choice))?;
+            }
+            decomposer.set_cancel_flag(cancel.clone());
+            let decompositions = decomposer
+                .decompose_signal(&signal, &mut |p| {
+                    // A refusal raises the flag; the decomposer stops before the sift.
+                    let _ = observe(&Event::Sift(p));
+                })
+                .map_err(decompose_failed)?;
+            if let Some(fallback) = decompositions.iter().find_map(|d| d.fallback.as_deref()) {
+                observe(&Event::Note(fallback.to_owned()))?;
+            }
+            (mesh.into_surface(), Some(param), decompositions)
+        }
+        JobMesh::Surface(mesh) => {
+            let emd = surface_options(&mesh, options).map_err(refused)?;
+            observe(&Event::Ready {
+                vertices: mesh.vertex_count(),
+                channels: signal.channels.len(),
+                dense_extrema: None,
+            })?;
+            observe(&Event::Note(format!(
+                "the mesh is not a closed genus-0 surface ({}): it has no parameter sphere, so \
+                 it is decomposed on the surface, each component on its own",
+                mesh.shape()
+            )))?;
+            observe(&Event::Phase("preparing the envelopes"))?;
+            let mut decomposer = SurfaceDecomposer::new(&mesh, &emd).map_err(decompose_failed)?;
+            if let Some(choice) = decomposer.solver_choice() {
+                observe(&Event::Solver(choice))?;
+            }
+            decomposer.set_cancel_flag(cancel.clone());
+            let decompositions = decomposer
+                .decompose_signal(&signal, &mut |p| {
+                    let _ = observe(&Event::Sift(p));
+                })
+                .map_err(decompose_failed)?;
+            (mesh, None, decompositions)
+        }
+    };
     Ok(Job {
         mesh,
         loaded,
@@ -610,6 +702,36 @@ fn decompose_loaded(
         decompositions,
         preset: options.preset,
     })
+}
+
+/// The decomposition options of a mesh without a sphere: the biharmonic
+/// envelope moved to the surface domain. Settings that need the sphere (the
+/// dense envelopes, which measure great-circle distances on it, and those in
+/// [`Options::sphere_settings`]) are refused, naming the mesh's shape.
+fn surface_options(mesh: &SurfaceMesh, options: &Options) -> Result<EmdOptions, String> {
+    let no_sphere = format!(
+        "the mesh is not a closed genus-0 surface ({}), so it has no parameter sphere",
+        mesh.shape()
+    );
+    if !options.sphere_settings.is_empty() {
+        return Err(format!(
+            "{no_sphere}, which the sphere settings given ({}) need: leave them out to \
+             decompose on the surface",
+            options.sphere_settings.join(", ")
+        ));
+    }
+    let mut emd = options.emd.clone();
+    match emd.envelope.biharmonic_mut() {
+        Some(b) => b.domain = Domain::Surface,
+        None => {
+            return Err(format!(
+                "{no_sphere}; the {} envelope measures great-circle distances on the sphere: use \
+                 --envelope biharmonic, which decomposes on the surface",
+                emd.envelope
+            ));
+        }
+    }
+    Ok(emd)
 }
 
 /// Refuses a dense envelope whose matrix would not fit the memory limit, before
@@ -687,7 +809,7 @@ impl Job {
         let options = &self.decompositions[0].options;
         let mut file = EmqFile::from_parts(
             &self.mesh,
-            &self.param,
+            self.param.as_ref(),
             &self.signal,
             &self.decompositions,
             options,
@@ -717,13 +839,18 @@ impl Job {
             .map(|d| d.weighted_sum(gains, residual))
             .collect();
         let slices: Vec<&[f64]> = sums.iter().map(Vec::as_slice).collect();
-        let positions = self
+        let mut positions = self
             .signal
             .positions(&slices)
             .map_err(|source| Error::Decompose {
                 path: self.loaded.path.clone().unwrap_or_default(),
                 source,
             })?;
+        empiq_mesh::geometry::restore_unused_vertices(
+            self.mesh.triangles(),
+            self.mesh.positions(),
+            &mut positions,
+        );
         Ok(TriangleSoup::new(positions, self.mesh.triangles().to_vec()))
     }
 }

@@ -107,6 +107,25 @@ impl EmdOverrides {
     }
 }
 
+/// The settings given that need a parameter sphere, for
+/// [`crate::job::Options::sphere_settings`]: every parametrisation setting, and
+/// the sphere domain asked for by name. A mesh without a sphere refuses them.
+pub fn sphere_settings(emd: &EmdOverrides, param: &ParamOverrides) -> Vec<String> {
+    [
+        (param.method.is_some(), "method"),
+        (param.sphere.is_some(), "sphere"),
+        (param.eta.is_some(), "eta"),
+        (param.max_iters.is_some(), "max-iters"),
+        (param.jacobi, "jacobi"),
+        (param.relax_start.is_some(), "relax-start"),
+        (emd.domain == Some(Domain::Sphere), "domain sphere"),
+    ]
+    .into_iter()
+    .filter(|(set, _)| *set)
+    .map(|(_, name)| name.to_owned())
+    .collect()
+}
+
 /// Parametrisation settings; `None` keeps the preset's value or the default.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ParamOverrides {

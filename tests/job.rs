@@ -111,7 +111,7 @@ fn a_mesh_in_memory_decomposes_to_the_same_bits_as_its_file() {
     assert_eq!(bits(&from_file), bits(&in_memory));
     // Its errors name the stand-in for the file.
     let mut broken = soup;
-    broken.triangles.pop();
+    broken.positions[3].y = f64::NAN;
     let err =
         empiquency::job::decompose_soup(broken, "arrays", &Options::default(), None).unwrap_err();
     assert!(matches!(err, Error::Mesh { .. }), "{err}");

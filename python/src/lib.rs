@@ -21,7 +21,7 @@ use std::sync::OnceLock;
 use facade::emq::{self, EmqFile};
 use facade::filter::{Smoothing, smooth_imfs};
 use facade::job::{self, Event, Options, Preset, SignalSource};
-use facade::mesh::{SphereMesh, TriangleSoup, Vec3};
+use facade::mesh::{SphereMesh, SurfaceMesh, TriangleSoup, Vec3};
 use facade::overrides::{EmdOverrides, ParamOverrides};
 use facade::selection;
 use facade::{emd, io, sphere};
@@ -224,8 +224,13 @@ struct CheckReport {
     ok: bool,
     /// The genus, where it is defined (one closed manifold component).
     genus: Option<i64>,
-    /// Every reason the mesh is not decomposable, with element indices.
+    /// Every reason the mesh is not a closed genus-0 surface, with element indices.
     problems: Vec<String>,
+    /// `decompose` takes the mesh: an edge-manifold surface of any shape
+    /// (decomposed on the surface when `ok` is false).
+    decomposable: bool,
+    /// The problems that stop `decompose` (a subset of `problems`).
+    surface_problems: Vec<String>,
     /// Suspect but accepted features.
     warnings: Vec<String>,
     /// Vertex count.
@@ -266,6 +271,8 @@ fn check<'py>(
         ok: report.is_sphere(),
         genus: report.genus,
         problems: report.problems.iter().map(ToString::to_string).collect(),
+        decomposable: report.is_surface(),
+        surface_problems: report.surface_problems().map(ToString::to_string).collect(),
         warnings: report.warnings.iter().map(ToString::to_string).collect(),
         vertices: report.vertices,
         faces: report.faces,
@@ -278,6 +285,23 @@ fn sphere_mesh(soup: TriangleSoup) -> PyResult<SphereMesh> {
     SphereMesh::from_soup(soup).map_err(|e| MeshError::new_err(e.to_string()))
 }
 
+/// The parametrisation settings of the keywords, as the command line's flags
+/// give them.
+fn param_overrides(
+    method: Option<&str>,
+    relax: RelaxKeywords,
+    sphere: Option<TriangleSoup>,
+) -> PyResult<ParamOverrides> {
+    Ok(ParamOverrides {
+        method: parse_keyword(method)?,
+        eta: relax.eta,
+        max_iters: relax.max_iters,
+        jacobi: relax.jacobi,
+        relax_start: parse_keyword(relax.relax_start)?,
+        sphere,
+    })
+}
+
 /// The parametrisation options of the keywords, as the command line's flags
 /// select them (a relaxation keyword with another method is refused).
 fn param_options(
@@ -286,15 +310,9 @@ fn param_options(
     relax: RelaxKeywords,
     sphere: Option<TriangleSoup>,
 ) -> PyResult<sphere::ParamOptions> {
-    let overrides = ParamOverrides {
-        method: parse_keyword(method)?,
-        eta: relax.eta,
-        max_iters: relax.max_iters,
-        jacobi: relax.jacobi,
-        relax_start: parse_keyword(relax.relax_start)?,
-        sphere,
-    };
-    overrides.options(preset).map_err(option_error)
+    param_overrides(method, relax, sphere)?
+        .options(preset)
+        .map_err(option_error)
 }
 
 /// A keyword given as text (`"biharmonic"`), parsed as the command line parses it.
@@ -501,7 +519,7 @@ fn decompose<'py>(
         jacobi,
         relax_start,
     };
-    options.param = param_options(method, preset, relax, sphere)?;
+    let param = param_overrides(method, relax, sphere)?;
     if let Some(signal) = signal {
         options.signal = signal_source(py, signal)?;
     }
@@ -527,6 +545,8 @@ fn decompose<'py>(
         seed,
         noise_density: parse_keyword(ensemble_noise)?,
     };
+    options.sphere_settings = facade::overrides::sphere_settings(&overrides, &param);
+    options.param = param.options(preset).map_err(option_error)?;
     options.emd = overrides.options(preset).map_err(option_error)?;
     let mut interrupt: Option<PyErr> = None;
     let result = py.allow_threads(|| {
@@ -598,7 +618,7 @@ impl Channel {
 struct Decomposition {
     file: EmqFile,
     /// The mesh, validated once for `filter`.
-    mesh: OnceLock<Result<SphereMesh, String>>,
+    mesh: OnceLock<Result<SurfaceMesh, String>>,
 }
 
 impl Decomposition {
@@ -811,10 +831,13 @@ impl Decomposition {
         Ok(out)
     }
 
-    /// The parameter sphere, `(n, 3)` unit vectors (a copy).
+    /// The parameter sphere, `(n, 3)` unit vectors (a copy); `None` for a
+    /// mesh that is not a closed genus-0 surface, decomposed on the surface.
     #[getter]
-    fn sphere<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        points_array(py, &self.file.sphere)
+    fn sphere<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        self.file
+            .has_sphere()
+            .then(|| points_array(py, &self.file.sphere))
     }
 
     /// The mesh's vertices `(n, 3)` (a copy).
@@ -882,7 +905,7 @@ impl Decomposition {
         let file = &self.file;
         let mesh = self
             .mesh
-            .get_or_init(|| file.to_sphere_mesh().map_err(|e| e.to_string()))
+            .get_or_init(|| file.to_surface_mesh().map_err(|e| e.to_string()))
             .as_ref()
             .map_err(|e| EmqError::new_err(e.clone()))?;
         let mut chosen = Vec::with_capacity(file.channels.len());

@@ -84,6 +84,21 @@ impl std::fmt::Display for Expectation {
     }
 }
 
+/// Whether a mesh with these facts is still an edge-manifold surface, which
+/// `decompose` takes on the surface domain: the project's rule for the
+/// corpus's negative meshes, whose manifest states no such verdict. It is
+/// not when the reason names an edge of three or more faces or a duplicate
+/// face (the problems that leave no operator defined); boundaries, handles,
+/// several components, pinched and unused vertices leave it decomposable.
+pub fn decomposable_on_surface(expectations: &[Expectation]) -> bool {
+    !expectations.iter().any(|e| {
+        matches!(
+            e,
+            Expectation::SomeNonManifoldEdges | Expectation::SomeDuplicateFaces
+        ) || matches!(e, Expectation::NonManifoldEdges(n) | Expectation::DuplicateFaces(n) if *n > 0)
+    })
+}
+
 /// Reads the facts a reason states. An empty result means the reason says
 /// nothing this module understands; the caller then checks the verdict alone,
 /// with a warning.

@@ -6,9 +6,13 @@
 //! 1. **load**: the loader's verdict equals the manifest's `expect` (accept;
 //!    reject for the listed reason, see [`crate::reason`]; accept only after
 //!    `weld(&soup, 0.0)`), and the vertex and face counts equal the manifest;
+//!    a rejected mesh must also decompose on the surface, or not, as the
+//!    project's rule for its reason says ([`crate::reason::decomposable_on_surface`]),
+//!    and one that does goes on through steps 3–5 on the surface;
 //! 2. **param**: the default parametrisation has 0 flipped triangles (the
 //!    distortions are recorded);
-//! 3. **decompose** the radius signal with the default options: no NaN, the
+//! 3. **decompose** the radius signal with the default options (on the
+//!    surface domain for a mesh without a sphere): no NaN, the
 //!    IMFs and residual sum back to the signal within 1e-12·max|x|; the IMF
 //!    count and the extrema at the start of each IMF are recorded, and a count
 //!    that does not fall from one IMF to the next is noted;
@@ -27,9 +31,10 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use empiq_corpus::{Corpus, Entry, Expect};
-use empiquency::emd::{Decomposition, EmdOptions, Signal, decompose};
+use empiquency::emd::{Decomposition, Domain, EmdOptions, Signal, SurfaceDecomposer, decompose};
 use empiquency::emq::{self, EmqFile, Provenance};
-use empiquency::mesh::{SphereMesh, analyze, geometry::bounding_box_diagonal, weld};
+use empiquency::job::JobMesh;
+use empiquency::mesh::{SphereMesh, SurfaceMesh, analyze, geometry::bounding_box_diagonal, weld};
 use empiquency::sphere::{ParamOptions, SphericalParametrization, parametrize};
 use serde_json::{Value, json};
 
@@ -258,7 +263,7 @@ fn verify_entry(dataset: &str, corpus: &Corpus, entry: &Entry) -> MeshResult {
     };
     let outcome = std::panic::catch_unwind(AssertUnwindSafe(|| {
         if let Some(mesh) = load(corpus, entry, &mut result) {
-            result.vertices = Some(mesh.vertex_count());
+            result.vertices = Some(mesh.surface().vertex_count());
             pipeline(&mesh, &mut result);
         }
     }));
@@ -276,7 +281,7 @@ fn verify_entry(dataset: &str, corpus: &Corpus, entry: &Entry) -> MeshResult {
 
 /// Step 1: reads the file, checks counts and the verdict; returns the mesh
 /// that goes on down the pipeline, if any.
-fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<SphereMesh> {
+fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<JobMesh> {
     let loaded = match empiquency::io::read_mesh(corpus.file(entry)) {
         Ok(m) => m,
         Err(e) => {
@@ -306,7 +311,7 @@ fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<Spher
             Ok(mesh) => {
                 result.verdict = "accept".to_owned();
                 result.pass("verdict", "accepted");
-                Some(mesh)
+                Some(JobMesh::Sphere(mesh))
             }
             Err(e) => {
                 result.verdict = "reject".to_owned();
@@ -354,7 +359,7 @@ fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<Spher
                     message.join("; ")
                 ),
             );
-            None
+            surface_verdict(soup, &expectations, result)
         }
         Expect::AcceptAfterWeld => {
             if analyze(&soup).is_sphere() {
@@ -384,7 +389,7 @@ fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<Spher
                             weld_report.vertices_before, weld_report.vertices_after
                         ),
                     );
-                    Some(mesh)
+                    Some(JobMesh::Sphere(mesh))
                 }
                 Err(e) => {
                     result.verdict = "reject".to_owned();
@@ -396,15 +401,71 @@ fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<Spher
     }
 }
 
-/// Steps 2–5 on a validated mesh.
-fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
-    // 2. Parametrise.
+/// Step 1 for a rejected mesh: whether it decomposes on the surface, against
+/// the project's rule for the manifest's reason ([`reason::decomposable_on_surface`]);
+/// the surface mesh when it does.
+fn surface_verdict(
+    soup: empiquency::mesh::TriangleSoup,
+    expectations: &[reason::Expectation],
+    result: &mut MeshResult,
+) -> Option<JobMesh> {
+    let expected = reason::decomposable_on_surface(expectations);
+    match (SurfaceMesh::from_soup(soup), expected) {
+        (Ok(mesh), true) => {
+            result.verdict = "reject, surface".to_owned();
+            result.pass(
+                "surface",
+                format!("decomposes on the surface ({})", mesh.shape()),
+            );
+            Some(JobMesh::Surface(mesh))
+        }
+        (Err(e), false) => {
+            result.pass("surface", format!("refused on the surface too: {e}"));
+            None
+        }
+        (Ok(mesh), false) => {
+            result.fail(
+                "surface",
+                format!(
+                    "an edge-manifold surface ({}), but the manifest's reason names a problem \
+                     that should stop it",
+                    mesh.shape()
+                ),
+            );
+            None
+        }
+        (Err(e), true) => {
+            result.fail(
+                "surface",
+                format!("expected to decompose on the surface: {e}"),
+            );
+            None
+        }
+    }
+}
+
+/// Steps 2–5 on a validated mesh: a closed genus-0 one is parametrised and
+/// decomposed on its sphere, another one decomposed on the surface.
+fn pipeline(mesh: &JobMesh, result: &mut MeshResult) {
+    match mesh {
+        JobMesh::Sphere(mesh) => {
+            let Some(map) = parametrise(mesh, result) else {
+                return;
+            };
+            decompose_and_store(mesh, Some(&map), result);
+        }
+        JobMesh::Surface(mesh) => decompose_and_store(mesh, None, result),
+    }
+}
+
+/// Step 2: the default parametrisation, with no flipped triangle.
+fn parametrise(mesh: &SphereMesh, result: &mut MeshResult) -> Option<SphericalParametrization> {
     let start = Instant::now();
     let map = match parametrize(mesh, &ParamOptions::default()) {
         Ok(map) => map,
         Err(e) => {
             result.fail("param", e.to_string());
-            return;
+            return None;
         }
     };
     let quality = &map.report.quality;
@@ -426,7 +487,7 @@ fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
         .position(|p| !p.iter().all(|c| c.is_finite()))
     {
         result.fail("param", format!("sphere vertex {v} is not finite"));
-        return;
+        return None;
     }
     if quality.flipped_triangles == 0 {
         result.pass("param", format!("{method}: 0 flips"));
@@ -436,7 +497,16 @@ fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
             format!("{method}: {} flipped triangles", quality.flipped_triangles),
         );
     }
+    Some(map)
+}
 
+/// Steps 3–5: decompose the radius signal with the default options (on the
+/// surface without a sphere), store it and rebuild the mesh.
+fn decompose_and_store(
+    mesh: &SurfaceMesh,
+    map: Option<&SphericalParametrization>,
+    result: &mut MeshResult,
+) {
     // 3. Decompose the radius signal with the default options.
     let start = Instant::now();
     let signal = match Signal::radius(mesh, None) {
@@ -447,21 +517,30 @@ fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
         }
     };
     let x = &signal.channels[0].values;
-    let decomposition =
-        match decompose(mesh, &map.positions, x, &EmdOptions::default(), &mut |_| {}) {
-            Ok(d) => d,
-            Err(e) => {
-                result.fail("decompose", e.to_string());
-                return;
+    let decomposed = match map {
+        Some(map) => decompose(mesh, &map.positions, x, &EmdOptions::default(), &mut |_| {}),
+        None => {
+            let mut options = EmdOptions::default();
+            if let Some(b) = options.envelope.biharmonic_mut() {
+                b.domain = Domain::Surface;
             }
-        };
+            SurfaceDecomposer::new(mesh, &options).and_then(|mut d| d.decompose(x, &mut |_| {}))
+        }
+    };
+    let decomposition = match decomposed {
+        Ok(d) => d,
+        Err(e) => {
+            result.fail("decompose", e.to_string());
+            return;
+        }
+    };
     let seconds = start.elapsed().as_secs_f64();
     if !check_decomposition(&decomposition, x, seconds, result) {
         return;
     }
 
     // 4. The .emq round trip, bit-exact.
-    let Some(back) = emq_round_trip(mesh, &map, &signal, decomposition, result) else {
+    let Some(back) = emq_round_trip(mesh, map, &signal, decomposition, result) else {
         return;
     };
 
@@ -503,8 +582,8 @@ fn pipeline(mesh: &SphereMesh, result: &mut MeshResult) {
 /// written one, and re-encoding it gives the bytes on disk. Returns the file
 /// read back.
 fn emq_round_trip(
-    mesh: &SphereMesh,
-    map: &SphericalParametrization,
+    mesh: &SurfaceMesh,
+    map: Option<&SphericalParametrization>,
     signal: &Signal,
     decomposition: Decomposition,
     result: &mut MeshResult,

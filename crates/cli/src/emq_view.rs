@@ -30,8 +30,22 @@ pub fn read(path: &Path) -> Result<EmqFile, Failure> {
 
 /// Prints the mesh, signal, options, provenance and the IMF table.
 pub fn print_summary(file: &EmqFile) {
-    let r = &file.param_report;
     let o = &file.options;
+    let sphere = match (&file.param_report, &file.shape) {
+        (Some(r), _) => format!(
+            "{}{}, {} flipped, angle distortion mean {:.3}°",
+            r.method,
+            if r.diagnostics.on_sphere {
+                " (the mesh lies on a sphere: its own map)"
+            } else {
+                ""
+            },
+            r.quality.flipped_triangles,
+            r.quality.mean_angle_distortion_deg
+        ),
+        (None, Some(shape)) => format!("none: the mesh is not a closed genus-0 surface ({shape})"),
+        (None, None) => "none".to_owned(),
+    };
     let signal = match &file.signal {
         SignalDescriptor::Radius { centre, .. } => format!(
             "radius about ({:.6}, {:.6}, {:.6})",
@@ -49,20 +63,7 @@ pub fn print_summary(file: &EmqFile) {
                 file.face_count()
             ),
         ),
-        (
-            "sphere",
-            format!(
-                "{}{}, {} flipped, angle distortion mean {:.3}°",
-                r.method,
-                if r.diagnostics.on_sphere {
-                    " (the mesh lies on a sphere: its own map)"
-                } else {
-                    ""
-                },
-                r.quality.flipped_triangles,
-                r.quality.mean_angle_distortion_deg
-            ),
-        ),
+        ("sphere", sphere),
         ("signal", signal),
         (
             "options",

@@ -58,7 +58,7 @@ fn synthetic(v: usize, k: usize) -> EmqFile {
         positions,
         triangles,
         sphere: sphere.clone(),
-        param_report: ParamReport {
+        param_report: Some(ParamReport {
             requested: Method::Conformal,
             method: Method::Conformal,
             iterations: 3,
@@ -72,7 +72,8 @@ fn synthetic(v: usize, k: usize) -> EmqFile {
                 degenerate_faces: 0,
             },
             diagnostics: Diagnostics::default(),
-        },
+        }),
+        shape: None,
         signal: SignalDescriptor::Radius {
             centre: Default::default(),
             directions: sphere,

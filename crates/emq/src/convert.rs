@@ -12,14 +12,14 @@ use empiq_emd::{
     ImfDiagnostics, ImfStop, LaplacianKind, PhaseTimes, RillingThresholds, Signal, SignalGeometry,
     StopReason, StopRule,
 };
-use empiq_mesh::{SphereMesh, SpherePositions, TriangleSoup, Vec3};
+use empiq_mesh::{SphereMesh, SpherePositions, SurfaceMesh, SurfaceShape, TriangleSoup, Vec3};
 use empiq_sphere::{
     Diagnostics, FallbackReason, Method, ParamReport, Quality, SphericalParametrization,
 };
 
 use crate::wire::{
     ChannelMeta, EnsembleMeta, ExtremaMeta, FallbackMeta, ImfMeta, OptionsMeta,
-    ParamDiagnosticsMeta, QualityMeta, ReportMeta, SignalMeta, StopMeta, TimingsMeta,
+    ParamDiagnosticsMeta, QualityMeta, ReportMeta, SignalMeta, StopMeta, TimingsMeta, TopologyMeta,
 };
 use crate::{ChannelData, EmqError, EmqFile, Provenance, SignalDescriptor};
 
@@ -28,9 +28,12 @@ impl EmqFile {
     /// the signal, one decomposition per signal channel (in channel order)
     /// and the options they ran with. Fails when the parts disagree (vertex
     /// counts, channel counts, or a decomposition run with other options).
+    ///
+    /// `sphere` is `None` for a mesh that is not a closed genus-0 surface:
+    /// the file then records the mesh's shape instead (format 3.0).
     pub fn from_parts(
-        mesh: &SphereMesh,
-        sphere: &SphericalParametrization,
+        mesh: &SurfaceMesh,
+        sphere: Option<&SphericalParametrization>,
         signal: &Signal,
         decompositions: &[Decomposition],
         options: &EmdOptions,
@@ -38,7 +41,9 @@ impl EmqFile {
     ) -> Result<EmqFile, EmqError> {
         let parts = |message: String| Err(EmqError::Parts { message });
         let v = mesh.vertex_count();
-        if sphere.positions.len() != v {
+        if let Some(sphere) = sphere
+            && sphere.positions.len() != v
+        {
             return parts(format!(
                 "the sphere has {} positions but the mesh has {v} vertices",
                 sphere.positions.len()
@@ -102,8 +107,9 @@ impl EmqFile {
         Ok(EmqFile {
             positions: mesh.positions().to_vec(),
             triangles: mesh.triangles().to_vec(),
-            sphere: sphere.positions.to_vec(),
-            param_report: sphere.report.clone(),
+            sphere: sphere.map_or_else(Vec::new, |s| s.positions.to_vec()),
+            param_report: sphere.map(|s| s.report.clone()),
+            shape: sphere.is_none().then(|| mesh.shape().clone()),
             signal: signal_descriptor,
             channels,
             options: options.clone(),
@@ -121,12 +127,42 @@ impl EmqFile {
         .map_err(EmqError::Mesh)
     }
 
+    /// The stored mesh, validated as an edge-manifold surface (any file's).
+    pub fn to_surface_mesh(&self) -> Result<SurfaceMesh, EmqError> {
+        SurfaceMesh::from_soup(TriangleSoup::new(
+            self.positions.clone(),
+            self.triangles.clone(),
+        ))
+        .map_err(EmqError::Mesh)
+    }
+
+    /// Whether the file has a parameter sphere (every file but a 3.0 one).
+    pub fn has_sphere(&self) -> bool {
+        self.param_report.is_some()
+    }
+
+    /// The parametrisation report, or a refusal of `what` on a file without a
+    /// parameter sphere that names the mesh's shape.
+    pub fn require_sphere(&self, what: &str) -> Result<&ParamReport, EmqError> {
+        self.param_report
+            .as_ref()
+            .ok_or_else(|| EmqError::NoSphere {
+                shape: self
+                    .shape
+                    .as_ref()
+                    .map_or_else(|| "shape not recorded".to_owned(), ToString::to_string),
+                what: what.to_owned(),
+            })
+    }
+
     /// The sphere as a parametrisation (positions and report); fails when the
-    /// stored sphere is not one finite unit vector per vertex.
+    /// file has none, or when the stored sphere is not one finite unit vector
+    /// per vertex.
     pub fn to_parametrization(&self) -> Result<SphericalParametrization, EmqError> {
+        let report = self.require_sphere("a parametrisation")?.clone();
         Ok(SphericalParametrization {
             positions: SpherePositions::new(self.sphere.clone()).map_err(EmqError::Sphere)?,
-            report: self.param_report.clone(),
+            report,
         })
     }
 
@@ -178,21 +214,29 @@ impl EmqFile {
                 values.len()
             ));
         }
-        match &self.signal {
-            SignalDescriptor::Radius { centre, directions } => Ok(channel_values[0]
+        let mut positions: Vec<Vec3> = match &self.signal {
+            SignalDescriptor::Radius { centre, directions } => channel_values[0]
                 .iter()
                 .zip(directions)
                 .map(|(r, u)| centre + *r * u)
-                .collect()),
+                .collect(),
             SignalDescriptor::Xyz => {
                 let [x, y, z] = [channel_values[0], channel_values[1], channel_values[2]];
-                Ok((0..v).map(|i| Vec3::new(x[i], y[i], z[i])).collect())
+                (0..v).map(|i| Vec3::new(x[i], y[i], z[i])).collect()
             }
-            other => rebuild(format!(
-                "a {} signal does not describe positions",
-                other.kind_name()
-            )),
-        }
+            other => {
+                return rebuild(format!(
+                    "a {} signal does not describe positions",
+                    other.kind_name()
+                ));
+            }
+        };
+        empiq_mesh::geometry::restore_unused_vertices(
+            &self.triangles,
+            &self.positions,
+            &mut positions,
+        );
+        Ok(positions)
     }
 
     /// The positions rebuilt from every IMF and the residual of every channel:
@@ -233,6 +277,26 @@ impl ChannelData {
 
 fn count(n: usize) -> u64 {
     n as u64
+}
+
+pub(super) fn shape_to_wire(s: &SurfaceShape) -> TopologyMeta {
+    TopologyMeta {
+        components: s.components as u64,
+        boundary_loops: s.boundary_loops.iter().map(|&l| l as u64).collect(),
+        genus: s.genus,
+        unreferenced_vertices: s.unreferenced_vertices as u64,
+        pinched_vertices: s.pinched_vertices as u64,
+    }
+}
+
+pub(super) fn shape_from_wire(t: &TopologyMeta) -> SurfaceShape {
+    SurfaceShape {
+        components: t.components as usize,
+        boundary_loops: t.boundary_loops.iter().map(|&l| l as usize).collect(),
+        genus: t.genus,
+        unreferenced_vertices: t.unreferenced_vertices as usize,
+        pinched_vertices: t.pinched_vertices as usize,
+    }
 }
 
 pub(super) fn report_to_wire(r: &ParamReport) -> ReportMeta {

@@ -21,11 +21,13 @@ use std::path::PathBuf;
 use crc32fast::Hasher;
 use empiq_mesh::Vec3;
 
-use crate::convert::{channel_from_wire, options_from_wire, report_from_wire, signal_from_wire};
+use crate::convert::{
+    channel_from_wire, options_from_wire, report_from_wire, shape_from_wire, signal_from_wire,
+};
 use crate::encode::{CHUNK_BYTES, first_non_finite};
 use crate::layout::{
     ENSEMBLE_MAJOR, ENTRY_LEN, Entry, FORMAT_MAJOR, HEADER_CRC_COVERS, HEADER_LEN, MAGIC,
-    SECTION_ALIGN, SectionKind, field, u16_at, u32_at, u64_at,
+    SECTION_ALIGN, SURFACE_MAJOR, SectionKind, field, u16_at, u32_at, u64_at,
 };
 use crate::wire::{Meta, SignalMeta};
 use crate::{EmqError, EmqFile};
@@ -203,7 +205,7 @@ impl<R: Read> Reader<'_, R> {
         if have >= field::MINOR + 2 {
             let major = u16_at(&head, field::MAJOR);
             let minor = u16_at(&head, field::MINOR);
-            if major != FORMAT_MAJOR && major != ENSEMBLE_MAJOR {
+            if ![FORMAT_MAJOR, ENSEMBLE_MAJOR, SURFACE_MAJOR].contains(&major) {
                 return Err(EmqError::UnsupportedVersion {
                     file: file.to_owned(),
                     major,
@@ -590,13 +592,15 @@ fn check_table(
         }
         placed.push(p);
     }
+    // A 3.0 file may store a mesh without a sphere; its metadata says which.
+    let sphere_required = u16_at(head, field::MAJOR) < SURFACE_MAJOR;
     for kind in [
         SectionKind::Meta,
         SectionKind::Positions,
         SectionKind::Triangles,
         SectionKind::Sphere,
     ] {
-        if !seen.contains_key(&(kind, 0)) {
+        if (kind != SectionKind::Sphere || sphere_required) && !seen.contains_key(&(kind, 0)) {
             return Err(EmqError::Section {
                 file: file.to_owned(),
                 section: format!("section {}", kind.name()),
@@ -673,8 +677,30 @@ fn assemble(
     })?;
     let at_meta = |message: String| metadata(meta_at, message);
 
-    let (Some(positions), Some(triangles), Some(sphere)) = (positions, triangles, sphere) else {
-        return inconsistent("the positions, triangles or sphere section is missing".to_owned());
+    let (Some(positions), Some(triangles)) = (positions, triangles) else {
+        return inconsistent("the positions or triangles section is missing".to_owned());
+    };
+    // A sphere and its report, or (3.0) neither and the mesh's shape.
+    let sphere = match (sphere, &meta.sphere, &meta.mesh.topology) {
+        (Some(sphere), Some(_), None) => sphere,
+        (None, None, Some(_)) => Vec::new(),
+        (None, Some(_), _) => return inconsistent("the sphere section is missing".to_owned()),
+        (Some(_), None, _) => {
+            return inconsistent(
+                "the file has a sphere section but no parametrisation report".to_owned(),
+            );
+        }
+        (_, Some(_), Some(_)) => {
+            return inconsistent(
+                "the metadata has both a parametrisation report and a surface topology".to_owned(),
+            );
+        }
+        (None, None, None) => {
+            return inconsistent(
+                "the metadata has neither a parametrisation report nor a surface topology"
+                    .to_owned(),
+            );
+        }
     };
     let (v, f) = (positions.len() as u64, triangles.len() as u64);
     if meta.mesh.vertex_count != v || meta.mesh.face_count != f {
@@ -688,7 +714,7 @@ fn assemble(
             "the mesh has {v} vertices and {f} faces; both must be at least 1"
         ));
     }
-    if sphere.len() as u64 != v {
+    if meta.sphere.is_some() && sphere.len() as u64 != v {
         return inconsistent(format!(
             "the sphere section has {} points for {v} vertices",
             sphere.len()
@@ -770,7 +796,13 @@ fn assemble(
     }
     Ok(EmqFile {
         signal: signal_from_wire(&meta.signal, directions).map_err(at_meta)?,
-        param_report: report_from_wire(&meta.sphere.report).map_err(at_meta)?,
+        param_report: meta
+            .sphere
+            .as_ref()
+            .map(|s| report_from_wire(&s.report))
+            .transpose()
+            .map_err(at_meta)?,
+        shape: meta.mesh.topology.as_ref().map(shape_from_wire),
         options: options_from_wire(&meta.options).map_err(at_meta)?,
         preset: meta.options.preset.clone(),
         provenance: crate::Provenance {

@@ -13,7 +13,9 @@ use std::path::Path;
 use crc32fast::Hasher;
 use empiq_mesh::Vec3;
 
-use crate::convert::{channel_to_wire, options_to_wire, report_to_wire, signal_to_wire};
+use crate::convert::{
+    channel_to_wire, options_to_wire, report_to_wire, shape_to_wire, signal_to_wire,
+};
 use crate::layout::{self, ENTRY_LEN, Entry, HEADER_CRC_COVERS, HEADER_LEN, SectionKind};
 use crate::wire::{MeshMeta, Meta, OptionsMeta, ProvenanceMeta, SphereMeta};
 use crate::{EmqError, EmqFile, SignalDescriptor, mesh_crc32};
@@ -110,11 +112,27 @@ fn validate(file: &EmqFile, target: &str) -> Result<(), EmqError> {
     {
         return invalid(format!("face {f} {t:?} refers to a vertex >= {v}"));
     }
-    if file.sphere.len() != v {
-        return invalid(format!(
-            "the sphere has {} positions but the mesh has {v} vertices",
-            file.sphere.len()
-        ));
+    match (&file.param_report, &file.shape) {
+        (Some(_), None) if file.sphere.len() != v => {
+            return invalid(format!(
+                "the sphere has {} positions but the mesh has {v} vertices",
+                file.sphere.len()
+            ));
+        }
+        (Some(_), None) => {}
+        (None, Some(_)) if !file.sphere.is_empty() => {
+            return invalid(format!(
+                "a mesh without a parametrisation report has {} sphere positions",
+                file.sphere.len()
+            ));
+        }
+        (None, Some(_)) => {}
+        (Some(_), Some(_)) | (None, None) => {
+            return invalid(
+                "a mesh has either a parameter sphere and its report or, without one, its shape"
+                    .to_owned(),
+            );
+        }
     }
     if let Some((i, p)) = first_non_finite_vec3(&file.sphere) {
         return invalid(format!("sphere position {i} is not finite: {p:?}"));
@@ -202,10 +220,11 @@ fn plan<'a>(file: &'a EmqFile, target: &str) -> Result<Plan<'a>, EmqError> {
         mesh: MeshMeta {
             vertex_count: v,
             face_count: file.triangles.len() as u64,
+            topology: file.shape.as_ref().map(shape_to_wire),
         },
-        sphere: SphereMeta {
-            report: report_to_wire(&file.param_report),
-        },
+        sphere: file.param_report.as_ref().map(|r| SphereMeta {
+            report: report_to_wire(r),
+        }),
         signal: signal_to_wire(&file.signal),
         channels: file.channels.iter().map(channel_to_wire).collect(),
         options: OptionsMeta {
@@ -240,8 +259,10 @@ fn plan<'a>(file: &'a EmqFile, target: &str) -> Result<Plan<'a>, EmqError> {
             file.triangles.len() as u64,
             Data::Triangles(&file.triangles),
         ),
-        (SectionKind::Sphere, 0, 3, v, Data::Vec3(&file.sphere)),
     ];
+    if file.param_report.is_some() {
+        sections.push((SectionKind::Sphere, 0, 3, v, Data::Vec3(&file.sphere)));
+    }
     if let SignalDescriptor::Radius { directions, .. } = &file.signal {
         sections.push((SectionKind::Directions, 0, 3, v, Data::Vec3(directions)));
     }

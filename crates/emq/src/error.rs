@@ -198,6 +198,16 @@ pub enum EmqError {
     #[error("the mesh stored in the .emq file is not usable: {0}")]
     Mesh(#[source] ValidationError),
 
+    /// The file stores a mesh without a parameter sphere (format 3.0), and the
+    /// operation needs one.
+    #[error("the .emq file stores a mesh without a parameter sphere ({shape}); {what} needs one")]
+    NoSphere {
+        /// The stored mesh's shape.
+        shape: String,
+        /// The operation that needs the sphere.
+        what: String,
+    },
+
     /// The stored sphere is not one finite unit vector per vertex.
     #[error("the sphere stored in the .emq file is not usable: {0}")]
     Sphere(#[source] empiq_mesh::SpherePositionsError),
@@ -214,6 +224,6 @@ fn describe_version(major: u16) -> &'static str {
     if major == 0 {
         "version 0 does not exist; the header is damaged"
     } else {
-        "the file was written by a newer empiquency; this build reads formats 1.x and 2.x (upgrade to read it)"
+        "the file was written by a newer empiquency; this build reads formats 1.x, 2.x and 3.x (upgrade to read it)"
     }
 }

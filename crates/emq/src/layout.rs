@@ -24,11 +24,19 @@ pub const FORMAT_MINOR: u16 = 4;
 /// residual are ensemble means, not an exact sifting split, so a 1.x reader,
 /// which would take them as lossless, refuses them by their major version.
 pub const ENSEMBLE_MAJOR: u16 = 2;
+/// The major version of meshes without a parameter sphere (3.0): open meshes,
+/// several components, any genus, decomposed on the surface. An earlier
+/// reader would take such a file for a sphere mesh, so it refuses it by its
+/// major version.
+pub const SURFACE_MAJOR: u16 = 3;
 
-/// The (major, minor) version `file` is written as: 2.0 for an ensemble
-/// (which holds everything of 1.4), else 1.[`minor_for`].
+/// The (major, minor) version `file` is written as: 3.0 for a mesh without a
+/// sphere (which holds everything of 2.0), 2.0 for an ensemble (which holds
+/// everything of 1.4), else 1.[`minor_for`].
 pub fn version_for(file: &crate::EmqFile) -> (u16, u16) {
-    if file.options.ensemble.is_some() {
+    if file.param_report.is_none() {
+        (SURFACE_MAJOR, 0)
+    } else if file.options.ensemble.is_some() {
         (ENSEMBLE_MAJOR, 0)
     } else {
         (FORMAT_MAJOR, minor_for(file))
@@ -41,7 +49,11 @@ pub fn version_for(file: &crate::EmqFile) -> (u16, u16) {
 /// `fallback`; 1.2 the `coarse` solver, whose envelopes are approximate by design.
 pub fn minor_for(file: &crate::EmqFile) -> u16 {
     let options = &file.options;
-    if file.param_report.diagnostics.on_sphere {
+    if file
+        .param_report
+        .as_ref()
+        .is_some_and(|r| r.diagnostics.on_sphere)
+    {
         4
     } else if matches!(options.stop, empiq_emd::StopRule::RmsMean(_))
         || options.imf_stop != empiq_emd::ImfStop::Coarser

@@ -48,7 +48,7 @@ mod wire;
 use std::path::Path;
 
 use empiq_emd::{EmdOptions, ImfDiagnostics, PhaseTimes};
-use empiq_mesh::Vec3;
+use empiq_mesh::{SurfaceShape, Vec3};
 use empiq_sphere::ParamReport;
 
 pub use error::EmqError;
@@ -60,7 +60,10 @@ pub use time::{creation_time_now, rfc3339_utc};
 ///
 /// Invariants (checked by [`encode_emq`]/[`write_emq`] and guaranteed after
 /// [`decode_emq`]/[`read_emq`]): `V = positions.len() >= 1`, `F =
-/// triangles.len() >= 1`, every index `< V`; `sphere.len() == V`; the
+/// triangles.len() >= 1`, every index `< V`; `sphere.len() == V` and
+/// `param_report` is `Some` when the mesh has a parameter sphere, while a
+/// mesh without one (format 3.0) has an empty `sphere`, no `param_report` and
+/// its `shape`; the
 /// channel count matches the signal kind (radius 1, xyz 3, values 1,
 /// property 1); each channel has `residual.len() == V` and `imfs.len() ==
 /// k·V` with `k = diagnostics.len()`; every array value is finite.
@@ -70,10 +73,14 @@ pub struct EmqFile {
     pub positions: Vec<Vec3>,
     /// Mesh triangles (counter-clockwise seen from outside), 0-based.
     pub triangles: Vec<[u32; 3]>,
-    /// The parameter sphere: one unit vector per vertex, same order.
+    /// The parameter sphere: one unit vector per vertex, same order; empty
+    /// when the mesh has none (it is not a closed genus-0 surface, format 3.0).
     pub sphere: Vec<Vec3>,
-    /// How the sphere was made and how good it is.
-    pub param_report: ParamReport,
+    /// How the sphere was made and how good it is; `None` without a sphere.
+    pub param_report: Option<ParamReport>,
+    /// For a mesh without a sphere: its components, boundary loops and genus
+    /// (format 3.0); `None` for a closed genus-0 mesh.
+    pub shape: Option<SurfaceShape>,
     /// What was decomposed, and how channels map back to positions.
     pub signal: SignalDescriptor,
     /// One decomposition per channel, in signal channel order.
@@ -247,7 +254,9 @@ impl EmqFile {
     /// Forgets every wall-clock measurement (parametrisation seconds, phase
     /// timings), so that the same inputs give byte-identical files.
     pub fn clear_timings(&mut self) {
-        self.param_report.seconds = 0.0;
+        if let Some(report) = &mut self.param_report {
+            report.seconds = 0.0;
+        }
         for c in &mut self.channels {
             c.timings = None;
         }

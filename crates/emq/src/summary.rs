@@ -31,7 +31,6 @@ pub fn energy_shares(file: &EmqFile, channel: usize) -> (Vec<f64>, f64) {
 
 /// The summary printed by `decompose --json` and `info FILE.emq --json`.
 pub fn summary_json(file: &EmqFile) -> Value {
-    let r = &file.param_report;
     let channels: Vec<Value> = (0..file.channels.len())
         .map(|i| {
             let c = &file.channels[i];
@@ -83,14 +82,23 @@ pub fn summary_json(file: &EmqFile) -> Value {
     json!({
         "vertices": file.vertex_count(),
         "faces": file.face_count(),
-        "parametrization": {
+        // Null for a mesh without a sphere, which has its topology instead.
+        "parametrization": file.param_report.as_ref().map(|r| json!({
             "method": r.method.to_string(),
             "flipped_triangles": r.quality.flipped_triangles,
             "mean_angle_distortion_deg": r.quality.mean_angle_distortion_deg,
             "max_angle_distortion_deg": r.quality.max_angle_distortion_deg,
             "mean_log_area_ratio": r.quality.mean_log_area_ratio,
             "seconds": r.seconds,
-        },
+        })),
+        "topology": file.shape.as_ref().map(|s| json!({
+            "components": s.components,
+            "boundary_loops": s.boundary_loops.len(),
+            "genus": s.genus,
+            "unreferenced_vertices": s.unreferenced_vertices,
+            "pinched_vertices": s.pinched_vertices,
+            "summary": s.to_string(),
+        })),
         "signal": signal,
         "channels": channels,
         "options": {

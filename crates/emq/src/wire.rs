@@ -22,8 +22,9 @@ use serde::{Deserialize, Serialize};
 pub struct Meta {
     /// Counts of the stored mesh.
     pub mesh: MeshMeta,
-    /// The parametrisation report.
-    pub sphere: SphereMeta,
+    /// The parametrisation report; absent for a mesh without a sphere (3.0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sphere: Option<SphereMeta>,
     /// What was decomposed.
     pub signal: SignalMeta,
     /// One entry per channel, in section channel order.
@@ -41,6 +42,25 @@ pub struct MeshMeta {
     pub vertex_count: u64,
     /// F.
     pub face_count: u64,
+    /// The shape of a mesh without a sphere (3.0); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub topology: Option<TopologyMeta>,
+}
+
+/// `empiq_mesh::SurfaceShape`: the shape of a mesh that is not a closed
+/// genus-0 surface.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct TopologyMeta {
+    /// Connected components.
+    pub components: u64,
+    /// Boundary loop lengths in edges, longest first.
+    pub boundary_loops: Vec<u64>,
+    /// The genus, `null` where undefined (mixed orientation, pinched vertices).
+    pub genus: Option<i64>,
+    /// Vertices no face uses.
+    pub unreferenced_vertices: u64,
+    /// Vertices where two or more fans of faces meet.
+    pub pinched_vertices: u64,
 }
 
 /// The parameter sphere's metadata.

@@ -164,7 +164,8 @@ fn golden_content() -> EmqFile {
         positions: positions.iter().copied().map(v3).collect(),
         triangles,
         sphere: unit.iter().copied().map(v3).collect(),
-        param_report: report(Method::Tutte),
+        param_report: Some(report(Method::Tutte)),
+        shape: None,
         signal: SignalDescriptor::Radius {
             centre: v3(centre),
             directions,
@@ -252,13 +253,14 @@ fn awkward_xyz() -> EmqFile {
         positions,
         triangles,
         sphere: raw.iter().map(|p| v3(p.map(|x| x / length(*p)))).collect(),
-        param_report: ParamReport {
+        param_report: Some(ParamReport {
             diagnostics: Diagnostics {
                 fallback: Some(FallbackReason::Flips(3)),
                 ..report(Method::Conformal).diagnostics
             },
             ..report(Method::Conformal)
-        },
+        }),
+        shape: None,
         signal: SignalDescriptor::Xyz,
         channels: vec![channel("x", 2, 0), channel("y", 0, 1), channel("z", 1, 2)],
         options: EmdOptions {
@@ -282,8 +284,12 @@ fn property_file() -> EmqFile {
     };
     f.channels[0].name = "thickness".to_owned();
     f.options.stop = StopRule::SNumber(3);
-    f.param_report.diagnostics.fallback = None;
-    f.param_report.diagnostics.south_step_skipped = Some("too few vertices".to_owned());
+    f.param_report.as_mut().unwrap().diagnostics.fallback = None;
+    f.param_report
+        .as_mut()
+        .unwrap()
+        .diagnostics
+        .south_step_skipped = Some("too few vertices".to_owned());
     f
 }
 
@@ -625,8 +631,8 @@ fn the_layout_matches_the_spec() {
 #[test]
 fn non_finite_statistics_are_stored_as_null_and_read_as_nan() {
     let mut f = golden_content();
-    f.param_report.seconds = f64::INFINITY;
-    f.param_report.quality.mean_log_area_ratio = f64::NAN;
+    f.param_report.as_mut().unwrap().seconds = f64::INFINITY;
+    f.param_report.as_mut().unwrap().quality.mean_log_area_ratio = f64::NAN;
     f.channels[0].diagnostics[1].rms = f64::NEG_INFINITY;
     let bytes = encode_emq(&f).unwrap();
     let (_, _, sections) = spec::split(&bytes);
@@ -634,8 +640,15 @@ fn non_finite_statistics_are_stored_as_null_and_read_as_nan() {
     assert!(meta["sphere"]["report"]["seconds"].is_null());
     assert!(meta["channels"][0]["imfs"][1]["rms"].is_null());
     let back = decode_emq(&bytes, "stats.emq").unwrap();
-    assert!(back.param_report.seconds.is_nan());
-    assert!(back.param_report.quality.mean_log_area_ratio.is_nan());
+    assert!(back.param_report.as_ref().unwrap().seconds.is_nan());
+    assert!(
+        back.param_report
+            .as_ref()
+            .unwrap()
+            .quality
+            .mean_log_area_ratio
+            .is_nan()
+    );
     assert!(back.channels[0].diagnostics[1].rms.is_nan());
     assert_eq!(
         back.channels[0].diagnostics[0].rms,
@@ -647,7 +660,7 @@ fn non_finite_statistics_are_stored_as_null_and_read_as_nan() {
 fn clearing_timings_makes_files_reproducible() {
     let mut a = awkward_xyz();
     let mut b = awkward_xyz();
-    b.param_report.seconds = 99.0;
+    b.param_report.as_mut().unwrap().seconds = 99.0;
     b.channels[1].timings = Some(PhaseTimes {
         total: 42.0,
         ..PhaseTimes::default()
@@ -1089,12 +1102,12 @@ fn the_1_3_additions_are_written_as_1_3_and_read_back() {
 #[test]
 fn a_mesh_that_was_its_own_sphere_is_written_as_1_4_and_reads_back() {
     let mut file = golden_content();
-    file.param_report.diagnostics.on_sphere = true;
+    file.param_report.as_mut().unwrap().diagnostics.on_sphere = true;
     let bytes = encode_emq(&file).unwrap();
     let (major, minor, _) = spec::split(&bytes);
     assert_eq!((major, minor), (1, 4));
     let back = decode_emq(&bytes, "own-sphere.emq").unwrap();
-    assert!(back.param_report.diagnostics.on_sphere);
+    assert!(back.param_report.as_ref().unwrap().diagnostics.on_sphere);
     assert_bit_identical(&file, &back);
     let plain = encode_emq(&golden_content()).unwrap();
     assert!(!String::from_utf8_lossy(&plain).contains("on_sphere"));
@@ -1104,13 +1117,13 @@ fn a_mesh_that_was_its_own_sphere_is_written_as_1_4_and_reads_back() {
 fn a_newer_major_is_refused_with_a_clear_message() {
     let bytes = encode_emq(&golden_content()).unwrap();
     let (_, _, sections) = spec::split(&bytes);
-    let newer = spec::assemble(3, 0, 48, &sections);
+    let newer = spec::assemble(4, 0, 48, &sections);
     let e = decode_emq(&newer, "future.emq").unwrap_err();
     assert!(
         matches!(
             e,
             EmqError::UnsupportedVersion {
-                major: 3,
+                major: 4,
                 minor: 0,
                 ..
             }
@@ -1119,7 +1132,7 @@ fn a_newer_major_is_refused_with_a_clear_message() {
     );
     let msg = e.to_string();
     assert!(
-        msg.contains("format 3.0") && msg.contains("newer") && msg.contains("1.x and 2.x"),
+        msg.contains("format 4.0") && msg.contains("newer") && msg.contains("1.x, 2.x and 3.x"),
         "{msg}"
     );
     // Only the magic and the version are read: the rest may be anything.
@@ -1355,7 +1368,7 @@ fn the_pipeline_result_survives_the_file() {
     );
     let file = EmqFile::from_parts(
         &mesh,
-        &sphere,
+        Some(&sphere),
         &signal,
         &decompositions,
         &decompositions[0].options,
@@ -1397,7 +1410,7 @@ fn the_pipeline_result_survives_the_file() {
     // Parts that disagree are refused.
     let e = EmqFile::from_parts(
         &mesh,
-        &sphere,
+        Some(&sphere),
         &signal,
         &[],
         &options,
@@ -1415,7 +1428,7 @@ fn the_pipeline_result_survives_the_file() {
     };
     let e = EmqFile::from_parts(
         &mesh,
-        &sphere,
+        Some(&sphere),
         &signal,
         &decompositions,
         &other,

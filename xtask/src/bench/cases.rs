@@ -772,7 +772,7 @@ pub(super) fn emq_file() -> Result<EmqFile> {
     };
     Ok(EmqFile::from_parts(
         &mesh,
-        &map,
+        Some(&map),
         &signal,
         &[decomposition],
         &options,

@@ -9,7 +9,7 @@ use empiq_emd::{
 };
 use empiq_mesh::Vec3;
 use empiquency::job::{self, Options, Preset, SignalSource};
-use empiquency::overrides::EmdOverrides;
+use empiquency::overrides::{EmdOverrides, sphere_settings};
 
 use super::Context;
 use super::param::ParamArgs;
@@ -98,7 +98,14 @@ impl EmdArgs {
     /// The library options these flags select (a biharmonic flag with another
     /// envelope is refused).
     pub fn options(&self) -> Result<EmdOptions, Failure> {
-        let overrides = EmdOverrides {
+        self.overrides()
+            .options(self.preset)
+            .map_err(Failure::invalid)
+    }
+
+    /// The settings these flags give, over the preset's.
+    fn overrides(&self) -> EmdOverrides {
+        EmdOverrides {
             envelope: self.envelope,
             domain: self.domain,
             laplacian: self.laplacian,
@@ -111,16 +118,19 @@ impl EmdArgs {
             ensemble: self.ensemble,
             seed: self.seed,
             noise_density: self.noise_density,
-        };
-        overrides.options(self.preset).map_err(Failure::invalid)
+        }
     }
 
     /// The library's job options these flags, with the reading and
     /// parametrisation flags, select.
     pub fn job_options(&self, input: &MeshInput, param: &ParamArgs) -> Result<Options, Failure> {
+        let param_overrides = param.overrides()?;
         Ok(Options {
             read: input.options(),
-            param: param.options_with(self.preset)?,
+            sphere_settings: sphere_settings(&self.overrides(), &param_overrides),
+            param: param_overrides
+                .options(self.preset)
+                .map_err(Failure::invalid)?,
             signal: self.signal.clone(),
             centre: self.centre,
             emd: self.options()?,

@@ -73,7 +73,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         imfs: Some(format!("1-{finest}")),
         laplacian: (10, 0.5),
     };
-    let mesh = file.to_sphere_mesh()?;
+    let mesh = file.to_surface_mesh()?;
     let filtered = filter.apply(&file, &mesh)?;
     let rms_imf = rms_distance(&filtered.imf_filtered, &filtered.original);
     let rms_geometry = rms_distance(&filtered.geometry_filtered, &filtered.original);

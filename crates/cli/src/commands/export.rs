@@ -78,6 +78,7 @@ fn write_ply(file: &EmqFile, args: &Args) -> Result<Vec<String>, Failure> {
         .map(|(name, values)| VertexProperty { name, values })
         .collect();
     let positions = if args.on == "sphere" {
+        file.require_sphere("exporting the sphere (--on sphere)")?;
         &file.sphere
     } else {
         &file.positions

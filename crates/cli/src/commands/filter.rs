@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use empiq_emq::EmqFile;
 use empiq_io::WriteOptions;
 use empiq_mesh::smoothing::rms_laplacian;
-use empiq_mesh::{SphereMesh, TriangleSoup, Vec3};
+use empiq_mesh::{SurfaceMesh, TriangleSoup, Vec3};
 use empiquency::filter::{self, Smoothing};
 
 use super::Context;
@@ -75,7 +75,7 @@ pub use empiquency::filter::Filtered;
 
 impl FilterArgs {
     /// Applies the filter to a decomposition.
-    pub fn apply(&self, file: &EmqFile, mesh: &SphereMesh) -> Result<Filtered, Failure> {
+    pub fn apply(&self, file: &EmqFile, mesh: &SurfaceMesh) -> Result<Filtered, Failure> {
         let (iterations, lambda) = self.laplacian;
         let smoothing = Smoothing { iterations, lambda };
         Ok(filter::apply(file, mesh, self.imfs.as_deref(), smoothing)?)
@@ -87,7 +87,7 @@ pub use empiquency::filter::rms_distance;
 /// Runs `empiq filter`.
 pub fn run(args: &Args, context: &Context) -> Outcome {
     let file = emq_view::read(&args.input)?;
-    let mesh = file.to_sphere_mesh()?;
+    let mesh = file.to_surface_mesh()?;
     let filtered = args.filter.apply(&file, &mesh)?;
     crate::output::print_notes(&filtered.notes, context.quiet);
     let write = |path: &PathBuf, positions: &[Vec3]| -> Result<(), Failure> {

@@ -41,6 +41,13 @@ pub struct MeshSummary {
     pub vertex_properties: Vec<String>,
     pub valid: bool,
     pub problems: Vec<String>,
+    /// Whether `decompose` takes the mesh: any edge-manifold surface, on the
+    /// surface domain when it is not closed genus 0.
+    pub decomposable_on_surface: bool,
+    /// The problems that stop that (a subset of `problems`).
+    pub surface_problems: Vec<String>,
+    /// The shape, e.g. "genus 1, closed, 1 component".
+    pub shape: String,
     pub warnings: Vec<String>,
 }
 
@@ -86,6 +93,9 @@ pub fn summarise(
             .collect(),
         valid: report.is_sphere(),
         problems: report.problems.iter().map(|p| p.to_string()).collect(),
+        decomposable_on_surface: report.is_surface(),
+        surface_problems: report.surface_problems().map(|p| p.to_string()).collect(),
+        shape: empiq_mesh::SurfaceShape::of(&report).to_string(),
         warnings: report.warnings.iter().map(|w| w.to_string()).collect(),
     })
 }
@@ -159,6 +169,20 @@ pub fn print_summary(s: &MeshSummary) {
                 "not a closed genus-0 surface ({} problems)",
                 s.problems.len()
             )
+        },
+    ));
+    fields.push((
+        "on the surface",
+        match (s.valid, s.decomposable_on_surface) {
+            (true, _) => "decomposable (and on the parameter sphere, the default)".to_owned(),
+            (false, true) => format!(
+                "decomposable: an edge-manifold surface ({}); decompose runs on the surface",
+                s.shape
+            ),
+            (false, false) => format!(
+                "not decomposable: {} of the problems leave no operator defined",
+                s.surface_problems.len()
+            ),
         },
     ));
     print_fields(&fields);

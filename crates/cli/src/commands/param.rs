@@ -71,19 +71,23 @@ impl ParamArgs {
     /// `--method` or `--sphere` is given (a relaxation flag with another
     /// method is refused).
     pub fn options_with(&self, preset: Option<Preset>) -> Result<ParamOptions, Failure> {
+        self.overrides()?.options(preset).map_err(Failure::invalid)
+    }
+
+    /// The settings these flags give (reading `--sphere`'s mesh).
+    pub fn overrides(&self) -> Result<ParamOverrides, Failure> {
         let sphere = match &self.sphere {
             Some(path) => Some(empiq_io::read_mesh(path)?.soup),
             None => None,
         };
-        let overrides = ParamOverrides {
+        Ok(ParamOverrides {
             method: self.method,
             eta: self.eta,
             max_iters: self.max_iters,
             jacobi: self.jacobi,
             relax_start: self.relax_start,
             sphere,
-        };
-        overrides.options(preset).map_err(Failure::invalid)
+        })
     }
 }
 
