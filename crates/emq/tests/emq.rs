@@ -11,14 +11,15 @@ use std::path::PathBuf;
 
 use empiq_corpus::workspace_root;
 use empiq_emd::{
-    BiharmonicSolver, Decomposition, EmdOptions, EnvelopeKind, ExtremaCount, ImfDiagnostics,
-    LaplacianKind, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
+    BiharmonicSolver, Decomposition, Domain, EmdOptions, EnvelopeKind, ExtremaCount,
+    ImfDiagnostics, LaplacianKind, PhaseTimes, RillingThresholds, Signal, StopReason, StopRule,
+    SurfaceDecomposer,
 };
 use empiq_emq::{
     ChannelData, EmqError, EmqFile, FORMAT_MAJOR, FORMAT_MINOR, Provenance, SignalDescriptor,
     decode_emq, encode_emq, mesh_crc32, read_emq, write_emq,
 };
-use empiq_mesh::{SphereMesh, Vec3, shapes};
+use empiq_mesh::{SphereMesh, SurfaceMesh, TriangleSoup, Vec3, shapes};
 use empiq_sphere::{Diagnostics, FallbackReason, Method, ParamReport, Quality};
 
 // ---- hand-built files --------------------------------------------------------
@@ -1136,12 +1137,12 @@ fn a_newer_major_is_refused_with_a_clear_message() {
         "{msg}"
     );
     // Only the magic and the version are read: the rest may be anything.
-    let mut garbage = b"\x89EMQ\r\n\x1a\n\x03\x00\x01\x00".to_vec();
+    let mut garbage = b"\x89EMQ\r\n\x1a\n\x04\x00\x01\x00".to_vec();
     garbage.extend_from_slice(&[0xFF; 10]);
     assert!(matches!(
         decode_emq(&garbage, "g.emq"),
         Err(EmqError::UnsupportedVersion {
-            major: 3,
+            major: 4,
             minor: 1,
             ..
         })
@@ -1486,4 +1487,96 @@ fn gains_drop_and_scale_imfs_exactly() {
             .contains("a property signal does not describe positions"),
         "{e}"
     );
+}
+
+// ---- meshes without a sphere (3.0) -------------------------------------------
+
+/// A decomposition of an open patch (a cap of the planet, cut open), as a file.
+fn open_patch_file() -> EmqFile {
+    let planet = SphereMesh::from_soup(shapes::planet(2, 7)).unwrap();
+    let soup = planet.to_soup();
+    let kept: Vec<[u32; 3]> = soup
+        .triangles
+        .iter()
+        .filter(|t| t.iter().all(|&v| soup.positions[v as usize].z > -0.3))
+        .copied()
+        .collect();
+    // Vertices below the cut stay in the file, used by no face.
+    let mesh = SurfaceMesh::from_soup(TriangleSoup::new(soup.positions.clone(), kept)).unwrap();
+    assert!(mesh.shape().unreferenced_vertices > 0);
+    let signal = Signal::radius(&mesh, None).unwrap();
+    let mut options = EmdOptions::default();
+    options.envelope.biharmonic_mut().unwrap().domain = Domain::Surface;
+    let d = SurfaceDecomposer::new(&mesh, &options)
+        .unwrap()
+        .decompose_signal(&signal, &mut |_| {})
+        .unwrap();
+    let provenance = Provenance {
+        tool_version: "test".to_owned(),
+        input_file: Some("cap.obj".to_owned()),
+        created: empiq_emq::rfc3339_utc(1_798_761_600),
+    };
+    EmqFile::from_parts(&mesh, None, &signal, &d, &d[0].options, provenance).unwrap()
+}
+
+#[test]
+fn a_mesh_without_a_sphere_is_a_3_0_file_with_its_topology() {
+    let file = open_patch_file();
+    let bytes = encode_emq(&file).unwrap();
+    assert_eq!(u16::from_le_bytes([bytes[8], bytes[9]]), 3, "major");
+    assert_eq!(u16::from_le_bytes([bytes[10], bytes[11]]), 0, "minor");
+    let back = decode_emq(&bytes, "cap.emq").unwrap();
+    assert_bit_identical(&file, &back);
+    assert_eq!(back, file);
+    assert!(!back.has_sphere() && back.sphere.is_empty());
+    let shape = back.shape.clone().unwrap();
+    assert_eq!(shape.boundary_loops.len(), 1);
+    assert_eq!(
+        back.options.envelope.biharmonic().unwrap().domain,
+        Domain::Surface
+    );
+    // What needs the sphere says so and names the mesh's shape.
+    let e = back.to_parametrization().unwrap_err().to_string();
+    assert!(
+        e.contains("without a parameter sphere") && e.contains("1 boundary loop"),
+        "{e}"
+    );
+    assert!(back.to_sphere_mesh().is_err());
+    assert_eq!(back.to_surface_mesh().unwrap().shape(), &shape);
+    // The rebuilt mesh is the input, and the vertices no face uses are as read.
+    let positions = back.reconstruct_positions().unwrap();
+    let used: Vec<bool> = {
+        let mut u = vec![false; file.positions.len()];
+        file.triangles
+            .iter()
+            .flatten()
+            .for_each(|&v| u[v as usize] = true);
+        u
+    };
+    for ((p, q), used) in positions.iter().zip(&file.positions).zip(used) {
+        if used {
+            assert!((p - q).norm() <= 1e-12, "{p} {q}");
+        } else {
+            assert_eq!(p, q);
+        }
+    }
+}
+
+#[test]
+fn a_3_0_file_must_have_a_sphere_and_its_report_or_neither() {
+    let file = open_patch_file();
+    // A sphere without a report (or a report without a sphere) is refused
+    // when writing.
+    let mut sphere_only = file.clone();
+    sphere_only.sphere = file.positions.clone();
+    assert!(encode_emq(&sphere_only).is_err());
+    let mut report_too = file.clone();
+    report_too.param_report = Some(report(Method::Tutte));
+    assert!(encode_emq(&report_too).is_err());
+    // A 1.x header on a file without the sphere section is refused when reading.
+    let bytes = encode_emq(&file).unwrap();
+    let (_, _, sections) = spec::split(&bytes);
+    let older = spec::assemble(1, 4, 48, &sections);
+    let e = decode_emq(&older, "cap.emq").unwrap_err().to_string();
+    assert!(e.contains("section sphere: missing"), "{e}");
 }
