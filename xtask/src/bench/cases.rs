@@ -182,6 +182,15 @@ pub fn all() -> Vec<Case> {
             3,
             kriging_crosscheck_david,
         ),
+        case(
+            "surface-fertility",
+            "`empiq decompose` with default options on fertility (4,494 V, genus 4: the surface domain), beside decimated-max (5,272 V, genus 0) with --domain surface: time per vertex",
+            None,
+            None,
+            "",
+            5,
+            super::cli_cases::cli_surface_fertility,
+        ),
         Case {
             time_limit_seconds: 600,
             ..case(

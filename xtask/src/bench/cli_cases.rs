@@ -338,6 +338,52 @@ pub fn cli_band_600k(runs: usize) -> Result<Sample> {
     result
 }
 
+/// `empiq decompose` with default options on fertility (genus 4, so on the
+/// surface domain) and, for the time per vertex, on a genus-0 mesh of about
+/// its size with `--domain surface`: a measurement (the issue aims for the
+/// same time per vertex), which also asserts at least one IMF and the
+/// reconstruction error.
+pub fn cli_surface_fertility(runs: usize) -> Result<Sample> {
+    let corpus = empiq_corpus::shared_data_dir();
+    let dir = scratch("surface-fertility")?;
+    let result = (|| {
+        let run = |relative: &str, extra: &[&str]| -> Result<(Sample, EmqFile)> {
+            let mesh = corpus.join(relative).display().to_string();
+            let mut args = vec!["decompose", mesh.as_str(), "-o", "out.emq", "--quiet"];
+            args.extend(extra);
+            let (mut s, _) = repeat_empiq(&dir, &args, runs)?;
+            let file = emq::read_emq(dir.join("out.emq"))?;
+            emq_figures(&mut s, &file);
+            Ok((s, file))
+        };
+        let (mut s, file) = run("negative/libigl-tutorial-data/fertility.off", &[])?;
+        if file.has_sphere() || file.channels[0].imf_count() == 0 {
+            s.misses
+                .push("fertility must decompose on the surface into at least one IMF".to_owned());
+        }
+        let (genus0, reference) = run(
+            "genus0/libigl-tutorial-data/decimated-max.obj",
+            &["--domain", "surface"],
+        )?;
+        let per_vertex = |s: &Sample, file: &EmqFile| {
+            super::median(&s.seconds).unwrap_or(f64::NAN) / file.vertex_count() as f64 * 1e6
+        };
+        let (ours, theirs) = (per_vertex(&s, &file), per_vertex(&genus0, &reference));
+        s.figure(
+            "microseconds_per_vertex",
+            json!({"fertility": ours, "decimated_max_surface": theirs}),
+            format!(
+                "{ours:.1} µs/vertex against {theirs:.1} µs/vertex for genus-0 decimated-max on \
+                 the surface ({:.2}×)",
+                ours / theirs
+            ),
+        );
+        Ok(s)
+    })();
+    let _ = std::fs::remove_dir_all(&dir);
+    result
+}
+
 /// `empiq decompose --preset paper` on the stand-in for the paper's Mozart bust:
 /// a measurement (time, IMF count, extrema per IMF), and the refusal when the
 /// relaxation leaves folds is an error of the case.

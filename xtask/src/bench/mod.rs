@@ -477,7 +477,8 @@ pub fn run_case(mut args: Args) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn median(seconds: &[f64]) -> Option<f64> {
+/// The median of `seconds`, `None` when there are none.
+pub(super) fn median(seconds: &[f64]) -> Option<f64> {
     if seconds.is_empty() {
         return None;
     }

@@ -29,18 +29,6 @@ fn python() -> Result<PathBuf> {
     Ok(path)
 }
 
-/// The median of `seconds`.
-fn median(seconds: &[f64]) -> f64 {
-    let mut s = seconds.to_vec();
-    s.sort_by(f64::total_cmp);
-    let n = s.len();
-    if n % 2 == 1 {
-        s[n / 2]
-    } else {
-        0.5 * (s[n / 2 - 1] + s[n / 2])
-    }
-}
-
 /// What a user runs in Python for `empiq decompose MESH -o OUT`.
 const DECOMPOSE_SCRIPT: &str = "import sys, empiquency as emq\n\
      V, F = emq.load_mesh(sys.argv[1])\n\
@@ -73,6 +61,7 @@ pub fn python_overhead_lion(runs: usize) -> Result<Sample> {
         let a = emq::read_emq(dir.join("cli.emq"))?;
         let b = emq::read_emq(dir.join("py.emq"))?;
         let same = same_arrays(&a, &b);
+        let median = |x: &[f64]| super::median(x).unwrap_or(f64::NAN);
         let (c, p) = (median(&cli), median(&py));
         let overhead = p / c - 1.0;
         let mut s = Sample {
