@@ -5,8 +5,10 @@
 //!
 //! - A mesh that reads, in a format with a writer, writes back and reads again
 //!   to the same soup (positions bit for bit, the same triangles).
-//! - Any soup: `analyze` never fails, and `SphereMesh::from_soup` accepts
-//!   exactly the soups `analyze` calls a sphere.
+//! - Any soup: `analyze` never fails, `SphereMesh::from_soup` accepts
+//!   exactly the soups `analyze` calls a sphere, and `SurfaceMesh::from_soup`
+//!   exactly those it calls a surface; a surface's components hold each used
+//!   vertex once and every face.
 //! - An `.emq` that decodes re-encodes and decodes again to the same value.
 //! - A `--stop` rule that parses prints as text that parses to the same rule;
 //!   an `--imfs` / `--gain` selection reads to one flag or gain per IMF.
@@ -14,7 +16,7 @@
 //!   counting allocator, `counting.rs`).
 
 use empiq_io::{MeshFormat, WriteOptions, read_mesh_from_bytes, write_mesh_to};
-use empiq_mesh::{SphereMesh, TriangleSoup, Vec3, analyze};
+use empiq_mesh::{SphereMesh, SurfaceMesh, TriangleSoup, Vec3, analyze};
 
 /// Inputs larger than this are skipped: the readers' cost is linear, and
 /// small inputs explore the same branches faster.
@@ -70,6 +72,23 @@ pub fn check_soup(soup: &TriangleSoup) {
         report.is_sphere(),
         "from_soup and analyze disagree"
     );
+    let surface = SurfaceMesh::from_soup(soup.clone());
+    assert_eq!(
+        surface.is_ok(),
+        report.is_surface(),
+        "SurfaceMesh::from_soup and analyze disagree"
+    );
+    if let Ok(mesh) = surface {
+        let pieces = mesh.components();
+        let faces: usize = pieces.iter().map(|p| p.mesh.face_count()).sum();
+        assert_eq!(faces, mesh.face_count(), "the components lost a face");
+        let vertices: usize = pieces.iter().map(|p| p.vertices.len()).sum();
+        assert_eq!(
+            vertices + mesh.shape().unreferenced_vertices,
+            mesh.vertex_count(),
+            "the components do not partition the used vertices"
+        );
+    }
 }
 
 /// A soup from raw bytes: a vertex count, then coordinates (f64) and

@@ -39,6 +39,16 @@ def david():
 
 
 @pytest.fixture
+def torus():
+    """A genus-1 mesh from the shared corpus (2,304 vertices)."""
+    path = SHARED / "negative" / "odedstein-meshes" / "torus.obj"
+    if not path.exists():
+        print(f"notice: the shared corpus is not at {SHARED}")
+        _missing(f"the shared corpus mesh {path.name}")
+    return path
+
+
+@pytest.fixture
 def empiq():
     """Runs the empiq binary; returns the completed process."""
     candidates = [os.environ.get("EMPIQ"), ROOT / "target" / "release" / "empiq"]

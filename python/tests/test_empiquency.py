@@ -76,9 +76,10 @@ def test_filter_matches_the_command_line(planet_small, empiq, tmp_path):
 
 def test_every_exception_type_is_raised_by_real_bad_input(planet_small, tmp_path):
     V, F = emq.load_mesh(planet_small)
-    # An open mesh: one face missing.
-    with pytest.raises(emq.MeshError, match="boundary|open|edge"):
-        emq.decompose(V, F[:-1])
+    # A non-manifold mesh: a third face on the first face's first edge.
+    fin = np.vstack([F, [[F[0, 0], F[0, 1], F[5, 2]]]])
+    with pytest.raises(emq.MeshError, match="non-manifold edge"):
+        emq.decompose(V, fin)
     with pytest.raises(emq.MeshError, match="face 3"):
         bad = F.copy()
         bad[3, 1] = len(V) + 7
@@ -119,6 +120,30 @@ def test_check_lists_the_problems_with_their_indices(planet_small):
     bad = emq.check(V, F[:-1])
     assert not bad.ok
     assert bad.problems and any(ch.isdigit() for ch in " ".join(bad.problems))
+    # Open, but still decomposable on the surface.
+    assert bad.decomposable and bad.surface_problems == []
+
+
+def test_a_mesh_that_is_not_genus_0_decomposes_on_its_surface(torus, empiq, tmp_path):
+    V, F = emq.load_mesh(torus)
+    report = emq.check(V, F)
+    assert not report.ok and report.decomposable and report.genus == 1
+    d = emq.decompose(V, F)
+    assert d.sphere is None
+    assert d.info["topology"]["genus"] == 1
+    assert d.info["options"]["domain"] == "surface"
+    assert len(d.imfs) >= 1
+    x = np.linalg.norm(V - np.array(d.info["signal"]["centre"]), axis=1)
+    assert np.abs(d.imfs.sum(axis=0) + d.residual - x).max() <= 1e-12 * np.abs(x).max()
+    assert np.abs(d.reconstruct() - V).max() <= 1e-9
+    # The same bits as the command line's.
+    empiq("decompose", str(torus), "-o", str(tmp_path / "t.emq"), "-q")
+    assert np.array_equal(bits(emq.load(tmp_path / "t.emq").imfs), bits(d.imfs))
+    # Settings that need a sphere are refused, naming the shape.
+    with pytest.raises(emq.OptionError, match="genus 1"):
+        emq.decompose(V, F, method="tutte")
+    with pytest.raises(emq.OptionError, match="great-circle"):
+        emq.decompose(V, F, envelope="kriging-linear")
 
 
 def test_parametrize_maps_onto_the_sphere_without_flips(planet_small):

@@ -178,6 +178,39 @@ fn corpus_meshes_beyond_genus_0_decompose_on_the_surface() {
             }
         }
         assert!(worst <= 1e-9 * scale, "{relative}: moved by {worst}");
+        if genus != 1 {
+            continue;
+        }
+        // Everything downstream reads a file without a sphere.
+        for (args, output) in [
+            (&["filter", emq, "-o"][..], "f.ply"),
+            (&["export", emq, "-o"][..], "x.glb"),
+            (&["render", emq, "-o"][..], "x.png"),
+            (&["view", emq, "-o"][..], "x.html"),
+        ] {
+            let path = dir.join(output);
+            let mut args = args.to_vec();
+            args.push(path.to_str().unwrap());
+            let out = empiq(&args);
+            assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
+            assert!(std::fs::metadata(&path).unwrap().len() > 0, "{args:?}");
+        }
+        let never = dir.join("never.png");
+        let out = empiq(&[
+            "render",
+            emq,
+            "-o",
+            never.to_str().unwrap(),
+            "--on",
+            "sphere",
+        ]);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(
+            stderr(&out).contains("without a parameter sphere (genus 1"),
+            "{}",
+            stderr(&out)
+        );
+        assert!(!never.exists());
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

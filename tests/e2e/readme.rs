@@ -4,7 +4,7 @@
 //! The block is read from README.md when the test runs, so a line added,
 //! changed or removed there is what runs. The lines run in order in an empty
 //! folder that holds copies of the corpus meshes under the names the README
-//! uses (`bunny.obj`, `scan.stl`); earlier lines make the files later ones
+//! uses (`bunny.obj`, `scan.stl`, `holes.obj`); earlier lines make the files later ones
 //! read. A trailing `# comment` is stripped. Each line must exit 0 (the only
 //! exit codes the block documents are `check`'s, and its mesh is valid), and
 //! every file a line names that did not exist before it ran must exist and be
@@ -19,6 +19,10 @@ use super::{root, shared, stderr, stdout, temp_dir};
 const INPUTS: &[(&str, &str)] = &[
     ("bunny.obj", "genus0/odedstein-meshes/bunny.obj"),
     ("scan.stl", "genus0_after_merge/vtk-data/Vase.stl"),
+    (
+        "holes.obj",
+        "negative/common-3d-test-models/stanford-bunny.obj",
+    ),
 ];
 
 /// Extensions of the files a command line can name.
