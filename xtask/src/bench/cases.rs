@@ -1261,7 +1261,7 @@ mod tests {
                 c.target_seconds.is_some()
                     || !c.target_note.is_empty()
                     || c.id.starts_with("scale-sift")
-                    || c.id.starts_with("preset-paper"),
+                    || ["preset-paper-nefertiti", "surface-fertility"].contains(&c.id),
                 "{} has no target",
                 c.id
             );
