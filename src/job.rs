@@ -653,15 +653,11 @@ fn decompose_loaded(
             observe(&Event::Phase("preparing the envelopes"))?;
             let mut decomposer =
                 Decomposer::new(&mesh, &param.positions, &options.emd).map_err(decompose_failed)?;
-            if let Some(choice) = decomposer.solver_choice() {
-                observe(&Event::Solver(choice))?;
-            }
             decomposer.set_cancel_flag(cancel.clone());
-            let decompositions = decomposer
-                .decompose_signal(&signal, &mut |p| {
-                    // A refusal raises the flag; the decomposer stops before the sift.
-                    let _ = observe(&Event::Sift(p));
-                })
+            let decompositions =
+                sift_channels(&mut observe, decomposer.solver_choice(), |progress| {
+                    decomposer.decompose_signal(&signal, progress)
+                })?
                 .map_err(decompose_failed)?;
             if let Some(fallback) = decompositions.iter().find_map(|d| d.fallback.as_deref()) {
                 observe(&Event::Note(fallback.to_owned()))?;
@@ -682,14 +678,11 @@ fn decompose_loaded(
             )))?;
             observe(&Event::Phase("preparing the envelopes"))?;
             let mut decomposer = SurfaceDecomposer::new(&mesh, &emd).map_err(decompose_failed)?;
-            if let Some(choice) = decomposer.solver_choice() {
-                observe(&Event::Solver(choice))?;
-            }
             decomposer.set_cancel_flag(cancel.clone());
-            let decompositions = decomposer
-                .decompose_signal(&signal, &mut |p| {
-                    let _ = observe(&Event::Sift(p));
-                })
+            let decompositions =
+                sift_channels(&mut observe, decomposer.solver_choice(), |progress| {
+                    decomposer.decompose_signal(&signal, progress)
+                })?
                 .map_err(decompose_failed)?;
             (mesh, None, decompositions)
         }
@@ -702,6 +695,23 @@ fn decompose_loaded(
         decompositions,
         preset: options.preset,
     })
+}
+
+/// The sifting either decomposer shares: the solver it chose, then every
+/// channel with an event before each sift. A refusal of a sift event raises
+/// the cancel flag (in `observe`), and the decomposer stops before the sift;
+/// the outer error is a refused solver event.
+fn sift_channels(
+    observe: &mut dyn FnMut(&Event) -> Result<(), Error>,
+    solver: Option<SolverChoice>,
+    decompose: impl FnOnce(&mut dyn FnMut(&Progress)) -> Result<Vec<Decomposition>, EmdError>,
+) -> Result<Result<Vec<Decomposition>, EmdError>, Error> {
+    if let Some(choice) = solver {
+        observe(&Event::Solver(choice))?;
+    }
+    Ok(decompose(&mut |p| {
+        let _ = observe(&Event::Sift(p));
+    }))
 }
 
 /// The decomposition options of a mesh without a sphere: the biharmonic

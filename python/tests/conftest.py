@@ -28,24 +28,24 @@ def planet():
     return ROOT / "data" / "planet.obj"
 
 
-@pytest.fixture
-def david():
-    """A real scan from the shared corpus (10,671 vertices)."""
-    path = SHARED / "genus0" / "spherical-conformal-map" / "david.obj"
+def _corpus(relative):
+    path = SHARED / relative
     if not path.exists():
         print(f"notice: the shared corpus is not at {SHARED}")
         _missing(f"the shared corpus mesh {path.name}")
     return path
+
+
+@pytest.fixture
+def david():
+    """A real scan from the shared corpus (10,671 vertices)."""
+    return _corpus("genus0/spherical-conformal-map/david.obj")
 
 
 @pytest.fixture
 def torus():
     """A genus-1 mesh from the shared corpus (2,304 vertices)."""
-    path = SHARED / "negative" / "odedstein-meshes" / "torus.obj"
-    if not path.exists():
-        print(f"notice: the shared corpus is not at {SHARED}")
-        _missing(f"the shared corpus mesh {path.name}")
-    return path
+    return _corpus("negative/odedstein-meshes/torus.obj")
 
 
 @pytest.fixture

@@ -116,3 +116,27 @@ pub struct ParseOptionError {
     /// Why it was rejected, with the accepted syntax.
     pub detail: String,
 }
+
+impl EmdError {
+    /// The same error with its vertex index taken through `vertex`: from the
+    /// numbering an engine or a piece of the mesh works in to the caller's.
+    pub(crate) fn renumbered(self, vertex: impl Fn(usize) -> usize) -> Self {
+        match self {
+            EmdError::NonFinite { what, index, value } => EmdError::NonFinite {
+                what,
+                index: vertex(index),
+                value,
+            },
+            EmdError::DegenerateOperator {
+                domain,
+                index,
+                detail,
+            } => EmdError::DegenerateOperator {
+                domain,
+                index: vertex(index),
+                detail,
+            },
+            other => other,
+        }
+    }
+}

@@ -175,24 +175,7 @@ impl SurfaceDecomposer {
 
 /// An error of a piece, with its vertex indices in the whole mesh.
 fn in_whole(error: EmdError, vertices: &[u32]) -> EmdError {
-    let whole = |index: usize| vertices.get(index).map_or(index, |&v| v as usize);
-    match error {
-        EmdError::NonFinite { what, index, value } => EmdError::NonFinite {
-            what,
-            index: whole(index),
-            value,
-        },
-        EmdError::DegenerateOperator {
-            domain,
-            index,
-            detail,
-        } => EmdError::DegenerateOperator {
-            domain,
-            index: whole(index),
-            detail,
-        },
-        other => other,
-    }
+    error.renumbered(|index| vertices.get(index).map_or(index, |&v| v as usize))
 }
 
 /// The whole mesh's decomposition from its pieces': IMF k is each piece's IMF k

@@ -191,18 +191,7 @@ impl IterativeOperator {
 
 /// `error` with its vertex index (an internal id) in the caller's numbering.
 fn in_caller_numbering(order: &Renumbering, error: EmdError) -> EmdError {
-    match error {
-        EmdError::DegenerateOperator {
-            domain,
-            index,
-            detail,
-        } => EmdError::DegenerateOperator {
-            domain,
-            index: order.external(index),
-            detail,
-        },
-        other => other,
-    }
+    error.renumbered(|index| order.external(index))
 }
 
 /// The multigrid's guide: −L with the negative cotangent weights (edges opposite
