@@ -19,7 +19,7 @@ use empiq_emq::{
     ChannelData, EmqError, EmqFile, FORMAT_MAJOR, FORMAT_MINOR, Provenance, SignalDescriptor,
     decode_emq, encode_emq, mesh_crc32, read_emq, write_emq,
 };
-use empiq_mesh::{SphereMesh, SurfaceMesh, TriangleSoup, Vec3, shapes};
+use empiq_mesh::{SphereMesh, SurfaceMesh, SurfaceShape, TriangleSoup, Vec3, shapes};
 use empiq_sphere::{Diagnostics, FallbackReason, Method, ParamReport, Quality};
 
 // ---- hand-built files --------------------------------------------------------
@@ -1152,29 +1152,27 @@ fn a_newer_major_is_refused_with_a_clear_message() {
 // ---- golden file -------------------------------------------------------------
 
 const GOLDEN: &str = "tests/golden/emq-v1.0-radius.emq";
+const GOLDEN_SURFACE: &str = "tests/golden/emq-v3.0-open.emq";
 
-#[test]
-fn the_golden_file_stays_readable() {
-    let path = workspace_root().join(GOLDEN);
-    let expected = golden_content();
+/// Reads a golden file (writing it first under `EMPIQ_BLESS=1`), checks its
+/// version bytes and that it decodes to `expected` bit for bit, and that the
+/// radius recipe rebuilds the mesh to rounding; returns what was read.
+fn read_golden(relative: &str, expected: &EmqFile, version: [u8; 4]) -> EmqFile {
+    let path = workspace_root().join(relative);
     if std::env::var("EMPIQ_BLESS").is_ok_and(|v| v == "1") {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        write_emq(&path, &expected).unwrap();
+        write_emq(&path, expected).unwrap();
         eprintln!("blessed {}", path.display());
     }
     let bytes = std::fs::read(&path).unwrap_or_else(|e| {
         panic!(
-            "{}: {e}; generate it once with EMPIQ_BLESS=1 cargo test -p empiq-io --test emq golden",
+            "{}: {e}; generate it once with EMPIQ_BLESS=1 cargo test -p empiq-emq --test emq golden",
             path.display()
         )
     });
-    assert_eq!(
-        &bytes[8..12],
-        &[1, 0, 0, 0],
-        "the golden file is format 1.0"
-    );
+    assert_eq!(&bytes[8..12], &version, "{relative}: the format version");
     let back = read_emq(&path).unwrap();
-    assert_bit_identical(&expected, &back);
+    assert_bit_identical(expected, &back);
     // What reconstruct needs: the radius recipe rebuilds the mesh to rounding.
     let rebuilt = back.reconstruct_positions().unwrap();
     for (i, (p, q)) in rebuilt.iter().zip(&back.positions).enumerate() {
@@ -1183,8 +1181,43 @@ fn the_golden_file_stays_readable() {
             "vertex {i}: {p:?} vs {q:?}"
         );
     }
+    back
+}
+
+#[test]
+fn the_golden_file_stays_readable() {
+    let back = read_golden(GOLDEN, &golden_content(), [1, 0, 0, 0]);
     back.to_sphere_mesh()
         .expect("the golden mesh is a closed genus-0 surface");
+}
+
+/// The golden content cut open (its last face removed) and stored without a
+/// sphere, as format 3.0 does for a mesh decomposed on the surface.
+fn golden_open_content() -> EmqFile {
+    let mut file = golden_content();
+    file.triangles.pop();
+    file.sphere.clear();
+    file.param_report = None;
+    file.shape = Some(SurfaceShape {
+        components: 1,
+        boundary_loops: vec![3],
+        genus: Some(0),
+        unreferenced_vertices: 0,
+        pinched_vertices: 0,
+    });
+    file.options.envelope = EnvelopeKind::Biharmonic.into();
+    if let Some(b) = file.options.envelope.biharmonic_mut() {
+        b.domain = Domain::Surface;
+    }
+    file
+}
+
+#[test]
+fn the_golden_3_0_file_stays_readable() {
+    let back = read_golden(GOLDEN_SURFACE, &golden_open_content(), [3, 0, 0, 0]);
+    let mesh = back.to_surface_mesh().unwrap();
+    assert_eq!(Some(mesh.shape()), back.shape.as_ref());
+    assert!(back.to_sphere_mesh().is_err() && !back.has_sphere());
 }
 
 /// The spec's Python sketch, run on the golden file when python3 is present.
