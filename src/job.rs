@@ -717,8 +717,17 @@ fn sift_channels(
 /// The decomposition options of a mesh without a sphere: the biharmonic
 /// envelope moved to the surface domain. Settings that need the sphere (the
 /// dense envelopes, which measure great-circle distances on it, and those in
-/// [`Options::sphere_settings`]) are refused, naming the mesh's shape.
+/// [`Options::sphere_settings`]) are refused, naming the mesh's shape, and so
+/// is a triangle soup whose faces share no vertex (every face a component, a
+/// file to weld).
 fn surface_options(mesh: &SurfaceMesh, options: &Options) -> Result<EmdOptions, String> {
+    if mesh.is_triangle_soup() {
+        return Err(format!(
+            "each of the {} faces is a component of its own: the file is a triangle soup (as \
+             STL files are), whose faces share no vertex; weld it (--weld) to join them",
+            mesh.face_count()
+        ));
+    }
     let no_sphere = format!(
         "the mesh is not a closed genus-0 surface ({}), so it has no parameter sphere",
         mesh.shape()

@@ -271,7 +271,7 @@ fn check<'py>(
         ok: report.is_sphere(),
         genus: report.genus,
         problems: report.problems.iter().map(ToString::to_string).collect(),
-        decomposable: report.is_surface(),
+        decomposable: report.is_surface() && !report.is_triangle_soup(),
         surface_problems: report.surface_problems().map(ToString::to_string).collect(),
         warnings: report.warnings.iter().map(ToString::to_string).collect(),
         vertices: report.vertices,

@@ -235,6 +235,22 @@ fn an_stl_soup_needs_welding() {
     assert_eq!(empiq(&["check", &vase]).status.code(), Some(2));
     let out = empiq(&["check", &vase, "--weld"]);
     assert_eq!(out.status.code(), Some(0), "{}", stdout(&out));
+    // Unwelded, every face is a component: check and decompose say to weld.
+    let out = empiq(&["check", &vase]);
+    assert!(
+        stdout(&out).contains("not decomposable: every face is a component of its own"),
+        "{}",
+        stdout(&out)
+    );
+    let never = std::env::temp_dir().join(format!("empiq-vase-{}.emq", std::process::id()));
+    let out = empiq(&["decompose", &vase, "-o", never.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("triangle soup") && stderr(&out).contains("--weld"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(!never.exists());
 }
 
 /// Reads OBJ vertex positions (the bundled files are OBJ, written by empiq).

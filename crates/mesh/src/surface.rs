@@ -203,6 +203,11 @@ impl SurfaceMesh {
     pub fn warnings(&self) -> &[Warning] {
         &self.warnings
     }
+    /// Whether every face is a component of its own (see
+    /// [`TopologyReport::is_triangle_soup`]).
+    pub fn is_triangle_soup(&self) -> bool {
+        crate::validate::faces_share_no_vertex(self.shape.components, self.triangles.len())
+    }
     /// The 1-ring neighbours of `v`: counter-clockwise on a
     /// [`crate::SphereMesh`], ascending otherwise; for a boundary vertex the open
     /// ring, for an unused vertex none.

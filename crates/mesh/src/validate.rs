@@ -344,10 +344,23 @@ impl TopologyReport {
         self.surface_problems().next().is_none()
     }
 
+    /// Whether every face is a component of its own (and there are several):
+    /// a triangle soup whose faces share no vertex, as an STL file is before
+    /// welding. It is a surface, but no decomposition can find detail in it.
+    pub fn is_triangle_soup(&self) -> bool {
+        faces_share_no_vertex(self.components, self.faces)
+    }
+
     /// The problems that keep the soup from being a [`SurfaceMesh`].
     pub fn surface_problems(&self) -> impl Iterator<Item = &Problem> {
         self.problems.iter().filter(|p| p.blocks_surface())
     }
+}
+
+/// The rule of [`TopologyReport::is_triangle_soup`] and
+/// [`SurfaceMesh::is_triangle_soup`].
+pub(crate) fn faces_share_no_vertex(components: usize, faces: usize) -> bool {
+    faces > 1 && components == faces
 }
 
 /// Union-find with path halving and union by index (deterministic roots).

@@ -46,6 +46,9 @@ pub struct MeshSummary {
     pub decomposable_on_surface: bool,
     /// The problems that stop that (a subset of `problems`).
     pub surface_problems: Vec<String>,
+    /// Every face is a component of its own: a soup to weld, which
+    /// `decompose` refuses.
+    pub triangle_soup: bool,
     /// The shape, e.g. "genus 1, closed, 1 component".
     pub shape: String,
     pub warnings: Vec<String>,
@@ -93,7 +96,8 @@ pub fn summarise(
             .collect(),
         valid: report.is_sphere(),
         problems: report.problems.iter().map(|p| p.to_string()).collect(),
-        decomposable_on_surface: report.is_surface(),
+        decomposable_on_surface: report.is_surface() && !report.is_triangle_soup(),
+        triangle_soup: report.is_triangle_soup(),
         surface_problems: report.surface_problems().map(|p| p.to_string()).collect(),
         shape: empiq_mesh::SurfaceShape::of(&report).to_string(),
         warnings: report.warnings.iter().map(|w| w.to_string()).collect(),
@@ -179,6 +183,9 @@ pub fn print_summary(s: &MeshSummary) {
                 "decomposable: an edge-manifold surface ({}); decompose runs on the surface",
                 s.shape
             ),
+            (false, false) if s.triangle_soup => "not decomposable: every face is a component \
+                of its own, a triangle soup: weld it (--weld)"
+                .to_owned(),
             (false, false) => format!(
                 "not decomposable: {} of the problems leave no operator defined",
                 s.surface_problems.len()
