@@ -248,8 +248,9 @@ pub enum Event<'a> {
     Sift(&'a Progress),
     /// Something suspect that does not stop the job (a folded sphere).
     Warning(String),
-    /// A choice the job made that the user should know of (a fallback to another
-    /// domain, also recorded in the result).
+    /// A choice the job made that the user should know of (decomposing a mesh
+    /// without a sphere on the surface, a fallback to another domain), also
+    /// recorded in the result.
     Note(String),
 }
 
@@ -261,7 +262,8 @@ pub enum Error {
     /// The mesh file could not be read or parsed.
     #[error(transparent)]
     Read(#[from] IoError),
-    /// The mesh is not a closed genus-0 manifold, or has bad coordinates.
+    /// The mesh is not an edge-manifold surface, or has bad coordinates or
+    /// faces (or, for the commands that need a sphere, is not closed genus 0).
     #[error("{}: {source}{hint}", path.display())]
     Mesh {
         /// The mesh file.
@@ -538,7 +540,8 @@ pub struct Job {
 }
 
 /// Runs the whole job on a mesh file: read, validate, parametrise, build the
-/// signal, decompose. `observer` receives [`Event`]s as it goes; returning
+/// signal, decompose (a mesh that is not closed genus 0 skips the
+/// parametrisation and is decomposed on the surface, see [`JobMesh`]). `observer` receives [`Event`]s as it goes; returning
 /// [`ControlFlow::Break`] stops the job with [`Error::Cancelled`] (before the
 /// next step, or before the next sift).
 pub fn decompose_file(
