@@ -1017,8 +1017,8 @@ fn a_newer_minor_with_unknown_fields_and_sections_is_readable() {
     assert_bit_identical(&file, &back);
 }
 
-#[test]
-fn an_ensemble_is_written_as_2_0_and_reads_back_with_its_spread() {
+/// The golden content as a noise-assisted decomposition (format 2.0).
+fn golden_ensemble_content() -> EmqFile {
     let mut file = golden_content();
     file.options.ensemble = Some(empiq_emd::EnsembleOptions {
         method: empiq_emd::EnsembleMethod::Ceemdan,
@@ -1030,6 +1030,12 @@ fn an_ensemble_is_written_as_2_0_and_reads_back_with_its_spread() {
     for c in &mut file.channels {
         c.ensemble_spread = Some((0..c.imf_count()).map(|k| 0.25 / (k + 1) as f64).collect());
     }
+    file
+}
+
+#[test]
+fn an_ensemble_is_written_as_2_0_and_reads_back_with_its_spread() {
+    let mut file = golden_ensemble_content();
     let bytes = encode_emq(&file).unwrap();
     let (major, minor, _) = spec::split(&bytes);
     assert_eq!((major, minor), (empiq_emq::ENSEMBLE_MAJOR, 0));
@@ -1152,6 +1158,7 @@ fn a_newer_major_is_refused_with_a_clear_message() {
 // ---- golden file -------------------------------------------------------------
 
 const GOLDEN: &str = "tests/golden/emq-v1.0-radius.emq";
+const GOLDEN_ENSEMBLE: &str = "tests/golden/emq-v2.0-ceemdan.emq";
 const GOLDEN_SURFACE: &str = "tests/golden/emq-v3.0-open.emq";
 
 /// Reads a golden file (writing it first under `EMPIQ_BLESS=1`), checks its
@@ -1210,6 +1217,15 @@ fn golden_open_content() -> EmqFile {
         b.domain = Domain::Surface;
     }
     file
+}
+
+#[test]
+fn the_golden_2_0_file_stays_readable() {
+    let expected = golden_ensemble_content();
+    let back = read_golden(GOLDEN_ENSEMBLE, &expected, [2, 0, 0, 0]);
+    assert_eq!(back.options.ensemble, expected.options.ensemble);
+    back.to_sphere_mesh()
+        .expect("the golden mesh is a closed genus-0 surface");
 }
 
 #[test]
