@@ -29,7 +29,7 @@ use empiq_emd::{
 };
 use empiq_emq::{EmqError, EmqFile, Provenance, SignalDescriptor};
 use empiq_io::{IoError, LoadedMesh, MeshFormat};
-use empiq_mesh::{SphereMesh, SurfaceMesh, TriangleSoup, Vec3, WeldReport};
+use empiq_mesh::{SphereMesh, SurfaceMesh, TriangleSoup, ValidMesh, Vec3, WeldReport};
 use empiq_sphere::{ParamError, ParamOptions, RelaxOptions, SphericalParametrization};
 
 /// A named set of options, each overridable afterwards.
@@ -396,46 +396,16 @@ fn stl_hint(loaded: &LoadedMesh, read: &ReadOptions) -> &'static str {
     }
 }
 
-/// A mesh the job can decompose: closed genus 0, which has a parameter
-/// sphere, or any other edge-manifold surface, decomposed on the surface.
-#[derive(Clone, Debug)]
-pub enum JobMesh {
-    /// A closed genus-0 surface.
-    Sphere(SphereMesh),
-    /// An edge-manifold surface of another shape (open, several components,
-    /// any genus).
-    Surface(SurfaceMesh),
-}
-
-impl JobMesh {
-    /// Validates a soup: as a closed genus-0 surface if it is one, else as an
-    /// edge-manifold surface. The error (of the second) lists only the
-    /// problems that leave no operator defined; `hint` follows it.
-    pub fn from_soup(path: &Path, soup: TriangleSoup, hint: &'static str) -> Result<Self, Error> {
-        let failed = |source| Error::Mesh {
-            path: path.to_path_buf(),
-            source,
-            hint,
-        };
-        match SphereMesh::from_soup(soup.clone()) {
-            Ok(mesh) => Ok(Self::Sphere(mesh)),
-            Err(e) if e.report.is_surface() => {
-                Ok(Self::Surface(SurfaceMesh::from_soup(soup).map_err(failed)?))
-            }
-            Err(e) => Err(failed(empiq_mesh::ValidationError {
-                wanted: empiq_mesh::MeshKind::Surface,
-                ..e
-            })),
-        }
-    }
-
-    /// The surface, with or without its sphere proof.
-    pub fn surface(&self) -> &SurfaceMesh {
-        match self {
-            Self::Sphere(mesh) => mesh,
-            Self::Surface(mesh) => mesh,
-        }
-    }
+/// Validates a soup for the job, once: as a closed genus-0 surface if it is
+/// one, else as an edge-manifold surface ([`ValidMesh::from_soup`]). The
+/// error names `path` and lists only the problems that leave no operator
+/// defined; `hint` follows it.
+fn validated(path: &Path, soup: TriangleSoup, hint: &'static str) -> Result<ValidMesh, Error> {
+    ValidMesh::from_soup(soup).map_err(|source| Error::Mesh {
+        path: path.to_path_buf(),
+        source,
+        hint,
+    })
 }
 
 /// Builds the signal of a validated mesh read from `loaded`.
@@ -541,7 +511,7 @@ pub struct Job {
 
 /// Runs the whole job on a mesh file: read, validate, parametrise, build the
 /// signal, decompose (a mesh that is not closed genus 0 skips the
-/// parametrisation and is decomposed on the surface, see [`JobMesh`]). `observer` receives [`Event`]s as it goes; returning
+/// parametrisation and is decomposed on the surface, see [`ValidMesh`]). `observer` receives [`Event`]s as it goes; returning
 /// [`ControlFlow::Break`] stops the job with [`Error::Cancelled`] (before the
 /// next step, or before the next sift).
 pub fn decompose_file(
@@ -551,7 +521,7 @@ pub fn decompose_file(
 ) -> Result<Job, Error> {
     let path = path.as_ref();
     let (loaded, _) = read_soup(path, &options.read)?;
-    let mesh = JobMesh::from_soup(path, loaded.soup.clone(), stl_hint(&loaded, &options.read))?;
+    let mesh = validated(path, loaded.soup.clone(), stl_hint(&loaded, &options.read))?;
     decompose_loaded(path, mesh, loaded, options, observer)
 }
 
@@ -567,7 +537,7 @@ pub fn decompose_soup(
     observer: Option<Observer<'_>>,
 ) -> Result<Job, Error> {
     let path = Path::new(name);
-    let mesh = JobMesh::from_soup(path, soup.clone(), "")?;
+    let mesh = validated(path, soup.clone(), "")?;
     let loaded = LoadedMesh {
         soup,
         vertex_properties: Vec::new(),
@@ -581,7 +551,7 @@ pub fn decompose_soup(
 /// The job after reading: `path` names the input in errors.
 fn decompose_loaded(
     path: &Path,
-    mesh: JobMesh,
+    mesh: ValidMesh,
     loaded: LoadedMesh,
     options: &Options,
     observer: Option<Observer<'_>>,
@@ -623,7 +593,7 @@ fn decompose_loaded(
     )?;
 
     let (mesh, param, decompositions) = match mesh {
-        JobMesh::Sphere(mesh) => {
+        ValidMesh::Sphere(mesh) => {
             let dense_extrema =
                 refuse_oversized_dense_envelopes(path, &mesh, &signal, &options.emd)?;
             observe(&Event::Ready {
@@ -667,7 +637,7 @@ fn decompose_loaded(
             }
             (mesh.into_surface(), Some(param), decompositions)
         }
-        JobMesh::Surface(mesh) => {
+        ValidMesh::Surface(mesh) => {
             let emd = surface_options(&mesh, options).map_err(refused)?;
             observe(&Event::Ready {
                 vertices: mesh.vertex_count(),

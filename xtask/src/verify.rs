@@ -33,8 +33,9 @@ use anyhow::{Context, Result};
 use empiq_corpus::{Corpus, Entry, Expect};
 use empiquency::emd::{Decomposition, Domain, EmdOptions, Signal, SurfaceDecomposer, decompose};
 use empiquency::emq::{self, EmqFile, Provenance};
-use empiquency::job::JobMesh;
-use empiquency::mesh::{SphereMesh, SurfaceMesh, analyze, geometry::bounding_box_diagonal, weld};
+use empiquency::mesh::{
+    SphereMesh, SurfaceMesh, ValidMesh, analyze, geometry::bounding_box_diagonal, weld,
+};
 use empiquency::sphere::{ParamOptions, SphericalParametrization, parametrize};
 use serde_json::{Value, json};
 
@@ -281,7 +282,7 @@ fn verify_entry(dataset: &str, corpus: &Corpus, entry: &Entry) -> MeshResult {
 
 /// Step 1: reads the file, checks counts and the verdict; returns the mesh
 /// that goes on down the pipeline, if any.
-fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<JobMesh> {
+fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<ValidMesh> {
     let loaded = match empiquency::io::read_mesh(corpus.file(entry)) {
         Ok(m) => m,
         Err(e) => {
@@ -311,7 +312,7 @@ fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<JobMe
             Ok(mesh) => {
                 result.verdict = "accept".to_owned();
                 result.pass("verdict", "accepted");
-                Some(JobMesh::Sphere(mesh))
+                Some(ValidMesh::Sphere(mesh))
             }
             Err(e) => {
                 result.verdict = "reject".to_owned();
@@ -389,7 +390,7 @@ fn load(corpus: &Corpus, entry: &Entry, result: &mut MeshResult) -> Option<JobMe
                             weld_report.vertices_before, weld_report.vertices_after
                         ),
                     );
-                    Some(JobMesh::Sphere(mesh))
+                    Some(ValidMesh::Sphere(mesh))
                 }
                 Err(e) => {
                     result.verdict = "reject".to_owned();
@@ -408,7 +409,7 @@ fn surface_verdict(
     soup: empiquency::mesh::TriangleSoup,
     expectations: &[reason::Expectation],
     result: &mut MeshResult,
-) -> Option<JobMesh> {
+) -> Option<ValidMesh> {
     let expected = reason::decomposable_on_surface(expectations);
     match (SurfaceMesh::from_soup(soup), expected) {
         (Ok(mesh), true) => {
@@ -417,7 +418,7 @@ fn surface_verdict(
                 "surface",
                 format!("decomposes on the surface ({})", mesh.shape()),
             );
-            Some(JobMesh::Surface(mesh))
+            Some(ValidMesh::Surface(mesh))
         }
         (Err(e), false) => {
             result.pass("surface", format!("refused on the surface too: {e}"));
@@ -446,15 +447,15 @@ fn surface_verdict(
 
 /// Steps 2–5 on a validated mesh: a closed genus-0 one is parametrised and
 /// decomposed on its sphere, another one decomposed on the surface.
-fn pipeline(mesh: &JobMesh, result: &mut MeshResult) {
+fn pipeline(mesh: &ValidMesh, result: &mut MeshResult) {
     match mesh {
-        JobMesh::Sphere(mesh) => {
+        ValidMesh::Sphere(mesh) => {
             let Some(map) = parametrise(mesh, result) else {
                 return;
             };
             decompose_and_store(mesh, Some(&map), result);
         }
-        JobMesh::Surface(mesh) => decompose_and_store(mesh, None, result),
+        ValidMesh::Surface(mesh) => decompose_and_store(mesh, None, result),
     }
 }
 

@@ -37,6 +37,6 @@ pub use sphere_positions::{SpherePositions, SpherePositionsError, UNIT_TOLERANCE
 pub use surface::{SurfaceComponent, SurfaceMesh, SurfaceShape};
 pub use validate::{
     Examples, MAX_EXAMPLES, MeshKind, NonManifoldEdge, OrientationConflict, PositionsError,
-    Problem, SphereMesh, TopologyReport, ValidationError, Warning, analyze,
+    Problem, SphereMesh, TopologyReport, ValidMesh, ValidationError, Warning, analyze,
 };
 pub use weld::{WeldReport, weld};

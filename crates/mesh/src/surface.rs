@@ -135,14 +135,17 @@ impl SurfaceMesh {
                 wanted: MeshKind::Surface,
             });
         }
-        let (adjacency_start, adjacency) = sorted_adjacency(soup.positions.len(), &groups, &soup);
-        Ok(Self::assemble(
-            soup,
-            &report,
-            groups.len(),
-            adjacency_start,
-            adjacency,
-        ))
+        Ok(Self::from_analysis(soup, &report, &groups))
+    }
+
+    /// The mesh of a soup whose analysis found no surface problem.
+    pub(crate) fn from_analysis(
+        soup: TriangleSoup,
+        report: &TopologyReport,
+        groups: &EdgeGroups,
+    ) -> Self {
+        let (adjacency_start, adjacency) = sorted_adjacency(soup.positions.len(), groups, &soup);
+        Self::assemble(soup, report, groups.len(), adjacency_start, adjacency)
     }
 
     /// The mesh from validated parts (the sphere mesh passes its own
@@ -378,12 +381,27 @@ mod tests {
     }
 
     #[test]
+    fn a_valid_mesh_holds_the_strongest_proof_the_soup_meets() {
+        use crate::ValidMesh;
+        let sphere = ValidMesh::from_soup(shapes::icosahedron()).unwrap();
+        assert!(matches!(sphere, ValidMesh::Sphere(_)));
+        assert_eq!(sphere.surface().vertex_count(), 12);
+        let pieces = ValidMesh::from_soup(two_pieces()).unwrap();
+        assert!(matches!(pieces, ValidMesh::Surface(_)));
+        assert_eq!(pieces.surface().shape().components, 2);
+    }
+
+    #[test]
     fn a_non_manifold_edge_is_still_refused_with_its_faces() {
         let mut soup = shapes::icosahedron();
         soup.positions.push(Vec3::new(0.0, 0.0, 5.0));
         let [a, b, _] = soup.triangles[0];
         soup.triangles.push([a, b, 12]);
-        let error = SurfaceMesh::from_soup(soup).unwrap_err();
+        let error = SurfaceMesh::from_soup(soup.clone()).unwrap_err();
+        assert_eq!(
+            crate::ValidMesh::from_soup(soup).unwrap_err().to_string(),
+            error.to_string()
+        );
         let text = error.to_string();
         assert!(text.starts_with("not an edge-manifold surface"), "{text}");
         assert!(text.contains("non-manifold edge"), "{text}");

@@ -789,12 +789,15 @@ impl SphereMesh {
                 wanted: MeshKind::Sphere,
             });
         }
-        let topology =
-            HalfEdgeTopology::from_groups(soup.positions.len(), &soup.triangles, &groups);
+        Ok(Self::from_analysis(soup, &report, &groups))
+    }
+
+    /// The mesh of a soup whose analysis found no problem at all.
+    fn from_analysis(soup: TriangleSoup, report: &TopologyReport, groups: &EdgeGroups) -> Self {
+        let topology = HalfEdgeTopology::from_groups(soup.positions.len(), &soup.triangles, groups);
         let (adjacency_start, adjacency) = ring_adjacency(&topology);
-        let surface =
-            SurfaceMesh::assemble(soup, &report, groups.len(), adjacency_start, adjacency);
-        Ok(SphereMesh { surface, topology })
+        let surface = SurfaceMesh::assemble(soup, report, groups.len(), adjacency_start, adjacency);
+        SphereMesh { surface, topology }
     }
 
     /// The same connectivity with other vertex positions (for example the
@@ -824,6 +827,48 @@ impl SphereMesh {
     /// The surface, without the proof of its shape.
     pub fn into_surface(self) -> SurfaceMesh {
         self.surface
+    }
+}
+
+/// A soup validated once as the strongest proof it meets: a closed genus-0
+/// mesh, which has a parameter sphere, or else any edge-manifold surface,
+/// which is decomposed on the surface.
+#[derive(Clone, Debug)]
+pub enum ValidMesh {
+    /// A closed genus-0 surface.
+    Sphere(SphereMesh),
+    /// An edge-manifold surface of another shape (open, several components,
+    /// any genus).
+    Surface(SurfaceMesh),
+}
+
+impl ValidMesh {
+    /// Analyses the soup once and builds the proof it meets. The error lists
+    /// only the problems that keep it from being a surface.
+    pub fn from_soup(soup: TriangleSoup) -> Result<ValidMesh, ValidationError> {
+        let (report, groups) = analyze_with_groups(&soup);
+        if report.is_sphere() {
+            Ok(Self::Sphere(SphereMesh::from_analysis(
+                soup, &report, &groups,
+            )))
+        } else if report.is_surface() {
+            Ok(Self::Surface(SurfaceMesh::from_analysis(
+                soup, &report, &groups,
+            )))
+        } else {
+            Err(ValidationError {
+                report: Box::new(report),
+                wanted: MeshKind::Surface,
+            })
+        }
+    }
+
+    /// The surface, with or without its sphere proof.
+    pub fn surface(&self) -> &SurfaceMesh {
+        match self {
+            Self::Sphere(mesh) => mesh,
+            Self::Surface(mesh) => mesh,
+        }
     }
 }
 
