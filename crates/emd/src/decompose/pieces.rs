@@ -34,11 +34,22 @@ use crate::{EmdOptions, StopReason};
 pub struct SurfaceDecomposer {
     vertex_count: usize,
     /// The pieces, largest first (ties: the smaller first vertex first).
-    pieces: Vec<SurfaceComponent>,
-    /// The largest piece's decomposer, built by `new`.
-    first: Option<Decomposer>,
+    pieces: Vec<Piece>,
     options: EmdOptions,
     cancel: Option<Arc<AtomicBool>>,
+}
+
+/// One connected piece: its vertices in the whole mesh, and how it sifts.
+struct Piece {
+    vertices: Vec<u32>,
+    setup: Setup,
+}
+
+/// The largest piece keeps its decomposer; the others keep their mesh and are
+/// set up each time they sift, so one setup at a time is in memory.
+enum Setup {
+    Ready(Box<Decomposer>),
+    Pending(SurfaceMesh),
 }
 
 impl SurfaceDecomposer {
@@ -48,34 +59,33 @@ impl SurfaceDecomposer {
     pub fn new(mesh: &SurfaceMesh, options: &EmdOptions) -> Result<Self, EmdError> {
         options.validate()?;
         let whole = mesh.shape().components == 1 && mesh.shape().unreferenced_vertices == 0;
-        let mut pieces = if whole {
-            vec![SurfaceComponent {
-                vertices: (0..mesh.vertex_count() as u32).collect(),
-                mesh: mesh.clone(),
+        let pieces = if whole {
+            let vertices: Vec<u32> = (0..mesh.vertex_count() as u32).collect();
+            let decomposer = piece_decomposer(mesh, &vertices, options)?;
+            vec![Piece {
+                vertices,
+                setup: Setup::Ready(Box::new(decomposer)),
             }]
         } else {
-            mesh.components()
-        };
-        pieces.sort_by_key(|p| (std::cmp::Reverse(p.vertices.len()), p.vertices[0]));
-        let first = match pieces.first() {
-            Some(piece) => Some(Self::piece_decomposer(piece, options)?),
-            None => None,
+            let mut components = mesh.components();
+            components.sort_by_key(|p| (std::cmp::Reverse(p.vertices.len()), p.vertices[0]));
+            let mut pieces = Vec::with_capacity(components.len());
+            for (i, SurfaceComponent { vertices, mesh }) in components.into_iter().enumerate() {
+                let setup = if i == 0 {
+                    Setup::Ready(Box::new(piece_decomposer(&mesh, &vertices, options)?))
+                } else {
+                    Setup::Pending(mesh)
+                };
+                pieces.push(Piece { vertices, setup });
+            }
+            pieces
         };
         Ok(Self {
             vertex_count: mesh.vertex_count(),
             pieces,
-            first,
             options: options.clone(),
             cancel: None,
         })
-    }
-
-    /// One piece's decomposer; errors name the whole mesh's vertices.
-    fn piece_decomposer(
-        piece: &SurfaceComponent,
-        options: &EmdOptions,
-    ) -> Result<Decomposer, EmdError> {
-        Decomposer::on_surface(&piece.mesh, options).map_err(|e| in_whole(e, &piece.vertices))
     }
 
     /// The number of connected pieces.
@@ -85,14 +95,19 @@ impl SurfaceDecomposer {
 
     /// The solver the largest piece uses and its memory prediction.
     pub fn solver_choice(&self) -> Option<SolverChoice> {
-        self.first.as_ref().and_then(Decomposer::solver_choice)
+        match &self.pieces.first()?.setup {
+            Setup::Ready(d) => d.solver_choice(),
+            Setup::Pending(_) => None,
+        }
     }
 
     /// A flag that stops the decomposition at its next sift (see
     /// [`Decomposer::set_cancel_flag`]).
     pub fn set_cancel_flag(&mut self, flag: Arc<AtomicBool>) {
-        if let Some(first) = &mut self.first {
-            first.set_cancel_flag(flag.clone());
+        for piece in &mut self.pieces {
+            if let Setup::Ready(d) = &mut piece.setup {
+                d.set_cancel_flag(flag.clone());
+            }
         }
         self.cancel = Some(flag);
     }
@@ -131,15 +146,16 @@ impl SurfaceDecomposer {
         }
         // results[piece][channel]
         let mut results: Vec<Vec<Decomposition>> = Vec::with_capacity(self.pieces.len());
-        for (p, piece) in self.pieces.iter().enumerate() {
-            let mut decomposer = match (p, self.first.take()) {
-                (0, Some(first)) => first,
-                _ => {
-                    let mut d = Self::piece_decomposer(piece, &self.options)?;
+        for piece in &mut self.pieces {
+            let mut built;
+            let decomposer = match &mut piece.setup {
+                Setup::Ready(d) => d.as_mut(),
+                Setup::Pending(mesh) => {
+                    built = piece_decomposer(mesh, &piece.vertices, &self.options)?;
                     if let Some(flag) = &self.cancel {
-                        d.set_cancel_flag(flag.clone());
+                        built.set_cancel_flag(flag.clone());
                     }
-                    d
+                    &mut built
                 }
             };
             let mut per_channel = Vec::with_capacity(channels.len());
@@ -151,9 +167,6 @@ impl SurfaceDecomposer {
                     })
                     .map_err(|e| in_whole(e, &piece.vertices))?;
                 per_channel.push(d);
-            }
-            if p == 0 {
-                self.first = Some(decomposer);
             }
             results.push(per_channel);
         }
@@ -171,6 +184,15 @@ impl SurfaceDecomposer {
             })
             .collect())
     }
+}
+
+/// One piece's decomposer; errors name the whole mesh's vertices.
+fn piece_decomposer(
+    mesh: &SurfaceMesh,
+    vertices: &[u32],
+    options: &EmdOptions,
+) -> Result<Decomposer, EmdError> {
+    Decomposer::on_surface(mesh, options).map_err(|e| in_whole(e, vertices))
 }
 
 /// An error of a piece, with its vertex indices in the whole mesh.
