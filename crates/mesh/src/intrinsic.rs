@@ -158,8 +158,7 @@ impl IntrinsicDelaunay {
     /// Cotangent of the angle opposite h in its triangle; `None` when degenerate.
     fn opposite_cotangent(&self, h: usize) -> Option<f64> {
         let [e, p, q] = self.face_lengths(h);
-        let area = triangle_area(e, p, q);
-        (area > 0.0).then(|| (p * p + q * q - e * e) / (4.0 * area))
+        opposite_cotangent(e, p, q)
     }
 
     /// Whether h's edge can be flipped: it has a twin in a different triangle.
@@ -288,9 +287,18 @@ fn pair_twins(vertex_count: usize, triangles: &[[u32; 3]]) -> Vec<u32> {
     twin
 }
 
+/// Cotangent of the angle opposite the side of length `e` in a triangle with the
+/// other sides `p` and `q`; `None` when the triangle is degenerate. The weight of
+/// h's edge in [`IntrinsicDelaunay::laplacian`] is half of it.
+pub fn opposite_cotangent(e: f64, p: f64, q: f64) -> Option<f64> {
+    let area = triangle_area(e, p, q);
+    (area > 0.0).then(|| (p * p + q * q - e * e) / (4.0 * area))
+}
+
 /// Area of a triangle with side lengths a, b, c (Kahan's stable form of Heron's
 /// formula); zero when the lengths violate the triangle inequality by rounding.
-fn triangle_area(a: f64, b: f64, c: f64) -> f64 {
+/// A third of it is each corner's share of [`IntrinsicDelaunay::lumped_mass`].
+pub fn triangle_area(a: f64, b: f64, c: f64) -> f64 {
     let mut s = [a, b, c];
     s.sort_by(|x, y| y.total_cmp(x));
     let [a, b, c] = s;

@@ -342,7 +342,8 @@ impl BiharmonicSystem {
         domain: &'static str,
     ) -> Result<(Csr, Vec<f64>), EmdError> {
         let (laplacian, mass) = assembled_operators(positions, triangles, kind);
-        let laplacian = checked_operators(positions.len(), &laplacian, &mass, domain)?;
+        let laplacian =
+            checked_operators(positions.len(), Csr::from_sprs(&laplacian), &mass, domain)?;
         Ok((laplacian, mass))
     }
 
@@ -354,7 +355,7 @@ impl BiharmonicSystem {
         mass: &[f64],
         domain: &'static str,
     ) -> Result<Self, EmdError> {
-        let laplacian = checked_operators(n, laplacian, mass, domain)?;
+        let laplacian = checked_operators(n, Csr::from_sprs(laplacian), mass, domain)?;
         let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
         let q = laplacian
             .transpose()
@@ -399,11 +400,11 @@ pub(super) fn require_constraints(vertices: &[u32]) -> Result<(), EmdError> {
 }
 
 /// Checks an assembled Laplacian and lumped mass for `n` vertices (shapes, positive
-/// finite masses, finite weights) and returns L in compressed rows. `domain` names
-/// the geometry in errors.
-fn checked_operators(
+/// finite masses, finite weights) and returns it. `domain` names the geometry in
+/// errors.
+pub(crate) fn checked_operators(
     n: usize,
-    laplacian: &sprs::CsMat<f64>,
+    l: Csr,
     mass: &[f64],
     domain: &'static str,
 ) -> Result<Csr, EmdError> {
@@ -412,13 +413,13 @@ fn checked_operators(
         index,
         detail,
     };
-    if laplacian.rows() != n || laplacian.cols() != n || mass.len() != n {
+    if l.n_rows() != n || l.n_cols != n || mass.len() != n {
         return Err(degenerate(
             0,
             format!(
                 "operator shapes {}x{} and {} do not match {n} vertices",
-                laplacian.rows(),
-                laplacian.cols(),
+                l.n_rows(),
+                l.n_cols,
                 mass.len()
             ),
         ));
@@ -429,7 +430,6 @@ fn checked_operators(
             format!("lumped mass {} (zero-area triangles around it?)", mass[i]),
         ));
     }
-    let l = Csr::from_sprs(laplacian);
     if let Some(e) = l.vals.iter().position(|v| !v.is_finite()) {
         let row = l.offsets.partition_point(|&o| o <= e) - 1;
         return Err(degenerate(

@@ -57,7 +57,7 @@ use empiq_mesh::{SurfaceMesh, Vec3};
 use rayon::prelude::*;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
-use super::biharmonic::require_constraints;
+use super::biharmonic::{checked_operators, require_constraints};
 use super::{BiharmonicOperator, BiharmonicSystem, Envelope, EnvelopeFit, check_range};
 use crate::error::EmdError;
 use crate::numeric::CHUNK;
@@ -74,6 +74,9 @@ pub const BACKGROUND: usize = 50_000;
 /// interpolation, by default: none (see the module doc; 3 is what the band test at
 /// scale needed).
 pub const SMOOTHING_PER_SPACING: usize = 0;
+
+/// What errors call the subset's triangulation.
+const DOMAIN: &str = "coarse sphere";
 
 /// A point of the projected plane that remembers its subset index.
 #[derive(Clone, Copy)]
@@ -315,13 +318,11 @@ impl CoarseBiharmonic {
 /// (F, the free subset vertices, are about the background's size whatever the
 /// number of constraints).
 fn solve_on_subset(
-    points: &[Vec3],
-    triangles: &[[u32; 3]],
-    laplacian: LaplacianKind,
+    (l, mass): (&Csr, &[f64]),
     constraints: &[u32],
     values: &[f64],
 ) -> Result<Vec<f64>, EmdError> {
-    let m = points.len();
+    let m = mass.len();
     let mut field = vec![0.0; m];
     let mut free_index = vec![0u32; m];
     for (&c, &z) in constraints.iter().zip(values) {
@@ -337,16 +338,15 @@ fn solve_on_subset(
     for (k, &i) in free.iter().enumerate() {
         free_index[i as usize] = k as u32;
     }
-    // Only the free rows of Q = Lᵀ M⁻¹ L: each is computed as in the full product.
-    let (l, mass) =
-        BiharmonicSystem::checked_laplacian(points, triangles, laplacian, "coarse sphere")?;
+    // Only the free rows of Q = Lᵀ M⁻¹ L, each computed as in the full product. L is
+    // symmetric to the bit (each weight is one sum, stored in both rows), so Lᵀ's
+    // rows are L's.
     let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-    let lt = l.transpose();
     let lt_free = Csr::from_rows(free.len(), m, 8 * free.len(), |k, entries| {
-        let (cols, vals) = lt.row(free[k] as usize);
+        let (cols, vals) = l.row(free[k] as usize);
         entries.extend(cols.iter().copied().zip(vals.iter().copied()));
     });
-    let q_free = lt_free.multiply_scaled(Some(&inverse_mass), &l);
+    let q_free = lt_free.multiply_scaled(Some(&inverse_mass), l);
     let mut rhs = vec![0.0; free.len()];
     let reduced = Csr::from_rows(free.len(), free.len(), 30 * free.len(), |k, entries| {
         let (cols, vals) = q_free.row(k);
@@ -357,7 +357,7 @@ fn solve_on_subset(
             }
         }
     });
-    BiharmonicOperator::from_matrix(reduced, "coarse sphere")?.solve_definite(&mut rhs)?;
+    BiharmonicOperator::from_matrix(reduced, DOMAIN)?.solve_definite(&mut rhs)?;
     for (&i, &f) in free.iter().zip(&rhs) {
         field[i as usize] = f;
     }
@@ -448,10 +448,18 @@ impl CoarseBiharmonic {
         };
         let points: Vec<Vec3> = subset.iter().map(|&v| domain.sphere[v as usize]).collect();
         let triangles = spherical_delaunay(&points).map_err(failed)?;
-        let constraints: Vec<u32> = vertices.iter().map(|&v| local[v as usize]).collect();
-        let coarse = solve_on_subset(&points, &triangles, domain.laplacian, &constraints, values)?;
-        let gradient = vertex_gradients(&points, &triangles, &coarse);
         let walk = Walk::new(&points, &triangles).map_err(failed)?;
+        let (l, mass) = match domain.laplacian {
+            LaplacianKind::IntrinsicDelaunay => walk.delaunay_operators(&points, &triangles),
+            LaplacianKind::Cotangent => None,
+        }
+        .map_or_else(
+            || BiharmonicSystem::checked_laplacian(&points, &triangles, domain.laplacian, DOMAIN),
+            |(l, mass)| Ok((checked_operators(points.len(), l, &mass, DOMAIN)?, mass)),
+        )?;
+        let constraints: Vec<u32> = vertices.iter().map(|&v| local[v as usize]).collect();
+        let coarse = solve_on_subset((&l, &mass), &constraints, values)?;
+        let gradient = vertex_gradients(&points, &triangles, &coarse);
         let lost = AtomicUsize::new(usize::MAX);
         out.par_iter_mut()
             .enumerate()
@@ -553,6 +561,9 @@ fn union_of_ascending(a: &[u32], b: &[u32]) -> Vec<u32> {
 struct Walk {
     /// Per triangle, the neighbour across edge k (corners k and k + 1).
     across: Vec<[u32; 3]>,
+    /// Each edge's two half-edges (3t + k: corner k to k + 1 of triangle t), the
+    /// lower first.
+    twins: Vec<[u32; 2]>,
     /// Per point, a triangle that has it as a corner.
     incident: Vec<u32>,
     /// Per triangle (a, b, c): b × c, c × a and a × b, whose products with p are
@@ -576,11 +587,13 @@ impl Walk {
         // Distinct (edge, half-edge) pairs: the order is the same for any sort.
         edges.par_sort_unstable();
         let mut across = vec![[u32::MAX; 3]; triangles.len()];
+        let mut twins = Vec::with_capacity(edges.len() / 2);
         for pair in edges.chunks(2) {
             match pair {
                 [(a, x), (b, y)] if a == b => {
                     across[(x / 3) as usize][(x % 3) as usize] = y / 3;
                     across[(y / 3) as usize][(y % 3) as usize] = x / 3;
+                    twins.push([*x, *y]);
                 }
                 _ => {
                     return Err(format!(
@@ -606,9 +619,81 @@ impl Walk {
             .collect();
         Ok(Self {
             across,
+            twins,
             incident,
             normals,
         })
+    }
+
+    /// The Laplacian and lumped mass of the triangulation's flat triangles when it is
+    /// intrinsically Delaunay, bit for bit those of [`IntrinsicDelaunay`] (which then
+    /// flips nothing: weights from edge lengths, each edge's two half-weights summed
+    /// in half-edge order, the diagonal minus the row's sum in column order); `None`
+    /// when an edge is not locally Delaunay or a triangle is degenerate.
+    ///
+    /// Why: the hull of points on a sphere was Delaunay in every fit measured (its
+    /// triangles' circumcircles are empty on the sphere), and building the general
+    /// intrinsic triangulation to find no flip cost more than the rest of the
+    /// assembly.
+    ///
+    /// [`IntrinsicDelaunay`]: empiq_mesh::intrinsic::IntrinsicDelaunay
+    fn delaunay_operators(
+        &self,
+        points: &[Vec3],
+        triangles: &[[u32; 3]],
+    ) -> Option<(Csr, Vec<f64>)> {
+        use empiq_mesh::intrinsic::{DELAUNAY_TOLERANCE, opposite_cotangent, triangle_area};
+        // Per triangle: the lengths of its half-edges, corner k to corner k + 1.
+        let lengths: Vec<[f64; 3]> = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| points[i as usize]);
+                [(b - a).norm(), (c - b).norm(), (a - c).norm()]
+            })
+            .collect();
+        let cotangent = |h: u32| {
+            let (l, k) = (lengths[(h / 3) as usize], (h % 3) as usize);
+            opposite_cotangent(l[k], l[(k + 1) % 3], l[(k + 2) % 3])
+        };
+        let n = points.len();
+        let mut degree = vec![0usize; n + 1];
+        let mut edges = Vec::with_capacity(self.twins.len());
+        for &[x, y] in &self.twins {
+            let (cx, cy) = (cotangent(x)?, cotangent(y)?);
+            if cx + cy < -DELAUNAY_TOLERANCE {
+                return None;
+            }
+            let t = triangles[(x / 3) as usize];
+            let (i, j) = (t[(x % 3) as usize], t[(x % 3 + 1) as usize % 3]);
+            degree[i as usize + 1] += 1;
+            degree[j as usize + 1] += 1;
+            edges.push((i, j, 0.5 * cx + 0.5 * cy));
+        }
+        for v in 0..n {
+            degree[v + 1] += degree[v];
+        }
+        let mut fill = degree.clone();
+        let mut neighbours = vec![(0u32, 0.0f64); degree[n]];
+        for &(i, j, w) in &edges {
+            for (row, col) in [(i, j), (j, i)] {
+                neighbours[fill[row as usize]] = (col, w);
+                fill[row as usize] += 1;
+            }
+        }
+        let laplacian = Csr::from_rows(n, n, degree[n] + n, |v, entries| {
+            entries.extend_from_slice(&neighbours[degree[v]..degree[v + 1]]);
+            entries.sort_unstable_by_key(|e| e.0);
+            let diagonal = -entries.iter().map(|e| e.1).sum::<f64>();
+            entries.push((v as u32, diagonal));
+        });
+        let mut mass = vec![0.0; n];
+        for (t, l) in triangles.iter().zip(&lengths) {
+            let third = triangle_area(l[0], l[1], l[2]) / 3.0;
+            for &v in t {
+                mass[v as usize] += third;
+            }
+        }
+        Some((laplacian, mass))
     }
 
     /// The triangle whose cone from the centre holds the unit vector `p`, and p's
@@ -674,6 +759,43 @@ mod tests {
         // An icosphere's own vertices: the pole fan and the cocircular layout.
         let ico = shapes::icosphere(2).positions;
         assert_convex_hull(&ico, &spherical_delaunay(&ico).unwrap());
+    }
+
+    #[test]
+    fn the_hull_operators_are_the_intrinsic_delaunay_ones_to_the_bit() {
+        for points in [scattered(3_000, 11), shapes::icosphere(3).positions] {
+            let triangles = spherical_delaunay(&points).unwrap();
+            let walk = Walk::new(&points, &triangles).unwrap();
+            let (l, mass) = walk.delaunay_operators(&points, &triangles).unwrap();
+            let (expected, expected_mass) = BiharmonicSystem::checked_laplacian(
+                &points,
+                &triangles,
+                LaplacianKind::IntrinsicDelaunay,
+                DOMAIN,
+            )
+            .unwrap();
+            assert_eq!(l.offsets, expected.offsets);
+            assert_eq!(l.cols, expected.cols);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&l.vals), bits(&expected.vals));
+            assert_eq!(bits(&mass), bits(&expected_mass));
+        }
+        // A triangulation that is not Delaunay has no such shortcut.
+        let points = scattered(50, 5);
+        let mut triangles = spherical_delaunay(&points).unwrap();
+        let walk = Walk::new(&points, &triangles).unwrap();
+        let [x, y] = walk.twins[0];
+        let (s, t) = ((x / 3) as usize, (y / 3) as usize);
+        let (a, b) = (
+            triangles[s][(x % 3) as usize],
+            triangles[s][(x % 3 + 1) as usize % 3],
+        );
+        let c = triangles[s][(x % 3 + 2) as usize % 3];
+        let d = triangles[t][(y % 3 + 2) as usize % 3];
+        triangles[s] = [c, d, b];
+        triangles[t] = [d, c, a];
+        let flipped = Walk::new(&points, &triangles).unwrap();
+        assert!(flipped.delaunay_operators(&points, &triangles).is_none());
     }
 
     #[test]
