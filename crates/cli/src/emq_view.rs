@@ -6,7 +6,7 @@ use std::path::Path;
 use empiq_emq::{EmqFile, SignalDescriptor};
 
 use crate::failure::Failure;
-use crate::output::print_fields;
+use crate::output::{print_fields, say};
 
 impl From<empiq_emq::EmqError> for Failure {
     fn from(e: empiq_emq::EmqError) -> Self {
@@ -102,8 +102,8 @@ pub fn print_summary(file: &EmqFile) {
     ]);
     for (i, c) in file.channels.iter().enumerate() {
         let (shares, residual_share) = empiq_emq::energy_shares(file, i);
-        println!();
-        println!(
+        say!();
+        say!(
             "channel {:?}: {} IMFs, orthogonality index {:.3e}, reconstruction error {:.2e} (max |x| {:.4e})",
             c.name,
             c.imf_count(),
@@ -112,17 +112,21 @@ pub fn print_summary(file: &EmqFile) {
             c.signal_max_abs
         );
         if let Some(fallback) = &c.fallback {
-            println!("  note: {fallback}");
+            say!("  note: {fallback}");
         }
         if let Some(e) = o.ensemble {
-            println!(
+            say!(
                 "  ensemble: {} trials of {} with noise {} of the signal's standard deviation \
                  ({} noise, seed {}); sifts are summed over the trials, extrema are of the \
                  ensemble's IMFs",
-                e.trials, e.method, e.noise, e.density, e.seed
+                e.trials,
+                e.method,
+                e.noise,
+                e.density,
+                e.seed
             );
         }
-        println!(
+        say!(
             "  {:>4} {:>6} {:<16} {:>15} {:>15} {:>11} {:>11} {:>8}{}",
             "IMF",
             "sifts",
@@ -148,7 +152,7 @@ pub fn print_summary(file: &EmqFile) {
                 .ensemble_spread
                 .as_ref()
                 .map_or_else(String::new, |s| format!(" {:>11.4e}", s[k]));
-            println!(
+            say!(
                 "  {:>4} {:>6} {:<16} {:>15} {:>15} {:>11.4e} {:>11.4e} {:>7.2}%{spread}",
                 k + 1,
                 d.sifts,
@@ -160,7 +164,7 @@ pub fn print_summary(file: &EmqFile) {
                 share
             );
         }
-        println!(
+        say!(
             "  residual: {residual_share:.2}% of the signal's energy (IMF shares are of the IMFs' energy)"
         );
     }

@@ -8,7 +8,7 @@ use super::Context;
 use super::info::{print_summary, summarise};
 use crate::failure::{Failure, Outcome};
 use crate::load::MeshInput;
-use crate::output::print_json;
+use crate::output::{print_json, say};
 
 /// Check that a mesh is a closed, manifold, connected genus-0 surface.
 #[derive(clap::Args)]
@@ -36,12 +36,14 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
         print_json(&summary);
     } else if summary.valid {
         if !context.quiet {
-            println!(
+            say!(
                 "{}: valid closed genus-0 surface ({} vertices, {} faces)",
-                summary.file, summary.vertices, summary.faces
+                summary.file,
+                summary.vertices,
+                summary.faces
             );
             for w in &summary.warnings {
-                println!("  warning: {w}");
+                say!("  warning: {w}");
             }
         }
     } else if !context.quiet {

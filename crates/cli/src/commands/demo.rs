@@ -12,7 +12,7 @@ use super::filter::{FilterArgs, rms_distance};
 use super::reconstruct::{WeightArgs, weighted_positions};
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
-use crate::output::print_fields;
+use crate::output::{print_fields, say};
 use crate::pipeline;
 use empiquency::figures::{self, Figure, FigureOptions};
 
@@ -125,7 +125,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
 
     if !context.quiet {
         emq_view::print_summary(&file);
-        println!();
+        say!();
         print_fields(&[
             (
                 "decomposition",
@@ -156,10 +156,10 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
             "planet.glb",
             "planet.html",
         ] {
-            println!("  {}", dir.join(name).display());
+            say!("  {}", dir.join(name).display());
         }
         for f in &written {
-            println!("  {}", f.display());
+            say!("  {}", f.display());
         }
     }
     Ok(0)

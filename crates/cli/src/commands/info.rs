@@ -7,7 +7,7 @@ use serde::Serialize;
 use super::Context;
 use crate::failure::Outcome;
 use crate::load::MeshInput;
-use crate::output::{print_fields, print_json};
+use crate::output::{print_fields, print_json, say};
 
 /// Describe a mesh (counts, bounding box, components, boundary loops, Euler characteristic,
 /// genus, verdict) or an .emq file (mesh, signal, IMF table, options, provenance).
@@ -194,10 +194,10 @@ pub fn print_summary(s: &MeshSummary) {
     ));
     print_fields(&fields);
     for p in &s.problems {
-        println!("  problem: {p}");
+        say!("  problem: {p}");
     }
     for w in &s.warnings {
-        println!("  warning: {w}");
+        say!("  warning: {w}");
     }
 }
 

@@ -16,6 +16,7 @@ use super::filter::FilterArgs;
 use crate::emq_view;
 use crate::failure::{Failure, Outcome};
 use crate::load::MeshInput;
+use crate::output::say;
 
 /// Render PNG pictures of a decomposition (.emq) or of a mesh.
 #[derive(clap::Args)]
@@ -153,7 +154,7 @@ pub fn run(args: &Args, context: &Context) -> Outcome {
     };
     crate::output::write_png(&args.output, &image)?;
     if !context.quiet && !empiq_io::is_standard_stream(&args.output) {
-        println!(
+        say!(
             "wrote {} ({}x{})",
             args.output.display(),
             image.width(),
