@@ -29,12 +29,15 @@
 //!   the background's size whatever the number of extrema. Only Q's free rows are
 //!   formed (each as in the full product, so the same bits).
 //! - **Interpolation**: each vertex outside the subset is located by a visibility
-//!   walk from a triangle of its nearest background vertex (breadth-first on the
-//!   mesh, once per operator) and takes Σ λ_i (f_i + ½ g_i·(p − p_i)), with λ its
+//!   walk and takes Σ λ_i (f_i + ½ g_i·(p − p_i)), with λ its
 //!   barycentric weights in the central projection onto the triangle's plane and g_i
 //!   the area-weighted gradients at the corners. The half-gradient terms make it
 //!   exact for quadratics (plain linear interpolation leaves a kink at every edge,
-//!   which sifting turns into new extrema) and vanish at the corners.
+//!   which sifting turns into new extrema) and vanish at the corners. The vertices
+//!   go cell by cell (a cell: the vertices nearest one background vertex on the
+//!   mesh, found breadth-first once per operator), each walk starting where the
+//!   previous one in its cell ended, so that it takes a step or two through
+//!   triangles still in cache.
 //! - **Smoothing** (optional, per fit, [`CoarseBiharmonic::with_smoothing_steps`];
 //!   [`SMOOTHING_PER_SPACING`] × d steps by default, which is none): Jacobi steps of
 //!   neighbour averaging on the mesh over the interpolated vertices, the subset's
@@ -168,8 +171,11 @@ pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<Vec<[u32; 3]>, Strin
 pub struct CoarseDomain {
     sphere: Vec<Vec3>,
     background: Vec<u32>,
-    /// Per vertex: a nearby background vertex (breadth-first on the mesh).
-    nearest: Vec<u32>,
+    /// The cells: the vertices outside the background, grouped by the background
+    /// vertex nearest them on the mesh (breadth-first), each group in the order the
+    /// search reached it; `cell_starts[k]..cell_starts[k + 1]` is background vertex
+    /// k's group.
+    cells: Cells,
     /// The spacing d of the background, in mesh edges.
     spacing: usize,
     /// The mesh's 1-rings in compressed rows (starts, neighbours).
@@ -197,14 +203,14 @@ impl CoarseDomain {
         background: usize,
     ) -> Self {
         let (chosen, spacing) = spread_subset(mesh, background);
-        let nearest = nearest_in(mesh, &chosen);
+        let cells = Cells::new(mesh, sphere, &chosen);
         let (starts, rings) = mesh.adjacency();
         Self {
             ring_starts: starts.to_vec(),
             rings: rings.to_vec(),
             sphere: sphere.to_vec(),
             background: chosen,
-            nearest,
+            cells,
             spacing,
             laplacian,
         }
@@ -265,24 +271,82 @@ fn spread_subset(mesh: &SurfaceMesh, target: usize) -> (Vec<u32>, usize) {
     (chosen, d)
 }
 
-/// For every vertex, a vertex of `sources` fewest mesh edges away (ties: the first
-/// reached in breadth-first order from the sources in ascending order).
-fn nearest_in(mesh: &SurfaceMesh, sources: &[u32]) -> Vec<u32> {
-    let mut nearest = vec![u32::MAX; mesh.vertex_count()];
-    let mut queue = std::collections::VecDeque::new();
-    for &s in sources {
-        nearest[s as usize] = s;
-        queue.push_back(s);
-    }
-    while let Some(v) = queue.pop_front() {
-        for &w in mesh.neighbours(v) {
-            if nearest[w as usize] == u32::MAX {
-                nearest[w as usize] = nearest[v as usize];
-                queue.push_back(w);
+/// The vertices outside the background in cells (see [`CoarseDomain`]), with their
+/// sphere positions in the same order.
+///
+/// Why: a walk that starts from the previous vertex of its cell takes a step or two
+/// through triangles still in cache, where one from the background vertex's triangle
+/// for each vertex in vertex order took about three, each a cache miss.
+struct Cells {
+    /// Per background vertex k, its cell's range in `vertices`.
+    starts: Vec<u32>,
+    vertices: Vec<u32>,
+    positions: Vec<Vec3>,
+    /// Per mesh vertex: its index in `vertices` (u32::MAX for the background).
+    slot: Vec<u32>,
+    /// Runs of whole cells, at least [`CHUNK`] vertices each (the last may hold
+    /// fewer): the parallel tasks of an interpolation, fixed by the mesh alone.
+    blocks: Vec<std::ops::Range<usize>>,
+}
+
+impl Cells {
+    /// The cells of the ascending background `sources` (ties: the source reached
+    /// first in breadth-first order from the sources in ascending order).
+    fn new(mesh: &SurfaceMesh, sphere: &[Vec3], sources: &[u32]) -> Self {
+        let n = mesh.vertex_count();
+        // Per vertex: its cell (an index into `sources`).
+        let mut cell = vec![u32::MAX; n];
+        let mut reached = Vec::with_capacity(n);
+        for (k, &s) in sources.iter().enumerate() {
+            cell[s as usize] = k as u32;
+        }
+        let mut queue: std::collections::VecDeque<u32> = sources.iter().copied().collect();
+        while let Some(v) = queue.pop_front() {
+            for &w in mesh.neighbours(v) {
+                if cell[w as usize] == u32::MAX {
+                    cell[w as usize] = cell[v as usize];
+                    reached.push(w);
+                    queue.push_back(w);
+                }
             }
         }
+        // Unreached vertices (another component) have no cell; a fit reports them.
+        let mut starts = vec![0u32; sources.len() + 1];
+        for &v in &reached {
+            starts[cell[v as usize] as usize + 1] += 1;
+        }
+        for k in 0..sources.len() {
+            starts[k + 1] += starts[k];
+        }
+        let mut fill = starts.clone();
+        let mut vertices = vec![0u32; reached.len()];
+        let mut slot = vec![u32::MAX; n];
+        for &v in &reached {
+            let next = &mut fill[cell[v as usize] as usize];
+            vertices[*next as usize] = v;
+            slot[v as usize] = *next;
+            *next += 1;
+        }
+        let positions = vertices.iter().map(|&v| sphere[v as usize]).collect();
+        let mut blocks = Vec::new();
+        let mut first = 0;
+        for k in 0..sources.len() {
+            if (starts[k + 1] - starts[first]) as usize >= CHUNK {
+                blocks.push(first..k + 1);
+                first = k + 1;
+            }
+        }
+        if first < sources.len() {
+            blocks.push(first..sources.len());
+        }
+        Self {
+            starts,
+            vertices,
+            positions,
+            slot,
+            blocks,
+        }
     }
-    nearest
 }
 
 /// The coarse-domain engine (see the module doc).
@@ -448,6 +512,14 @@ impl CoarseBiharmonic {
         };
         let points: Vec<Vec3> = subset.iter().map(|&v| domain.sphere[v as usize]).collect();
         let triangles = spherical_delaunay(&points).map_err(failed)?;
+        let reached = domain.background.len() + domain.cells.vertices.len();
+        if reached < out.len() {
+            return Err(failed(format!(
+                "{} of {} vertices are not connected to the background on the mesh",
+                out.len() - reached,
+                out.len()
+            )));
+        }
         let walk = Walk::new(&points, &triangles).map_err(failed)?;
         let (l, mass) = match domain.laplacian {
             LaplacianKind::IntrinsicDelaunay => walk.delaunay_operators(&points, &triangles),
@@ -460,28 +532,57 @@ impl CoarseBiharmonic {
         let constraints: Vec<u32> = vertices.iter().map(|&v| local[v as usize]).collect();
         let coarse = solve_on_subset((&l, &mass), &constraints, values)?;
         let gradient = vertex_gradients(&points, &triangles, &coarse);
+        // Per subset point, what the blend reads of each corner, in one record.
+        let corner: Vec<(Vec3, f64, Vec3)> = (points.iter().zip(&coarse).zip(&gradient))
+            .map(|((&p, &f), &g)| (p, f, g))
+            .collect();
+        // Each cell's vertices in turn, each walk starting where the last one ended
+        // (a subset vertex restarts it from its own triangle): the result depends
+        // on the cells only, not on the thread count.
+        let cells = &domain.cells;
+        let mut ordered = vec![0.0; cells.vertices.len()];
+        let mut slices = Vec::with_capacity(cells.blocks.len());
+        let mut rest = &mut ordered[..];
+        for block in &cells.blocks {
+            let len = (cells.starts[block.end] - cells.starts[block.start]) as usize;
+            let (slice, tail) = rest.split_at_mut(len);
+            slices.push((block.clone(), slice));
+            rest = tail;
+        }
         let lost = AtomicUsize::new(usize::MAX);
+        slices.into_par_iter().for_each(|(block, slice)| {
+            let offset = cells.starts[block.start] as usize;
+            for k in block {
+                let mut at = walk.incident[local[domain.background[k] as usize] as usize];
+                let range = cells.starts[k] as usize..cells.starts[k + 1] as usize;
+                for i in range {
+                    let v = cells.vertices[i] as usize;
+                    let own = local[v];
+                    if own != u32::MAX {
+                        slice[i - offset] = coarse[own as usize];
+                        at = walk.incident[own as usize];
+                        continue;
+                    }
+                    let p = cells.positions[i];
+                    let Some((t, weights)) = walk.locate(p, at) else {
+                        lost.fetch_min(v, Ordering::Relaxed);
+                        return;
+                    };
+                    at = t;
+                    let corners = walk.faces[t as usize].corners;
+                    slice[i - offset] =
+                        hermite_blend(p, weights, corners.map(|c| corner[c as usize]));
+                }
+            }
+        });
         out.par_iter_mut()
             .enumerate()
             .with_min_len(CHUNK)
             .for_each(|(v, out)| {
-                let own = local[v];
-                if own != u32::MAX {
-                    *out = coarse[own as usize];
-                    return;
-                }
-                let p = domain.sphere[v];
-                let start = walk.incident[local[domain.nearest[v] as usize] as usize];
-                let Some((t, weights)) = walk.locate(p, start) else {
-                    lost.fetch_min(v, Ordering::Relaxed);
-                    return;
+                *out = match local[v] {
+                    u32::MAX => ordered[cells.slot[v] as usize],
+                    own => coarse[own as usize],
                 };
-                let corners = triangles[t as usize].map(|c| c as usize);
-                *out = hermite_blend(
-                    p,
-                    weights,
-                    corners.map(|c| (points[c], coarse[c], gradient[c])),
-                );
             });
         if lost.load(Ordering::Relaxed) == usize::MAX {
             smooth_outside(domain, local, self.smoothing, out);
@@ -559,16 +660,24 @@ fn union_of_ascending(a: &[u32], b: &[u32]) -> Vec<u32> {
 
 /// Point location in a spherical triangulation by visibility walks.
 struct Walk {
-    /// Per triangle, the neighbour across edge k (corners k and k + 1).
-    across: Vec<[u32; 3]>,
+    /// Per triangle, what a step of the walk reads (one record, so one or two cache
+    /// lines per step).
+    faces: Vec<WalkFace>,
     /// Each edge's two half-edges (3t + k: corner k to k + 1 of triangle t), the
     /// lower first.
     twins: Vec<[u32; 2]>,
     /// Per point, a triangle that has it as a corner.
     incident: Vec<u32>,
-    /// Per triangle (a, b, c): b × c, c × a and a × b, whose products with p are
-    /// p's unnormalised barycentric weights in the central projection.
-    normals: Vec<[Vec3; 3]>,
+}
+
+/// A triangle (a, b, c) of a walk.
+struct WalkFace {
+    /// b × c, c × a and a × b, whose products with p are p's unnormalised
+    /// barycentric weights in the central projection.
+    normals: [Vec3; 3],
+    /// The neighbour across edge k (corners k and k + 1).
+    across: [u32; 3],
+    corners: [u32; 3],
 }
 
 /// Steps after which a walk gives up (it takes a handful from a nearby start).
@@ -586,13 +695,24 @@ impl Walk {
         }
         // Distinct (edge, half-edge) pairs: the order is the same for any sort.
         edges.par_sort_unstable();
-        let mut across = vec![[u32::MAX; 3]; triangles.len()];
+        let mut faces: Vec<WalkFace> = triangles
+            .par_iter()
+            .with_min_len(CHUNK)
+            .map(|&corners| {
+                let [a, b, c] = corners.map(|i| points[i as usize]);
+                WalkFace {
+                    normals: [b.cross(&c), c.cross(&a), a.cross(&b)],
+                    across: [u32::MAX; 3],
+                    corners,
+                }
+            })
+            .collect();
         let mut twins = Vec::with_capacity(edges.len() / 2);
         for pair in edges.chunks(2) {
             match pair {
                 [(a, x), (b, y)] if a == b => {
-                    across[(x / 3) as usize][(x % 3) as usize] = y / 3;
-                    across[(y / 3) as usize][(y % 3) as usize] = x / 3;
+                    faces[(x / 3) as usize].across[(x % 3) as usize] = y / 3;
+                    faces[(y / 3) as usize].across[(y % 3) as usize] = x / 3;
                     twins.push([*x, *y]);
                 }
                 _ => {
@@ -609,19 +729,10 @@ impl Walk {
                 incident[v as usize] = t as u32;
             }
         }
-        let normals = triangles
-            .par_iter()
-            .with_min_len(CHUNK)
-            .map(|tri| {
-                let [a, b, c] = tri.map(|i| points[i as usize]);
-                [b.cross(&c), c.cross(&a), a.cross(&b)]
-            })
-            .collect();
         Ok(Self {
-            across,
+            faces,
             twins,
             incident,
-            normals,
         })
     }
 
@@ -702,7 +813,8 @@ impl Walk {
     fn locate(&self, p: Vec3, start: u32) -> Option<(u32, [f64; 3])> {
         let mut t = start;
         for _ in 0..WALK_STEPS {
-            let l = self.normals[t as usize].map(|n| p.dot(&n));
+            let face = &self.faces[t as usize];
+            let l = face.normals.map(|n| p.dot(&n));
             let (worst, min) = (0..3).fold((0, f64::INFINITY), |(k, m), i| {
                 if l[i] < m { (i, l[i]) } else { (k, m) }
             });
@@ -712,7 +824,7 @@ impl Walk {
                 return Some((t, l.map(|x| x / sum)));
             }
             // Corner `worst` is on the far side of p: cross the edge opposite it.
-            t = self.across[t as usize][(worst + 1) % 3];
+            t = face.across[(worst + 1) % 3];
         }
         None
     }
