@@ -95,9 +95,18 @@ impl HasPosition for Site {
     }
 }
 
-/// Triangles (counter-clockwise seen from outside) of the Delaunay triangulation
-/// of distinct unit vectors, at least four, not all on one great circle.
-pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<Vec<[u32; 3]>, String> {
+/// A triangulation of points on the sphere with its adjacency.
+#[derive(Debug)]
+pub(crate) struct SphericalTriangulation {
+    /// Counter-clockwise seen from outside.
+    pub(crate) triangles: Vec<[u32; 3]>,
+    /// Per triangle, the triangle across edge k (corners k and k + 1).
+    pub(crate) across: Vec<[u32; 3]>,
+}
+
+/// The Delaunay triangulation of distinct unit vectors, at least four, not all on
+/// one great circle. The adjacency comes from the planar triangulation's half-edges.
+pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<SphericalTriangulation, String> {
     let n = points.len();
     if n < 4 {
         return Err(format!("{n} points cannot span a sphere"));
@@ -140,23 +149,58 @@ pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<Vec<[u32; 3]>, Strin
             n - 1
         ));
     }
-    let oriented = |t: [u32; 3]| {
+    // A triangle reversed to face outwards keeps its edges, reversed: edge 0 of
+    // (a, c, b) is edge 2 of (a, b, c), edge 1 is edge 1 and edge 2 is edge 0.
+    let oriented = |t: [u32; 3], across: [u32; 3]| {
         let [a, b, c] = t.map(|i| points[i as usize]);
         if a.dot(&b.cross(&c)) >= 0.0 {
-            t
+            (t, across)
         } else {
-            [t[0], t[2], t[1]]
+            ([t[0], t[2], t[1]], [across[2], across[1], across[0]])
         }
     };
-    let mut triangles: Vec<[u32; 3]> = planar
-        .inner_faces()
-        .map(|f| oriented(f.vertices().map(|v| v.data().index)))
-        .collect();
-    triangles.extend(
-        planar
-            .convex_hull()
-            .map(|e| oriented([0, e.from().data().index, e.to().data().index])),
-    );
+    let inner = planar.num_inner_faces();
+    // Hull edges (the outer face on their left) in order, each closing a triangle
+    // of the fan from the pole; per directed edge, its place in that order.
+    let hull: Vec<_> = planar.convex_hull().collect();
+    let mut fan_of = vec![u32::MAX; planar.num_directed_edges()];
+    for (j, e) in hull.iter().enumerate() {
+        fan_of[e.fix().index()] = (inner + j) as u32;
+    }
+    let face_index =
+        |e: spade::handles::DirectedEdgeHandle<'_, Site, (), (), ()>| match e.face().as_inner() {
+            Some(f) => (f.fix().index() - 1) as u32,
+            None => fan_of[e.fix().index()],
+        };
+    let mut triangles = Vec::with_capacity(inner + hull.len());
+    let mut across = Vec::with_capacity(inner + hull.len());
+    for (t, face) in planar.inner_faces().enumerate() {
+        debug_assert_eq!(face.fix().index(), t + 1, "inner faces in index order");
+        let edges = face.adjacent_edges();
+        let (corners, neighbours) = oriented(
+            edges.map(|e| e.from().data().index),
+            edges.map(|e| face_index(e.rev())),
+        );
+        triangles.push(corners);
+        across.push(neighbours);
+    }
+    let h = hull.len() as u32;
+    for (j, e) in hull.iter().enumerate() {
+        let j = j as u32;
+        let inner_neighbour = (e.rev().face().as_inner())
+            .map(|f| (f.fix().index() - 1) as u32)
+            .ok_or("a hull edge with the outer face on both sides")?;
+        let (corners, neighbours) = oriented(
+            [0, e.from().data().index, e.to().data().index],
+            [
+                inner as u32 + (j + h - 1) % h,
+                inner_neighbour,
+                inner as u32 + (j + 1) % h,
+            ],
+        );
+        triangles.push(corners);
+        across.push(neighbours);
+    }
     if triangles.len() != 2 * n - 4 {
         return Err(format!(
             "{} triangles for {n} points (expected {}): points on one great circle?",
@@ -164,7 +208,7 @@ pub(crate) fn spherical_delaunay(points: &[Vec3]) -> Result<Vec<[u32; 3]>, Strin
             2 * n - 4
         ));
     }
-    Ok(triangles)
+    Ok(SphericalTriangulation { triangles, across })
 }
 
 /// The per-operator part: sphere positions, background subset and location hints.
@@ -511,7 +555,8 @@ impl CoarseBiharmonic {
             detail: format!("coarse domain: {detail}"),
         };
         let points: Vec<Vec3> = subset.iter().map(|&v| domain.sphere[v as usize]).collect();
-        let triangles = spherical_delaunay(&points).map_err(failed)?;
+        let mesh = spherical_delaunay(&points).map_err(failed)?;
+        let triangles = &mesh.triangles;
         let reached = domain.background.len() + domain.cells.vertices.len();
         if reached < out.len() {
             return Err(failed(format!(
@@ -520,18 +565,18 @@ impl CoarseBiharmonic {
                 out.len()
             )));
         }
-        let walk = Walk::new(&points, &triangles).map_err(failed)?;
+        let walk = Walk::new(&points, &mesh).map_err(failed)?;
         let (l, mass) = match domain.laplacian {
-            LaplacianKind::IntrinsicDelaunay => walk.delaunay_operators(&points, &triangles),
+            LaplacianKind::IntrinsicDelaunay => walk.delaunay_operators(&points, triangles),
             LaplacianKind::Cotangent => None,
         }
         .map_or_else(
-            || BiharmonicSystem::checked_laplacian(&points, &triangles, domain.laplacian, DOMAIN),
+            || BiharmonicSystem::checked_laplacian(&points, triangles, domain.laplacian, DOMAIN),
             |(l, mass)| Ok((checked_operators(points.len(), l, &mass, DOMAIN)?, mass)),
         )?;
         let constraints: Vec<u32> = vertices.iter().map(|&v| local[v as usize]).collect();
         let coarse = solve_on_subset((&l, &mass), &constraints, values)?;
-        let gradient = vertex_gradients(&points, &triangles, &coarse);
+        let gradient = vertex_gradients(&points, triangles, &coarse);
         // Per subset point, what the blend reads of each corner, in one record.
         let corner: Vec<(Vec3, f64, Vec3)> = (points.iter().zip(&coarse).zip(&gradient))
             .map(|((&p, &f), &g)| (p, f, g))
@@ -684,42 +729,42 @@ struct WalkFace {
 const WALK_STEPS: usize = 10_000;
 
 impl Walk {
-    /// Adjacency of a closed triangulation: every edge in exactly two triangles.
-    fn new(points: &[Vec3], triangles: &[[u32; 3]]) -> Result<Self, String> {
-        let mut edges: Vec<(u64, u32)> = Vec::with_capacity(3 * triangles.len());
-        for (t, tri) in triangles.iter().enumerate() {
-            for k in 0..3 {
-                let (a, b) = (u64::from(tri[k]), u64::from(tri[(k + 1) % 3]));
-                edges.push((a.min(b) << 32 | a.max(b), (3 * t + k) as u32));
-            }
-        }
-        // Distinct (edge, half-edge) pairs: the order is the same for any sort.
-        edges.par_sort_unstable();
-        let mut faces: Vec<WalkFace> = triangles
-            .par_iter()
+    /// The walk over a closed triangulation: every edge in exactly two triangles,
+    /// each naming the other across it.
+    fn new(points: &[Vec3], mesh: &SphericalTriangulation) -> Result<Self, String> {
+        let (triangles, across) = (&mesh.triangles, &mesh.across);
+        let faces: Vec<WalkFace> = (triangles.par_iter().zip(across))
             .with_min_len(CHUNK)
-            .map(|&corners| {
+            .map(|(&corners, &across)| {
                 let [a, b, c] = corners.map(|i| points[i as usize]);
                 WalkFace {
                     normals: [b.cross(&c), c.cross(&a), a.cross(&b)],
-                    across: [u32::MAX; 3],
+                    across,
                     corners,
                 }
             })
             .collect();
-        let mut twins = Vec::with_capacity(edges.len() / 2);
-        for pair in edges.chunks(2) {
-            match pair {
-                [(a, x), (b, y)] if a == b => {
-                    faces[(x / 3) as usize].across[(x % 3) as usize] = y / 3;
-                    faces[(y / 3) as usize].across[(y % 3) as usize] = x / 3;
-                    twins.push([*x, *y]);
-                }
-                _ => {
+        // Each edge's half-edges from the lower one's side, in half-edge order.
+        let mut twins = Vec::with_capacity(3 * triangles.len() / 2);
+        for (t, face) in faces.iter().enumerate() {
+            for k in 0..3 {
+                let (from, to) = (face.corners[k], face.corners[(k + 1) % 3]);
+                let u = face.across[k] as usize;
+                let twin = faces.get(u).and_then(|other| {
+                    (0..3).find(|&m| {
+                        other.across[m] as usize == t
+                            && other.corners[m] == to
+                            && other.corners[(m + 1) % 3] == from
+                    })
+                });
+                let Some(m) = twin else {
                     return Err(format!(
-                        "edge {:#x} is not shared by two triangles",
-                        pair[0].0
+                        "edge ({from}, {to}) of triangle {t} is not shared by two triangles"
                     ));
+                };
+                let (x, y) = ((3 * t + k) as u32, (3 * u + m) as u32);
+                if x < y {
+                    twins.push([x, y]);
                 }
             }
         }
@@ -844,10 +889,17 @@ mod tests {
         (0..count).map(|_| random.unit_vector()).collect()
     }
 
-    fn assert_convex_hull(points: &[Vec3], triangles: &[[u32; 3]]) {
+    fn assert_convex_hull(points: &[Vec3], mesh: &SphericalTriangulation) {
+        let triangles = &mesh.triangles;
         assert_eq!(triangles.len(), 2 * points.len() - 4);
-        // Every edge in exactly two triangles (the walk's adjacency checks it).
-        Walk::new(points, triangles).unwrap();
+        // Every edge in exactly two triangles, each naming the other across it (the
+        // walk checks it), and every triangle a neighbour of its neighbours.
+        Walk::new(points, mesh).unwrap();
+        for (t, across) in mesh.across.iter().enumerate() {
+            for &u in across {
+                assert!(mesh.across[u as usize].contains(&(t as u32)));
+            }
+        }
         for t in triangles {
             let [a, b, c] = t.map(|i| points[i as usize]);
             let normal = (b - a).cross(&(c - a));
@@ -875,39 +927,42 @@ mod tests {
 
     #[test]
     fn the_hull_operators_are_the_intrinsic_delaunay_ones_to_the_bit() {
-        for points in [scattered(3_000, 11), shapes::icosphere(3).positions] {
-            let triangles = spherical_delaunay(&points).unwrap();
-            let walk = Walk::new(&points, &triangles).unwrap();
-            let (l, mass) = walk.delaunay_operators(&points, &triangles).unwrap();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let mut refused = 0;
+        for (points, spikes) in [
+            (scattered(3_000, 11), 0.0),
+            (shapes::icosphere(3).positions, 0.0),
+            // The same hulls with the points moved off the sphere: some edges stop
+            // being Delaunay, and the shortcut must then say so.
+            (scattered(300, 12), 0.3),
+            (scattered(300, 13), 0.6),
+        ] {
+            let mesh = spherical_delaunay(&points).unwrap();
+            let walk = Walk::new(&points, &mesh).unwrap();
+            let mut random = shapes::SplitMix64::new(99);
+            let moved: Vec<Vec3> = (points.iter())
+                .map(|p| p * (1.0 + spikes * (2.0 * random.next_f64() - 1.0)))
+                .collect();
+            let intrinsic = empiq_mesh::intrinsic::IntrinsicDelaunay::new(&moved, &mesh.triangles);
+            let Some((l, mass)) = walk.delaunay_operators(&moved, &mesh.triangles) else {
+                assert!(intrinsic.flips() > 0, "refused a Delaunay triangulation");
+                refused += 1;
+                continue;
+            };
+            assert_eq!(intrinsic.flips(), 0);
             let (expected, expected_mass) = BiharmonicSystem::checked_laplacian(
-                &points,
-                &triangles,
+                &moved,
+                &mesh.triangles,
                 LaplacianKind::IntrinsicDelaunay,
                 DOMAIN,
             )
             .unwrap();
             assert_eq!(l.offsets, expected.offsets);
             assert_eq!(l.cols, expected.cols);
-            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&l.vals), bits(&expected.vals));
             assert_eq!(bits(&mass), bits(&expected_mass));
         }
-        // A triangulation that is not Delaunay has no such shortcut.
-        let points = scattered(50, 5);
-        let mut triangles = spherical_delaunay(&points).unwrap();
-        let walk = Walk::new(&points, &triangles).unwrap();
-        let [x, y] = walk.twins[0];
-        let (s, t) = ((x / 3) as usize, (y / 3) as usize);
-        let (a, b) = (
-            triangles[s][(x % 3) as usize],
-            triangles[s][(x % 3 + 1) as usize % 3],
-        );
-        let c = triangles[s][(x % 3 + 2) as usize % 3];
-        let d = triangles[t][(y % 3 + 2) as usize % 3];
-        triangles[s] = [c, d, b];
-        triangles[t] = [d, c, a];
-        let flipped = Walk::new(&points, &triangles).unwrap();
-        assert!(flipped.delaunay_operators(&points, &triangles).is_none());
+        assert!(refused > 0, "no case left the Delaunay triangulations");
     }
 
     #[test]
