@@ -128,9 +128,17 @@ pub(super) fn same_arrays(a: &EmqFile, b: &EmqFile) -> bool {
         })
 }
 
+/// The time per sift a file records: its sifting phases over its sifts.
+fn seconds_per_sift(file: &EmqFile) -> Option<f64> {
+    let channel = &file.channels[0];
+    let sifts: u64 = channel.diagnostics.iter().map(|d| u64::from(d.sifts)).sum();
+    let t = channel.timings?;
+    (sifts > 0).then(|| (t.extrema + t.envelopes + t.update) / sifts as f64)
+}
+
 /// Figures every CLI case reports from the `.emq` it wrote: IMFs, sifts, the
-/// time per sift (sifting phases over sifts) and the solver.
-fn emq_figures(s: &mut Sample, file: &EmqFile) {
+/// time per sift (the median of `per_sift`, each run's) and the solver.
+fn emq_figures(s: &mut Sample, file: &EmqFile, per_sift: &[f64]) {
     let v = file.vertex_count();
     s.figure("vertices", v, format!("{v} V"));
     let channel = &file.channels[0];
@@ -144,15 +152,13 @@ fn emq_figures(s: &mut Sample, file: &EmqFile) {
         .biharmonic()
         .map_or("none", |b| b.solver.name());
     s.figure("solver", solver, format!("{solver} solver"));
-    if let Some(t) = channel.timings
-        && sifts > 0
-    {
-        let per_sift = (t.extrema + t.envelopes + t.update) / sifts as f64;
-        s.figure(
-            "seconds_per_sift",
-            per_sift,
-            format!("{per_sift:.3} s/sift"),
-        );
+    if let Some(t) = super::median(per_sift) {
+        let of_runs = if per_sift.len() > 1 {
+            format!(" (median of {} runs)", per_sift.len())
+        } else {
+            String::new()
+        };
+        s.figure("seconds_per_sift", t, format!("{t:.3} s/sift{of_runs}"));
     }
     let relative = channel.reconstruction_error / channel.signal_max_abs.max(f64::MIN_POSITIVE);
     if relative > 1e-12 {
@@ -161,20 +167,32 @@ fn emq_figures(s: &mut Sample, file: &EmqFile) {
     }
 }
 
-/// Runs `empiq ARGS` in `dir` `runs` times (at least once): a sample with each
-/// run's seconds and the largest peak, and the last run.
-fn repeat_empiq(dir: &Path, args: &[&str], runs: usize) -> Result<(Sample, Run)> {
+/// Runs `empiq ARGS`, a decomposition writing `output` in `dir`, `runs` times
+/// (at least once): a sample with each run's seconds, the largest peak and the
+/// figures of the last file (its time per sift the median of every run's), the
+/// last run and its file.
+fn repeat_decompose(
+    dir: &Path,
+    args: &[&str],
+    output: &str,
+    runs: usize,
+) -> Result<(Sample, Run, EmqFile)> {
     let mut s = Sample::default();
     let mut peak = 0;
+    let mut per_sift = Vec::new();
     let mut last = None;
     for _ in 0..runs.max(1) {
         let run = run_empiq(dir, args)?;
+        let file = emq::read_emq(dir.join(output))?;
         s.seconds.push(run.seconds);
         peak = peak.max(run.peak_bytes);
-        last = Some(run);
+        per_sift.extend(seconds_per_sift(&file));
+        last = Some((run, file));
     }
     s.process_peak_bytes = Some(peak);
-    Ok((s, last.expect("at least one run")))
+    let (run, file) = last.expect("at least one run");
+    emq_figures(&mut s, &file, &per_sift);
+    Ok((s, run, file))
 }
 
 /// `empiq decompose MESH -o out.emq` with default options on a generated mesh,
@@ -185,13 +203,12 @@ fn decompose_generated(case: &str, soup: TriangleSoup, runs: usize) -> Result<(S
         let mesh = write_ply(&dir, "mesh.ply", &soup)?;
         drop(soup);
         let mesh = mesh.display().to_string();
-        let (mut s, _) = repeat_empiq(
+        let (s, _, file) = repeat_decompose(
             &dir,
             &["decompose", &mesh, "-o", "out.emq", "--quiet"],
+            "out.emq",
             runs,
         )?;
-        let file = emq::read_emq(dir.join("out.emq"))?;
-        emq_figures(&mut s, &file);
         Ok((s, file))
     })();
     let _ = std::fs::remove_dir_all(&dir);
@@ -264,7 +281,7 @@ pub fn cli_band_600k(runs: usize) -> Result<Sample> {
         std::fs::write(&values, text)?;
         let mesh = mesh.display().to_string();
         let signal = format!("values:{}", values.display());
-        let (mut s, _) = repeat_empiq(
+        let (mut s, _, file) = repeat_decompose(
             &dir,
             &[
                 "decompose",
@@ -275,10 +292,9 @@ pub fn cli_band_600k(runs: usize) -> Result<Sample> {
                 "default.emq",
                 "--quiet",
             ],
+            "default.emq",
             runs,
         )?;
-        let file = emq::read_emq(dir.join("default.emq"))?;
-        emq_figures(&mut s, &file);
         let channel = &file.channels[0];
         let imf1 = (channel.imf_count() > 0).then(|| channel.imf(0));
         let (corr, amplitude) = empiq_testkit::band_score(imf1, &fine);
@@ -351,9 +367,7 @@ pub fn cli_surface_fertility(runs: usize) -> Result<Sample> {
             let mesh = corpus.join(relative).display().to_string();
             let mut args = vec!["decompose", mesh.as_str(), "-o", "out.emq", "--quiet"];
             args.extend(extra);
-            let (mut s, _) = repeat_empiq(&dir, &args, runs)?;
-            let file = emq::read_emq(dir.join("out.emq"))?;
-            emq_figures(&mut s, &file);
+            let (s, _, file) = repeat_decompose(&dir, &args, "out.emq", runs)?;
             Ok((s, file))
         };
         let (mut s, file) = run("negative/libigl-tutorial-data/fertility.off", &[])?;
@@ -392,7 +406,7 @@ pub fn cli_preset_paper(runs: usize) -> Result<Sample> {
     let dir = scratch("preset-paper")?;
     let result = (|| {
         let mesh = mesh.display().to_string();
-        let (mut s, last) = repeat_empiq(
+        let (mut s, last, file) = repeat_decompose(
             &dir,
             &[
                 "decompose",
@@ -403,10 +417,9 @@ pub fn cli_preset_paper(runs: usize) -> Result<Sample> {
                 "paper",
                 "--json",
             ],
+            "paper.emq",
             runs,
         )?;
-        let file = emq::read_emq(dir.join("paper.emq"))?;
-        emq_figures(&mut s, &file);
         let summary: Value = serde_json::from_str(&last.stdout)?;
         let param_seconds = summary["parametrization"]["seconds"]
             .as_f64()
