@@ -217,8 +217,7 @@ pub struct CoarseDomain {
     background: Vec<u32>,
     /// The cells: the vertices outside the background, grouped by the background
     /// vertex nearest them on the mesh (breadth-first), each group in the order the
-    /// search reached it; `cell_starts[k]..cell_starts[k + 1]` is background vertex
-    /// k's group.
+    /// search reached it ([`Cells`]).
     cells: Cells,
     /// The spacing d of the background, in mesh edges.
     spacing: usize,
@@ -790,7 +789,10 @@ impl Walk {
     /// Why: the hull of points on a sphere was Delaunay in every fit measured (its
     /// triangles' circumcircles are empty on the sphere), and building the general
     /// intrinsic triangulation to find no flip cost more than the rest of the
-    /// assembly.
+    /// assembly. The rows are built here from the edges rather than by
+    /// `empiq_mesh::laplacian::laplacian_from_pairs` from every half-edge (the same
+    /// sums): that one, with its conversion from sprs, made the envelopes of
+    /// turbineblade ×2 about 10% slower.
     ///
     /// [`IntrinsicDelaunay`]: empiq_mesh::intrinsic::IntrinsicDelaunay
     fn delaunay_operators(
