@@ -397,6 +397,9 @@ pub struct CoarseBiharmonic {
     domain: Arc<CoarseDomain>,
     /// Per vertex: its index in the current subset, or u32::MAX.
     local: Vec<u32>,
+    /// The same per cell slot ([`Cells::vertices`]), so that the walks read it in
+    /// their own order.
+    slot_local: Vec<u32>,
     /// Neighbour-averaging steps after each interpolation.
     smoothing: usize,
 }
@@ -407,6 +410,7 @@ impl CoarseBiharmonic {
         let n = domain.sphere.len();
         Self {
             local: vec![u32::MAX; n],
+            slot_local: vec![u32::MAX; domain.cells.vertices.len()],
             smoothing: domain.smoothing_steps(),
             domain,
         }
@@ -524,12 +528,19 @@ impl Envelope for CoarseBiharmonic {
         require_constraints(vertices)?;
         let domain = &*self.domain;
         let subset = union_of_ascending(&domain.background, vertices);
+        let slot = &domain.cells.slot;
         for (k, &v) in subset.iter().enumerate() {
             self.local[v as usize] = k as u32;
+            if slot[v as usize] != u32::MAX {
+                self.slot_local[slot[v as usize] as usize] = k as u32;
+            }
         }
         let result = self.fit_on(&subset, vertices, values, out);
         for &v in &subset {
             self.local[v as usize] = u32::MAX;
+            if slot[v as usize] != u32::MAX {
+                self.slot_local[slot[v as usize] as usize] = u32::MAX;
+            }
         }
         result?;
         check_range(out, values)?;
@@ -548,7 +559,7 @@ impl CoarseBiharmonic {
         out: &mut [f64],
     ) -> Result<(), EmdError> {
         let domain = &*self.domain;
-        let local = &self.local;
+        let (local, slot_local) = (&self.local, &self.slot_local);
         let failed = |detail: String| EmdError::SolverFailed {
             envelope: EnvelopeKind::Biharmonic,
             detail: format!("coarse domain: {detail}"),
@@ -600,8 +611,7 @@ impl CoarseBiharmonic {
                 let mut at = walk.incident[local[domain.background[k] as usize] as usize];
                 let range = cells.starts[k] as usize..cells.starts[k + 1] as usize;
                 for i in range {
-                    let v = cells.vertices[i] as usize;
-                    let own = local[v];
+                    let own = slot_local[i];
                     if own != u32::MAX {
                         slice[i - offset] = coarse[own as usize];
                         at = walk.incident[own as usize];
@@ -609,7 +619,7 @@ impl CoarseBiharmonic {
                     }
                     let p = cells.positions[i];
                     let Some((t, weights)) = walk.locate(p, at) else {
-                        lost.fetch_min(v, Ordering::Relaxed);
+                        lost.fetch_min(cells.vertices[i] as usize, Ordering::Relaxed);
                         return;
                     };
                     at = t;
