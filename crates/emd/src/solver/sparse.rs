@@ -191,37 +191,39 @@ impl Csr {
         debug_assert_eq!(self.n_cols, b.n_rows());
         let n = self.n_rows();
         let width = b.n_cols;
+        // Each row is summed on its own, so the blocks and the work space a task
+        // reuses across them (one per rayon split, not one per block) change no bits.
         let blocks: Vec<(Vec<usize>, Vec<u32>, Vec<f64>)> = (0..n.div_ceil(ROWS_PER_TASK))
             .into_par_iter()
-            .map(|block| {
-                let mut dense = vec![0.0; width];
-                let mut marker = vec![u32::MAX; width];
-                let mut touched: Vec<u32> = Vec::new();
-                let (mut lens, mut cols, mut vals) = (Vec::new(), Vec::new(), Vec::new());
-                for i in block * ROWS_PER_TASK..((block + 1) * ROWS_PER_TASK).min(n) {
-                    touched.clear();
-                    let (ks, aik) = self.row(i);
-                    for (&k, &a) in ks.iter().zip(aik) {
-                        let s = scale.map_or(a, |s| a * s[k as usize]);
-                        let (js, bkj) = b.row(k as usize);
-                        for (&j, &bv) in js.iter().zip(bkj) {
-                            if marker[j as usize] != i as u32 {
-                                marker[j as usize] = i as u32;
-                                dense[j as usize] = 0.0;
-                                touched.push(j);
+            .map_init(
+                || (vec![0.0; width], vec![u32::MAX; width], Vec::new()),
+                |(dense, marker, touched): &mut (Vec<f64>, Vec<u32>, Vec<u32>), block| {
+                    let (mut lens, mut cols, mut vals) = (Vec::new(), Vec::new(), Vec::new());
+                    for i in block * ROWS_PER_TASK..((block + 1) * ROWS_PER_TASK).min(n) {
+                        touched.clear();
+                        let (ks, aik) = self.row(i);
+                        for (&k, &a) in ks.iter().zip(aik) {
+                            let s = scale.map_or(a, |s| a * s[k as usize]);
+                            let (js, bkj) = b.row(k as usize);
+                            for (&j, &bv) in js.iter().zip(bkj) {
+                                if marker[j as usize] != i as u32 {
+                                    marker[j as usize] = i as u32;
+                                    dense[j as usize] = 0.0;
+                                    touched.push(j);
+                                }
+                                dense[j as usize] += s * bv;
                             }
-                            dense[j as usize] += s * bv;
                         }
+                        touched.sort_unstable();
+                        for &j in touched.iter() {
+                            cols.push(j);
+                            vals.push(dense[j as usize]);
+                        }
+                        lens.push(touched.len());
                     }
-                    touched.sort_unstable();
-                    for &j in &touched {
-                        cols.push(j);
-                        vals.push(dense[j as usize]);
-                    }
-                    lens.push(touched.len());
-                }
-                (lens, cols, vals)
-            })
+                    (lens, cols, vals)
+                },
+            )
             .collect();
         let total: usize = blocks.iter().map(|b| b.1.len()).sum();
         let mut offsets = Vec::with_capacity(n + 1);
