@@ -67,21 +67,23 @@ fn info_json_is_one_object_with_the_topology() {
 
 #[test]
 fn a_reader_that_closes_the_pipe_ends_the_output_quietly() {
-    // `empiq info x.emq | head -1`: the reader is gone before the first line.
+    // `empiq info x.emq | head -1`: the reader is gone before the first line. Its
+    // end of the pipe is closed before the process starts, so no write can
+    // slip into the pipe's buffer first.
     let golden = root().join("tests/golden/emq-v1.0-radius.emq");
     for args in [
         vec!["info", golden.to_str().unwrap()],
         vec!["info", golden.to_str().unwrap(), "--json"],
         vec!["check", &data("planet-small.obj")],
     ] {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_empiq"))
+        let (reader, writer) = std::io::pipe().unwrap();
+        drop(reader);
+        let out = Command::new(env!("CARGO_BIN_EXE_empiq"))
             .args(&args)
-            .stdout(std::process::Stdio::piped())
+            .stdout(writer)
             .stderr(std::process::Stdio::piped())
-            .spawn()
+            .output()
             .unwrap();
-        drop(child.stdout.take());
-        let out = child.wait_with_output().unwrap();
         assert_eq!(out.status.code(), Some(141), "{args:?}: {}", stderr(&out));
         assert!(stderr(&out).is_empty(), "{args:?}: {}", stderr(&out));
     }
