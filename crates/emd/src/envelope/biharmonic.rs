@@ -42,6 +42,7 @@ use empiq_mesh::intrinsic::IntrinsicDelaunay;
 use faer::Par;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
 };
@@ -119,8 +120,18 @@ impl BiharmonicOperator {
         Self::from_matrix(system.q, domain)
     }
 
-    /// Analyses an assembled Q (see [`BiharmonicSystem`]).
+    /// Analyses an assembled Q (see [`BiharmonicSystem`]) in its AMD order.
     pub(crate) fn from_matrix(q: Csr, domain: &'static str) -> Result<Self, EmdError> {
+        Self::from_matrix_in_order(q, domain, None)
+    }
+
+    /// Analyses an assembled Q, eliminating its rows in `order` (row `order[k]`
+    /// k-th), or in its AMD order when `None`.
+    pub(crate) fn from_matrix_in_order(
+        q: Csr,
+        domain: &'static str,
+        order: Option<&[u32]>,
+    ) -> Result<Self, EmdError> {
         let n = q.n_rows();
         let degenerate = |index: usize, detail: String| EmdError::DegenerateOperator {
             domain,
@@ -158,10 +169,23 @@ impl BiharmonicOperator {
             })?);
         }
         let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
+        let inverse = order.map(|forward| {
+            let mut inverse = vec![0u32; n];
+            for (k, &i) in forward.iter().enumerate() {
+                inverse[i as usize] = k as u32;
+            }
+            inverse
+        });
+        let ordering = match (order, &inverse) {
+            (Some(forward), Some(inverse)) => {
+                SymmetricOrdering::Custom(PermRef::new_checked(forward, inverse, n))
+            }
+            _ => SymmetricOrdering::Amd,
+        };
         let symbolic = factorize_symbolic_cholesky(
             pattern,
             Side::Lower,
-            SymmetricOrdering::Amd,
+            ordering,
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| EmdError::SolverFailed {
@@ -196,6 +220,14 @@ impl BiharmonicOperator {
     /// Nonzeros of the lower triangle of Q (the factorised pattern).
     pub fn pattern_nnz(&self) -> usize {
         self.row_idx.len()
+    }
+
+    /// The elimination order of the analysis: row `order[k]` is eliminated k-th.
+    pub(crate) fn elimination_order(&self) -> Vec<u32> {
+        match self.symbolic.perm() {
+            Some(perm) => perm.arrays().0.to_vec(),
+            None => (0..self.n as u32).collect(),
+        }
     }
 
     /// Nonzeros of the Cholesky factor.
@@ -253,6 +285,19 @@ impl BiharmonicOperator {
 
     /// The Cholesky factor of the lower pattern with the given entry values.
     fn numeric_factor(&self, values: &[f64], par: Par) -> Result<Vec<f64>, String> {
+        let mut factor = Vec::new();
+        self.numeric_factor_into(values, par, &mut factor)?;
+        Ok(factor)
+    }
+
+    /// The same, written into `factor` (resized; reusing its storage saves
+    /// page-faulting a fresh one).
+    fn numeric_factor_into(
+        &self,
+        values: &[f64],
+        par: Par,
+        factor: &mut Vec<f64>,
+    ) -> Result<(), String> {
         let pattern = SymbolicSparseColMatRef::new_checked(
             self.n,
             self.n,
@@ -260,14 +305,15 @@ impl BiharmonicOperator {
             None,
             &self.row_idx,
         );
-        let mut factor = vec![0.0; self.symbolic.len_val()];
+        factor.clear();
+        factor.resize(self.symbolic.len_val(), 0.0);
         let mut mem = MemBuffer::new(
             self.symbolic
                 .factorize_numeric_llt_scratch::<f64>(par, Default::default()),
         );
         self.symbolic
             .factorize_numeric_llt(
-                &mut factor,
+                factor,
                 SparseColMatRef::new(pattern, values),
                 Side::Lower,
                 LltRegularization::default(),
@@ -276,20 +322,24 @@ impl BiharmonicOperator {
                 Default::default(),
             )
             .map_err(|e| format!("{e:?}"))?;
-        Ok(factor)
+        Ok(())
     }
 
     /// Solves Q x = b in place, sequentially, for a Q that is itself positive
-    /// definite: a system whose constraints the caller has already eliminated.
-    pub(crate) fn solve_definite(&self, b: &mut [f64]) -> Result<(), EmdError> {
+    /// definite: a system whose constraints the caller has already eliminated. The
+    /// factor is written into `factor`'s storage.
+    pub(crate) fn solve_definite(
+        &self,
+        b: &mut [f64],
+        factor: &mut Vec<f64>,
+    ) -> Result<(), EmdError> {
         let par = Par::Seq;
-        let factor =
-            self.numeric_factor(&self.entry_q, par)
-                .map_err(|e| EmdError::SolverFailed {
-                    envelope: EnvelopeKind::Biharmonic,
-                    detail: format!("Cholesky of the reduced operator: {e}"),
-                })?;
-        let llt = faer::sparse::linalg::cholesky::LltRef::new(&self.symbolic, &factor);
+        self.numeric_factor_into(&self.entry_q, par, factor)
+            .map_err(|e| EmdError::SolverFailed {
+                envelope: EnvelopeKind::Biharmonic,
+                detail: format!("Cholesky of the reduced operator: {e}"),
+            })?;
+        let llt = faer::sparse::linalg::cholesky::LltRef::new(&self.symbolic, factor);
         let mut mem = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, par));
         llt.solve_in_place_with_conj(
             Conj::No,

@@ -78,6 +78,15 @@ pub const BACKGROUND: usize = 50_000;
 /// scale needed).
 pub const SMOOTHING_PER_SPACING: usize = 0;
 
+/// A fit with at most 1/`ORDER_REUSE_SHARE` as many extrema as background vertices
+/// eliminates its free vertices in the background's own order instead of a fresh
+/// AMD order. Why: its extrema change the background's system only near them, and
+/// the analysis (ordering and symbolic factorisation) was a third of such a fit's
+/// solve. On turbineblade ×2 with noise (37.5k background vertices) the reused order
+/// saved 35–65 ms per fit up to 11k extrema, broke even near 20k (its fill grows
+/// with the extrema) and lost beyond (docs/decisions/024).
+const ORDER_REUSE_SHARE: usize = 3;
+
 /// What errors call the subset's triangulation.
 const DOMAIN: &str = "coarse sphere";
 
@@ -221,6 +230,10 @@ pub struct CoarseDomain {
     cells: Cells,
     /// The spacing d of the background, in mesh edges.
     spacing: usize,
+    /// Per background vertex, its place in the elimination order of the
+    /// background's own biharmonic system (`None` if that system could not be
+    /// built: every fit then orders its own).
+    background_rank: Option<Vec<u32>>,
     /// The mesh's 1-rings in compressed rows (starts, neighbours).
     ring_starts: Vec<u32>,
     rings: Vec<u32>,
@@ -248,7 +261,9 @@ impl CoarseDomain {
         let (chosen, spacing) = spread_subset(mesh, background);
         let cells = Cells::new(mesh, sphere, &chosen);
         let (starts, rings) = mesh.adjacency();
+        let background_rank = background_elimination_rank(sphere, &chosen, laplacian);
         Self {
+            background_rank,
             ring_starts: starts.to_vec(),
             rings: rings.to_vec(),
             sphere: sphere.to_vec(),
@@ -312,6 +327,49 @@ fn spread_subset(mesh: &SurfaceMesh, target: usize) -> (Vec<u32>, usize) {
         }
     }
     (chosen, d)
+}
+
+/// The Laplacian and lumped mass of a subset's triangulation: the hull shortcut
+/// when it holds, else the general assembly of the options' kind.
+fn subset_operators(
+    points: &[Vec3],
+    mesh: &SphericalTriangulation,
+    walk: &Walk,
+    laplacian: LaplacianKind,
+) -> Result<(Csr, Vec<f64>), EmdError> {
+    let triangles = &mesh.triangles;
+    match laplacian {
+        LaplacianKind::IntrinsicDelaunay => walk.delaunay_operators(points, triangles),
+        LaplacianKind::Cotangent => None,
+    }
+    .map_or_else(
+        || BiharmonicSystem::checked_laplacian(points, triangles, laplacian, DOMAIN),
+        |(l, mass)| Ok((checked_operators(points.len(), l, &mass, DOMAIN)?, mass)),
+    )
+}
+
+/// Per background vertex, its place in the AMD order of the biharmonic system of
+/// the background alone; `None` when that system cannot be built (the fits then
+/// report why).
+fn background_elimination_rank(
+    sphere: &[Vec3],
+    background: &[u32],
+    laplacian: LaplacianKind,
+) -> Option<Vec<u32>> {
+    let points: Vec<Vec3> = background.iter().map(|&v| sphere[v as usize]).collect();
+    let mesh = spherical_delaunay(&points).ok()?;
+    let walk = Walk::new(&points, &mesh).ok()?;
+    let (l, mass) = subset_operators(&points, &mesh, &walk, laplacian).ok()?;
+    let every: Vec<u32> = (0..points.len() as u32).collect();
+    let q = free_rows(&l, &mass, &every);
+    let order = BiharmonicOperator::from_matrix(q, DOMAIN)
+        .ok()?
+        .elimination_order();
+    let mut rank = vec![0u32; points.len()];
+    for (k, &i) in order.iter().enumerate() {
+        rank[i as usize] = k as u32;
+    }
+    Some(rank)
 }
 
 /// The vertices outside the background in cells (see [`CoarseDomain`]), with their
@@ -402,6 +460,19 @@ pub struct CoarseBiharmonic {
     slot_local: Vec<u32>,
     /// Neighbour-averaging steps after each interpolation.
     smoothing: usize,
+    /// Buffers kept from one fit to the next.
+    scratch: FitScratch,
+}
+
+/// A fit's largest buffers, kept by its engine: allocating them afresh each fit
+/// page-faulted them in again (about 20 ms per fit for the 36 MB Cholesky factor
+/// of a background of 37.5k vertices).
+#[derive(Default)]
+struct FitScratch {
+    /// The Cholesky factor's values.
+    factor: Vec<f64>,
+    /// The interpolated values in cell order.
+    ordered: Vec<f64>,
 }
 
 impl CoarseBiharmonic {
@@ -412,6 +483,7 @@ impl CoarseBiharmonic {
             local: vec![u32::MAX; n],
             slot_local: vec![u32::MAX; domain.cells.vertices.len()],
             smoothing: domain.smoothing_steps(),
+            scratch: FitScratch::default(),
             domain,
         }
     }
@@ -424,14 +496,31 @@ impl CoarseBiharmonic {
     }
 }
 
+/// Rows `rows` of Q = Lᵀ M⁻¹ L, each computed as in the full product. L is
+/// symmetric to the bit (each weight is one sum, stored in both rows), so Lᵀ's rows
+/// are L's.
+fn free_rows(l: &Csr, mass: &[f64], rows: &[u32]) -> Csr {
+    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+    let lt_rows = Csr::from_rows(rows.len(), mass.len(), 8 * rows.len(), |k, entries| {
+        let (cols, vals) = l.row(rows[k] as usize);
+        entries.extend(cols.iter().copied().zip(vals.iter().copied()));
+    });
+    lt_rows.multiply_scaled(Some(&inverse_mass), l)
+}
+
 /// The biharmonic minimiser on the subset's triangulation with `values` at the
 /// subset indices `constraints` (ascending): Q_FF f_F = −Q_FC z, factored directly
 /// (F, the free subset vertices, are about the background's size whatever the
-/// number of constraints).
+/// number of constraints) into `factor`'s storage. With `rank` (per subset index,
+/// its place in the background's elimination order; every free vertex is a
+/// background vertex) the free vertices are eliminated in that order, else in
+/// Q_FF's own AMD order.
 fn solve_on_subset(
     (l, mass): (&Csr, &[f64]),
     constraints: &[u32],
     values: &[f64],
+    rank: Option<&[u32]>,
+    factor: &mut Vec<f64>,
 ) -> Result<Vec<f64>, EmdError> {
     let m = mass.len();
     let mut field = vec![0.0; m];
@@ -449,15 +538,7 @@ fn solve_on_subset(
     for (k, &i) in free.iter().enumerate() {
         free_index[i as usize] = k as u32;
     }
-    // Only the free rows of Q = Lᵀ M⁻¹ L, each computed as in the full product. L is
-    // symmetric to the bit (each weight is one sum, stored in both rows), so Lᵀ's
-    // rows are L's.
-    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-    let lt_free = Csr::from_rows(free.len(), m, 8 * free.len(), |k, entries| {
-        let (cols, vals) = l.row(free[k] as usize);
-        entries.extend(cols.iter().copied().zip(vals.iter().copied()));
-    });
-    let q_free = lt_free.multiply_scaled(Some(&inverse_mass), l);
+    let q_free = free_rows(l, mass, &free);
     let mut rhs = vec![0.0; free.len()];
     let reduced = Csr::from_rows(free.len(), free.len(), 30 * free.len(), |k, entries| {
         let (cols, vals) = q_free.row(k);
@@ -468,7 +549,14 @@ fn solve_on_subset(
             }
         }
     });
-    BiharmonicOperator::from_matrix(reduced, DOMAIN)?.solve_definite(&mut rhs)?;
+    // The ranks are distinct, so the order does not depend on the sort.
+    let order = rank.map(|rank| {
+        let mut order: Vec<u32> = (0..free.len() as u32).collect();
+        order.sort_unstable_by_key(|&k| rank[free[k as usize] as usize]);
+        order
+    });
+    BiharmonicOperator::from_matrix_in_order(reduced, DOMAIN, order.as_deref())?
+        .solve_definite(&mut rhs, factor)?;
     for (&i, &f) in free.iter().zip(&rhs) {
         field[i as usize] = f;
     }
@@ -535,7 +623,9 @@ impl Envelope for CoarseBiharmonic {
                 self.slot_local[slot[v as usize] as usize] = k as u32;
             }
         }
-        let result = self.fit_on(&subset, vertices, values, out);
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let result = self.fit_on(&subset, vertices, values, out, &mut scratch);
+        self.scratch = scratch;
         for &v in &subset {
             self.local[v as usize] = u32::MAX;
             if slot[v as usize] != u32::MAX {
@@ -557,6 +647,7 @@ impl CoarseBiharmonic {
         vertices: &[u32],
         values: &[f64],
         out: &mut [f64],
+        scratch: &mut FitScratch,
     ) -> Result<(), EmdError> {
         let domain = &*self.domain;
         let (local, slot_local) = (&self.local, &self.slot_local);
@@ -576,16 +667,24 @@ impl CoarseBiharmonic {
             )));
         }
         let walk = Walk::new(&points, &mesh).map_err(failed)?;
-        let (l, mass) = match domain.laplacian {
-            LaplacianKind::IntrinsicDelaunay => walk.delaunay_operators(&points, triangles),
-            LaplacianKind::Cotangent => None,
-        }
-        .map_or_else(
-            || BiharmonicSystem::checked_laplacian(&points, triangles, domain.laplacian, DOMAIN),
-            |(l, mass)| Ok((checked_operators(points.len(), l, &mass, DOMAIN)?, mass)),
-        )?;
+        let (l, mass) = subset_operators(&points, &mesh, &walk, domain.laplacian)?;
         let constraints: Vec<u32> = vertices.iter().map(|&v| local[v as usize]).collect();
-        let coarse = solve_on_subset((&l, &mass), &constraints, values)?;
+        let rank = (domain.background_rank.as_ref())
+            .filter(|_| constraints.len() * ORDER_REUSE_SHARE <= domain.background.len())
+            .map(|rank| {
+                let mut by_subset = vec![u32::MAX; subset.len()];
+                for (&v, &r) in domain.background.iter().zip(rank) {
+                    by_subset[local[v as usize] as usize] = r;
+                }
+                by_subset
+            });
+        let coarse = solve_on_subset(
+            (&l, &mass),
+            &constraints,
+            values,
+            rank.as_deref(),
+            &mut scratch.factor,
+        )?;
         let gradient = vertex_gradients(&points, triangles, &coarse);
         // Per subset point, what the blend reads of each corner, in one record.
         let corner: Vec<(Vec3, f64, Vec3)> = (points.iter().zip(&coarse).zip(&gradient))
@@ -595,7 +694,9 @@ impl CoarseBiharmonic {
         // (a subset vertex restarts it from its own triangle): the result depends
         // on the cells only, not on the thread count.
         let cells = &domain.cells;
-        let mut ordered = vec![0.0; cells.vertices.len()];
+        let ordered = &mut scratch.ordered;
+        ordered.clear();
+        ordered.resize(cells.vertices.len(), 0.0);
         let mut slices = Vec::with_capacity(cells.blocks.len());
         let mut rest = &mut ordered[..];
         for block in &cells.blocks {
@@ -1092,6 +1193,56 @@ mod tests {
         let difference = relative_l2_difference(&f, &e);
         assert!(difference <= BOUND_IN_TEST, "{difference:e}");
         assert!(difference > 0.0, "a subset this small cannot be exact");
+    }
+
+    #[test]
+    fn a_fit_with_few_extrema_solves_in_the_backgrounds_order_with_about_its_own_fill() {
+        // Level 5: 14 maxima against 2,562 background vertices (a factor of 0.32 M
+        // non-zeros either way, 4.3 M in vertex order).
+        let (mesh, maxima, values) = problem(5);
+        let domain = CoarseDomain::new(&mesh, mesh.positions(), LaplacianKind::default(), 2500);
+        let background = &domain.background;
+        assert!(maxima.len() * ORDER_REUSE_SHARE <= background.len());
+        let rank = domain.background_rank.as_ref().unwrap();
+        let subset = union_of_ascending(background, &maxima);
+        let at = |v: u32| subset.binary_search(&v).unwrap();
+        let points: Vec<Vec3> = subset
+            .iter()
+            .map(|&v| mesh.positions()[v as usize])
+            .collect();
+        let hull = spherical_delaunay(&points).unwrap();
+        let walk = Walk::new(&points, &hull).unwrap();
+        let operators = subset_operators(&points, &hull, &walk, LaplacianKind::default()).unwrap();
+        let constraints: Vec<u32> = maxima.iter().map(|&v| at(v) as u32).collect();
+        // Per subset index: a background vertex's place in an order (else none).
+        let by_subset = |place: &dyn Fn(usize) -> u32| {
+            let mut ranks = vec![u32::MAX; subset.len()];
+            for (k, &v) in background.iter().enumerate() {
+                ranks[at(v)] = place(k);
+            }
+            ranks
+        };
+        let solve = |ranks: Option<&[u32]>| {
+            let mut factor = Vec::new();
+            let field = solve_on_subset(
+                (&operators.0, &operators.1),
+                &constraints,
+                &values,
+                ranks,
+                &mut factor,
+            )
+            .unwrap();
+            (field, factor.len())
+        };
+        let (own, own_fill) = solve(None);
+        let (reused, reused_fill) = solve(Some(&by_subset(&|k| rank[k])));
+        let (_, natural_fill) = solve(Some(&by_subset(&|k| k as u32)));
+        assert!(relative_l2_difference(&reused, &own) < 1e-12);
+        assert!(
+            (reused_fill as f64) < 1.2 * own_fill as f64 && reused_fill < natural_fill,
+            "factor non-zeros: {reused_fill} in the background's order, {own_fill} in \
+             the fit's own, {natural_fill} in vertex order"
+        );
     }
 
     #[test]
