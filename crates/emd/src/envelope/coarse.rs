@@ -360,8 +360,8 @@ fn background_elimination_rank(
     let mesh = spherical_delaunay(&points).ok()?;
     let walk = Walk::new(&points, &mesh).ok()?;
     let (l, mass) = subset_operators(&points, &mesh, &walk, laplacian).ok()?;
-    let every: Vec<u32> = (0..points.len() as u32).collect();
-    let q = free_rows(&l, &mass, &every);
+    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+    let q = l.multiply_scaled(Some(&inverse_mass), &l);
     let order = BiharmonicOperator::from_matrix(q, DOMAIN)
         .ok()?
         .elimination_order();
@@ -496,18 +496,6 @@ impl CoarseBiharmonic {
     }
 }
 
-/// Rows `rows` of Q = Lᵀ M⁻¹ L, each computed as in the full product. L is
-/// symmetric to the bit (each weight is one sum, stored in both rows), so Lᵀ's rows
-/// are L's.
-fn free_rows(l: &Csr, mass: &[f64], rows: &[u32]) -> Csr {
-    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
-    let lt_rows = Csr::from_rows(rows.len(), mass.len(), 8 * rows.len(), |k, entries| {
-        let (cols, vals) = l.row(rows[k] as usize);
-        entries.extend(cols.iter().copied().zip(vals.iter().copied()));
-    });
-    lt_rows.multiply_scaled(Some(&inverse_mass), l)
-}
-
 /// The biharmonic minimiser on the subset's triangulation with `values` at the
 /// subset indices `constraints` (ascending): Q_FF f_F = −Q_FC z, factored directly
 /// (F, the free subset vertices, are about the background's size whatever the
@@ -538,17 +526,10 @@ fn solve_on_subset(
     for (k, &i) in free.iter().enumerate() {
         free_index[i as usize] = k as u32;
     }
-    let q_free = free_rows(l, mass, &free);
-    let mut rhs = vec![0.0; free.len()];
-    let reduced = Csr::from_rows(free.len(), free.len(), 30 * free.len(), |k, entries| {
-        let (cols, vals) = q_free.row(k);
-        for (&j, &v) in cols.iter().zip(vals) {
-            match free_index[j as usize] {
-                u32::MAX => rhs[k] -= v * field[j as usize],
-                f => entries.push((f, v)),
-            }
-        }
-    });
+    // Q's free rows, each computed as in the full product. L is symmetric to the
+    // bit (each weight is one sum, stored in both rows), so Lᵀ's rows are L's.
+    let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+    let (reduced, mut rhs) = l.reduced_product_rows(&inverse_mass, l, &free, &free_index, &field);
     // The ranks are distinct, so the order does not depend on the sort.
     let order = rank.map(|rank| {
         let mut order: Vec<u32> = (0..free.len() as u32).collect();

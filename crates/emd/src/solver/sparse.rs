@@ -189,60 +189,139 @@ impl Csr {
     /// touched entry (no numeric dropping, so patterns are stable across values).
     pub(crate) fn multiply_scaled(&self, scale: Option<&[f64]>, b: &Csr) -> Csr {
         debug_assert_eq!(self.n_cols, b.n_rows());
-        let n = self.n_rows();
+        let rows: Vec<u32> = (0..self.n_rows() as u32).collect();
+        self.product_rows(scale, b, &rows, |row, _, cols, vals| {
+            cols.extend_from_slice(row.columns());
+            vals.extend(row.columns().iter().map(|&j| row.dense[j as usize]));
+        })
+        .0
+    }
+
+    /// Rows `rows` of A · diag(scale) · B with their columns renumbered by
+    /// `columns`, which numbers the kept columns in increasing order; a column it
+    /// maps to `u32::MAX` goes to the right-hand side instead, as −entry ×
+    /// `known[j]`, summed in column order. That is the system of a quadratic form
+    /// over its free values, the `known` ones fixed. Each entry is summed as in
+    /// [`Csr::multiply_scaled`], so the same bits.
+    pub(crate) fn reduced_product_rows(
+        &self,
+        scale: &[f64],
+        b: &Csr,
+        rows: &[u32],
+        columns: &[u32],
+        known: &[f64],
+    ) -> (Csr, Vec<f64>) {
+        let (mut matrix, rhs) = self.product_rows(Some(scale), b, rows, |row, rhs, cols, vals| {
+            for &j in row.columns() {
+                let v = row.dense[j as usize];
+                match columns[j as usize] {
+                    u32::MAX => *rhs -= v * known[j as usize],
+                    f => {
+                        cols.push(f);
+                        vals.push(v);
+                    }
+                }
+            }
+        });
+        matrix.n_cols = columns.iter().filter(|&&c| c != u32::MAX).count();
+        (matrix, rhs)
+    }
+
+    /// Rows `rows` of A · diag(scale) · B, each handed to `emit` with its
+    /// right-hand side entry (starting at 0) and the output columns and values to
+    /// append to, in column order; the output has `b`'s width unless `emit`
+    /// renumbers. Each row is summed on its own, so the blocks and the work space a
+    /// task reuses across them (one per rayon split, not one per block) change no
+    /// bits.
+    fn product_rows(
+        &self,
+        scale: Option<&[f64]>,
+        b: &Csr,
+        rows: &[u32],
+        emit: impl Fn(&RowWork, &mut f64, &mut Vec<u32>, &mut Vec<f64>) + Sync,
+    ) -> (Csr, Vec<f64>) {
         let width = b.n_cols;
-        // Each row is summed on its own, so the blocks and the work space a task
-        // reuses across them (one per rayon split, not one per block) change no bits.
-        let blocks: Vec<(Vec<usize>, Vec<u32>, Vec<f64>)> = (0..n.div_ceil(ROWS_PER_TASK))
+        type Block = (Vec<usize>, Vec<u32>, Vec<f64>, Vec<f64>);
+        let blocks: Vec<Block> = (0..rows.len().div_ceil(ROWS_PER_TASK))
             .into_par_iter()
             .map_init(
-                || (vec![0.0; width], vec![u32::MAX; width], Vec::new()),
-                |(dense, marker, touched): &mut (Vec<f64>, Vec<u32>, Vec<u32>), block| {
+                || RowWork {
+                    dense: vec![0.0; width],
+                    marker: vec![u32::MAX; width],
+                    touched: Vec::new(),
+                },
+                |work, block| {
+                    let chunk =
+                        &rows[block * ROWS_PER_TASK..((block + 1) * ROWS_PER_TASK).min(rows.len())];
                     let (mut lens, mut cols, mut vals) = (Vec::new(), Vec::new(), Vec::new());
-                    for i in block * ROWS_PER_TASK..((block + 1) * ROWS_PER_TASK).min(n) {
-                        touched.clear();
-                        let (ks, aik) = self.row(i);
-                        for (&k, &a) in ks.iter().zip(aik) {
-                            let s = scale.map_or(a, |s| a * s[k as usize]);
-                            let (js, bkj) = b.row(k as usize);
-                            for (&j, &bv) in js.iter().zip(bkj) {
-                                if marker[j as usize] != i as u32 {
-                                    marker[j as usize] = i as u32;
-                                    dense[j as usize] = 0.0;
-                                    touched.push(j);
-                                }
-                                dense[j as usize] += s * bv;
-                            }
-                        }
-                        touched.sort_unstable();
-                        for &j in touched.iter() {
-                            cols.push(j);
-                            vals.push(dense[j as usize]);
-                        }
-                        lens.push(touched.len());
+                    let mut rhs = vec![0.0; chunk.len()];
+                    for (&i, r) in chunk.iter().zip(&mut rhs) {
+                        work.sum_row(self, i, scale, b);
+                        let before = cols.len();
+                        emit(work, r, &mut cols, &mut vals);
+                        lens.push(cols.len() - before);
                     }
-                    (lens, cols, vals)
+                    (lens, cols, vals, rhs)
                 },
             )
             .collect();
         let total: usize = blocks.iter().map(|b| b.1.len()).sum();
-        let mut offsets = Vec::with_capacity(n + 1);
+        let mut offsets = Vec::with_capacity(rows.len() + 1);
         offsets.push(0);
         let mut cols = Vec::with_capacity(total);
         let mut vals = Vec::with_capacity(total);
-        for (lens, c, v) in blocks {
+        let mut rhs = Vec::with_capacity(rows.len());
+        for (lens, c, v, r) in blocks {
             for len in lens {
                 offsets.push(offsets.last().unwrap() + len);
             }
             cols.extend(c);
             vals.extend(v);
+            rhs.extend(r);
         }
-        Csr {
+        let matrix = Csr {
             n_cols: width,
             offsets,
             cols,
             vals,
+        };
+        (matrix, rhs)
+    }
+}
+
+/// A dense work space for one product row at a time.
+struct RowWork {
+    dense: Vec<f64>,
+    /// Per column, the row that last touched it.
+    marker: Vec<u32>,
+    /// The columns the current row touched, sorted once it is summed.
+    touched: Vec<u32>,
+}
+
+impl RowWork {
+    /// Sums row i of A · diag(scale) · B into `dense` over `touched`, in A's then
+    /// B's column order.
+    fn sum_row(&mut self, a: &Csr, i: u32, scale: Option<&[f64]>, b: &Csr) {
+        self.touched.clear();
+        let (ks, aik) = a.row(i as usize);
+        for (&k, &v) in ks.iter().zip(aik) {
+            let s = scale.map_or(v, |s| v * s[k as usize]);
+            let (js, bkj) = b.row(k as usize);
+            for (&j, &bv) in js.iter().zip(bkj) {
+                if self.marker[j as usize] != i {
+                    self.marker[j as usize] = i;
+                    self.dense[j as usize] = 0.0;
+                    self.touched.push(j);
+                }
+                self.dense[j as usize] += s * bv;
+            }
         }
+        self.touched.sort_unstable();
+    }
+
+    /// The current row's columns, sorted.
+    fn columns(&self) -> &[u32] {
+        &self.touched
     }
 }
 
@@ -324,6 +403,34 @@ mod tests {
                 let want = full_row[j as usize];
                 assert!((value - want).abs() < 1e-12, "({i},{j})");
             }
+        }
+    }
+
+    #[test]
+    fn reduced_rows_are_the_full_products_free_block_and_its_right_hand_side() {
+        let a = example(6, 6, 5);
+        let b = example(6, 6, 6);
+        let scale = [0.5, 2.0, -1.0, 1.5, 3.0, 0.25];
+        let full = dense(&a.multiply_scaled(Some(&scale), &b));
+        // Columns 1 and 4 are known; rows 0, 2 and 5 are asked for.
+        let columns = [0, u32::MAX, 1, 2, u32::MAX, 3];
+        let known = [0.0, 7.0, 0.0, 0.0, -3.0, 0.0];
+        let rows = [0, 2, 5];
+        let (reduced, rhs) = a.reduced_product_rows(&scale, &b, &rows, &columns, &known);
+        assert_eq!((reduced.n_rows(), reduced.n_cols), (3, 4));
+        let got = dense(&reduced);
+        for (r, &i) in rows.iter().enumerate() {
+            for (j, &c) in columns.iter().enumerate() {
+                if c != u32::MAX {
+                    assert_eq!(got[r][c as usize].to_bits(), full[i as usize][j].to_bits());
+                }
+            }
+            let want = -(full[i as usize][1] * 7.0) - full[i as usize][4] * -3.0;
+            assert!(
+                (rhs[r] - want).abs() < 1e-12,
+                "row {i}: {} against {want}",
+                rhs[r]
+            );
         }
     }
 }
