@@ -169,18 +169,17 @@ impl BiharmonicOperator {
             })?);
         }
         let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
-        let inverse = order.map(|forward| {
-            let mut inverse = vec![0u32; n];
-            for (k, &i) in forward.iter().enumerate() {
-                inverse[i as usize] = k as u32;
+        let inverse;
+        let ordering = match order {
+            Some(forward) => {
+                let mut places = vec![0u32; n];
+                for (k, &i) in forward.iter().enumerate() {
+                    places[i as usize] = k as u32;
+                }
+                inverse = places;
+                SymmetricOrdering::Custom(PermRef::new_checked(forward, &inverse, n))
             }
-            inverse
-        });
-        let ordering = match (order, &inverse) {
-            (Some(forward), Some(inverse)) => {
-                SymmetricOrdering::Custom(PermRef::new_checked(forward, inverse, n))
-            }
-            _ => SymmetricOrdering::Amd,
+            None => SymmetricOrdering::Amd,
         };
         let symbolic = factorize_symbolic_cholesky(
             pattern,

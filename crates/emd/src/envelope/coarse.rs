@@ -230,10 +230,10 @@ pub struct CoarseDomain {
     cells: Cells,
     /// The spacing d of the background, in mesh edges.
     spacing: usize,
-    /// Per background vertex, its place in the elimination order of the
+    /// The background vertices (their indices) in the elimination order of the
     /// background's own biharmonic system (`None` if that system could not be
     /// built: every fit then orders its own).
-    background_rank: Option<Vec<u32>>,
+    background_order: Option<Vec<u32>>,
     /// The mesh's 1-rings in compressed rows (starts, neighbours).
     ring_starts: Vec<u32>,
     rings: Vec<u32>,
@@ -261,9 +261,9 @@ impl CoarseDomain {
         let (chosen, spacing) = spread_subset(mesh, background);
         let cells = Cells::new(mesh, sphere, &chosen);
         let (starts, rings) = mesh.adjacency();
-        let background_rank = background_elimination_rank(sphere, &chosen, laplacian);
+        let background_order = background_elimination_order(sphere, &chosen, laplacian);
         Self {
-            background_rank,
+            background_order,
             ring_starts: starts.to_vec(),
             rings: rings.to_vec(),
             sphere: sphere.to_vec(),
@@ -348,10 +348,10 @@ fn subset_operators(
     )
 }
 
-/// Per background vertex, its place in the AMD order of the biharmonic system of
-/// the background alone; `None` when that system cannot be built (the fits then
-/// report why).
-fn background_elimination_rank(
+/// The background vertices (their indices) in the AMD order of the biharmonic
+/// system of the background alone; `None` when that system cannot be built (the
+/// fits then report why).
+fn background_elimination_order(
     sphere: &[Vec3],
     background: &[u32],
     laplacian: LaplacianKind,
@@ -362,14 +362,11 @@ fn background_elimination_rank(
     let (l, mass) = subset_operators(&points, &mesh, &walk, laplacian).ok()?;
     let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
     let q = l.multiply_scaled(Some(&inverse_mass), &l);
-    let order = BiharmonicOperator::from_matrix(q, DOMAIN)
-        .ok()?
-        .elimination_order();
-    let mut rank = vec![0u32; points.len()];
-    for (k, &i) in order.iter().enumerate() {
-        rank[i as usize] = k as u32;
-    }
-    Some(rank)
+    Some(
+        BiharmonicOperator::from_matrix(q, DOMAIN)
+            .ok()?
+            .elimination_order(),
+    )
 }
 
 /// The vertices outside the background in cells (see [`CoarseDomain`]), with their
@@ -499,15 +496,14 @@ impl CoarseBiharmonic {
 /// The biharmonic minimiser on the subset's triangulation with `values` at the
 /// subset indices `constraints` (ascending): Q_FF f_F = −Q_FC z, factored directly
 /// (F, the free subset vertices, are about the background's size whatever the
-/// number of constraints) into `factor`'s storage. With `rank` (per subset index,
-/// its place in the background's elimination order; every free vertex is a
-/// background vertex) the free vertices are eliminated in that order, else in
-/// Q_FF's own AMD order.
+/// number of constraints) into `factor`'s storage. With `order` (subset indices,
+/// every free vertex among them) the free vertices are eliminated in that order,
+/// else in Q_FF's own AMD order.
 fn solve_on_subset(
     (l, mass): (&Csr, &[f64]),
     constraints: &[u32],
     values: &[f64],
-    rank: Option<&[u32]>,
+    order: Option<&[u32]>,
     factor: &mut Vec<f64>,
 ) -> Result<Vec<f64>, EmdError> {
     let m = mass.len();
@@ -530,11 +526,11 @@ fn solve_on_subset(
     // bit (each weight is one sum, stored in both rows), so Lᵀ's rows are L's.
     let inverse_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
     let (reduced, mut rhs) = l.reduced_product_rows(&inverse_mass, l, &free, &free_index, &field);
-    // The ranks are distinct, so the order does not depend on the sort.
-    let order = rank.map(|rank| {
-        let mut order: Vec<u32> = (0..free.len() as u32).collect();
-        order.sort_unstable_by_key(|&k| rank[free[k as usize] as usize]);
-        order
+    let order: Option<Vec<u32>> = order.map(|order| {
+        (order.iter())
+            .map(|&i| free_index[i as usize])
+            .filter(|&f| f != u32::MAX)
+            .collect()
     });
     BiharmonicOperator::from_matrix_in_order(reduced, DOMAIN, order.as_deref())?
         .solve_definite(&mut rhs, factor)?;
@@ -650,20 +646,18 @@ impl CoarseBiharmonic {
         let walk = Walk::new(&points, &mesh).map_err(failed)?;
         let (l, mass) = subset_operators(&points, &mesh, &walk, domain.laplacian)?;
         let constraints: Vec<u32> = vertices.iter().map(|&v| local[v as usize]).collect();
-        let rank = (domain.background_rank.as_ref())
+        let order: Option<Vec<u32>> = (domain.background_order.as_ref())
             .filter(|_| constraints.len() * ORDER_REUSE_SHARE <= domain.background.len())
-            .map(|rank| {
-                let mut by_subset = vec![u32::MAX; subset.len()];
-                for (&v, &r) in domain.background.iter().zip(rank) {
-                    by_subset[local[v as usize] as usize] = r;
-                }
-                by_subset
+            .map(|order| {
+                (order.iter())
+                    .map(|&k| local[domain.background[k as usize] as usize])
+                    .collect()
             });
         let coarse = solve_on_subset(
             (&l, &mass),
             &constraints,
             values,
-            rank.as_deref(),
+            order.as_deref(),
             &mut scratch.factor,
         )?;
         let gradient = vertex_gradients(&points, triangles, &coarse);
@@ -1184,7 +1178,7 @@ mod tests {
         let domain = CoarseDomain::new(&mesh, mesh.positions(), LaplacianKind::default(), 2500);
         let background = &domain.background;
         assert!(maxima.len() * ORDER_REUSE_SHARE <= background.len());
-        let rank = domain.background_rank.as_ref().unwrap();
+        let order = domain.background_order.as_ref().unwrap();
         let subset = union_of_ascending(background, &maxima);
         let at = |v: u32| subset.binary_search(&v).unwrap();
         let points: Vec<Vec3> = subset
@@ -1195,29 +1189,28 @@ mod tests {
         let walk = Walk::new(&points, &hull).unwrap();
         let operators = subset_operators(&points, &hull, &walk, LaplacianKind::default()).unwrap();
         let constraints: Vec<u32> = maxima.iter().map(|&v| at(v) as u32).collect();
-        // Per subset index: a background vertex's place in an order (else none).
-        let by_subset = |place: &dyn Fn(usize) -> u32| {
-            let mut ranks = vec![u32::MAX; subset.len()];
-            for (k, &v) in background.iter().enumerate() {
-                ranks[at(v)] = place(k);
-            }
-            ranks
+        // Background vertices (their indices) in an order, as subset indices.
+        let in_subset = |order: &[u32]| -> Vec<u32> {
+            (order.iter())
+                .map(|&k| at(background[k as usize]) as u32)
+                .collect()
         };
-        let solve = |ranks: Option<&[u32]>| {
+        let solve = |order: Option<&[u32]>| {
             let mut factor = Vec::new();
             let field = solve_on_subset(
                 (&operators.0, &operators.1),
                 &constraints,
                 &values,
-                ranks,
+                order,
                 &mut factor,
             )
             .unwrap();
             (field, factor.len())
         };
         let (own, own_fill) = solve(None);
-        let (reused, reused_fill) = solve(Some(&by_subset(&|k| rank[k])));
-        let (_, natural_fill) = solve(Some(&by_subset(&|k| k as u32)));
+        let vertex_order: Vec<u32> = (0..background.len() as u32).collect();
+        let (reused, reused_fill) = solve(Some(&in_subset(order)));
+        let (_, natural_fill) = solve(Some(&in_subset(&vertex_order)));
         assert!(relative_l2_difference(&reused, &own) < 1e-12);
         assert!(
             (reused_fill as f64) < 1.2 * own_fill as f64 && reused_fill < natural_fill,
