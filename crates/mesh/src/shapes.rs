@@ -96,6 +96,75 @@ pub fn icosphere(level: u32) -> TriangleSoup {
     soup
 }
 
+/// The geodesic sphere of the given frequency: every icosahedron face cut into
+/// `frequency²` triangles by a triangular grid, every vertex projected onto the
+/// unit sphere. `V = 10·frequency² + 2`, so it reaches sizes between the
+/// icosphere levels (frequency 45: 20,252 vertices); a power-of-two frequency has
+/// the icosphere's connectivity.
+pub fn geodesic_sphere(frequency: u32) -> TriangleSoup {
+    let f = frequency.max(1);
+    let ico = icosahedron();
+    let corner = |v: u32| ico.positions[v as usize];
+    let mut positions = ico.positions.clone();
+    // Edge points by (lower id, higher id, steps from the lower), shared by the two
+    // faces of the edge; computed from that canonical form, so the same bits either way.
+    let mut edge_points: HashMap<(u32, u32, u32), u32> = HashMap::new();
+    let mut triangles = Vec::with_capacity(20 * (f * f) as usize);
+    let scale = 1.0 / f64::from(f);
+    for t in &ico.triangles {
+        let [a, b, c] = *t;
+        let mut edge_point = |positions: &mut Vec<Vec3>, from: u32, to: u32, step: u32| {
+            let (lo, hi, s) = if from < to {
+                (from, to, step)
+            } else {
+                (to, from, f - step)
+            };
+            *edge_points.entry((lo, hi, s)).or_insert_with(|| {
+                let p = (corner(lo) * f64::from(f - s) + corner(hi) * f64::from(s)) * scale;
+                positions.push(p.normalize());
+                positions.len() as u32 - 1
+            })
+        };
+        // Grid point (i, j): i steps towards b, j towards c.
+        let mut grid = vec![0u32; ((f + 1) * (f + 2) / 2) as usize];
+        let slot = |i: u32, j: u32| (j * (f + 1) - j * (j.saturating_sub(1)) / 2 + i) as usize;
+        for j in 0..=f {
+            for i in 0..=f - j {
+                let id = match (i, j) {
+                    (0, 0) => a,
+                    _ if i == f => b,
+                    _ if j == f => c,
+                    (_, 0) => edge_point(&mut positions, a, b, i),
+                    (0, _) => edge_point(&mut positions, a, c, j),
+                    _ if i + j == f => edge_point(&mut positions, b, c, j),
+                    _ => {
+                        let p = (corner(a) * f64::from(f - i - j)
+                            + corner(b) * f64::from(i)
+                            + corner(c) * f64::from(j))
+                            * scale;
+                        positions.push(p.normalize());
+                        positions.len() as u32 - 1
+                    }
+                };
+                grid[slot(i, j)] = id;
+            }
+        }
+        for j in 0..f {
+            for i in 0..f - j {
+                triangles.push([grid[slot(i, j)], grid[slot(i + 1, j)], grid[slot(i, j + 1)]]);
+                if i + j + 1 < f {
+                    triangles.push([
+                        grid[slot(i + 1, j)],
+                        grid[slot(i + 1, j + 1)],
+                        grid[slot(i, j + 1)],
+                    ]);
+                }
+            }
+        }
+    }
+    TriangleSoup::new(positions, triangles)
+}
+
 /// `soup` with every vertex moved along its direction from the surface centroid by
 /// a uniform random distance in ±`amplitude` × the mean edge length, from `seed`.
 ///
@@ -258,5 +327,35 @@ mod tests {
         let again = with_radial_noise(soup.clone(), 0.2, 7);
         assert_eq!(again.positions, noisy.positions, "fixed seed");
         assert_ne!(with_radial_noise(soup, 0.2, 8).positions, noisy.positions);
+    }
+
+    #[test]
+    fn geodesic_spheres_are_closed_genus_0_with_outward_faces_at_any_frequency() {
+        for f in [1, 2, 3, 7, 45] {
+            let soup = geodesic_sphere(f);
+            let (v, t) = (10 * f * f + 2, 20 * f * f);
+            assert_eq!(
+                (soup.positions.len(), soup.triangles.len()),
+                (v as usize, t as usize)
+            );
+            let mesh = crate::SphereMesh::from_soup(soup.clone())
+                .unwrap_or_else(|e| panic!("frequency {f}: {e}"));
+            assert_eq!(mesh.positions().len(), v as usize);
+            for p in &soup.positions {
+                assert!((p.norm() - 1.0).abs() < 1e-12);
+            }
+            for tri in &soup.triangles {
+                let [a, b, c] = tri.map(|i| soup.positions[i as usize]);
+                assert!(
+                    (b - a).cross(&(c - a)).dot(&(a + b + c)) > 0.0,
+                    "inward face"
+                );
+            }
+        }
+        // Frequency 2^L has level L's connectivity; only the projection differs.
+        assert_eq!(
+            geodesic_sphere(4).triangles.len(),
+            icosphere(2).triangles.len()
+        );
     }
 }

@@ -1,6 +1,6 @@
-//! Procedural fixtures shared by empiquency's tests and benchmarks: icosphere
-//! meshes, perturbed spheres, real spherical harmonics, the band-separation signal
-//! and its score, and seeded pseudo-random sequences.
+//! Procedural fixtures shared by empiquency's tests and benchmarks: icosphere and
+//! geodesic-sphere meshes, perturbed spheres, real spherical harmonics, the
+//! band-separation signal and its score, and seeded pseudo-random sequences.
 //!
 //! Why a crate: every test and bench that scores a decomposition must use the same
 //! definitions, and none of them needs files, so they live here, below the crates
@@ -19,6 +19,12 @@ use empiq_mesh::{SphereMesh, SpherePositions, SurfaceMesh, TriangleSoup, Vec3, s
 /// A validated icosphere of the given level (level 5 = 10,242 vertices).
 pub fn icosphere(level: u32) -> SphereMesh {
     SphereMesh::from_soup(shapes::icosphere(level)).expect("icosphere is a valid sphere mesh")
+}
+
+/// A validated geodesic sphere of the given frequency (45 = 20,252 vertices).
+pub fn geodesic_sphere(frequency: u32) -> SphereMesh {
+    SphereMesh::from_soup(shapes::geodesic_sphere(frequency))
+        .expect("a geodesic sphere is a valid sphere mesh")
 }
 
 /// The same connectivity with new positions.
