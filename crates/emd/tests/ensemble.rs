@@ -6,18 +6,22 @@ use empiq_emd::{
     Decomposition, EmdOptions, EnsembleMethod, EnsembleOptions, NoiseDensity, decompose,
 };
 use empiq_mesh::{SphereMesh, SpherePositions};
-use empiq_testkit::{icosphere, mixing_score, mixing_signal};
+use empiq_testkit::{geodesic_sphere, icosphere, mixing_score, mixing_signal};
 
 fn sphere_of(mesh: &SphereMesh) -> SpherePositions {
     SpherePositions::new(mesh.positions().to_vec()).unwrap()
 }
 
 fn ensemble(method: EnsembleMethod, trials: u32, seed: u64) -> EmdOptions {
+    with_noise(method, trials, seed, 0.1)
+}
+
+fn with_noise(method: EnsembleMethod, trials: u32, seed: u64, noise: f64) -> EmdOptions {
     EmdOptions {
         ensemble: Some(EnsembleOptions {
             method,
             trials,
-            noise: 0.1,
+            noise,
             seed,
             density: NoiseDensity::Vertex,
         }),
@@ -33,15 +37,15 @@ fn first(d: &Decomposition) -> Option<&[f64]> {
     (d.imf_count() > 0).then(|| d.imf(0))
 }
 
-/// A fine band on one hemisphere over a coarse band everywhere (10,242
+/// A fine band on one hemisphere over a coarse band everywhere (20,252
 /// vertices): plain EMD puts the coarse band into IMF 1 where the fine one is
-/// absent (correlation 0.25, 92% of IMF 1's energy on the empty hemisphere);
-/// CEEMDAN with 10 trials and noise 0.1 keeps the band in IMF 1 (correlation
-/// 0.985–0.986, none of its energy on the empty hemisphere, 0.868–0.874 of the
+/// absent (correlation 0.25, 93% of IMF 1's energy on the empty hemisphere);
+/// CEEMDAN with 10 trials and noise 0.05 keeps the band in IMF 1 (correlation
+/// 0.974–0.975, 0.01% of its energy on the empty hemisphere, 0.844–0.851 of the
 /// band's amplitude on seeds 1–3; docs/EMD.md, "Ensembles").
 #[test]
 fn ceemdan_keeps_a_one_sided_band_in_imf_1_where_plain_emd_mixes_modes() {
-    let mesh = icosphere(5);
+    let mesh = geodesic_sphere(45);
     let signal = mixing_signal(mesh.positions());
     let plain = run(&mesh, &signal.signal, &EmdOptions::default());
     let (plain_corr, plain_leak, _) = mixing_score(first(&plain), &signal);
@@ -53,7 +57,7 @@ fn ceemdan_keeps_a_one_sided_band_in_imf_1_where_plain_emd_mixes_modes() {
         let d = run(
             &mesh,
             &signal.signal,
-            &ensemble(EnsembleMethod::Ceemdan, 10, seed),
+            &with_noise(EnsembleMethod::Ceemdan, 10, seed, 0.05),
         );
         let (corr, leak, amplitude) = mixing_score(first(&d), &signal);
         assert!(
