@@ -99,13 +99,19 @@ pub fn icosphere(level: u32) -> TriangleSoup {
 /// The geodesic sphere of the given frequency: every icosahedron face cut into
 /// `frequency²` triangles by a triangular grid, every vertex projected onto the
 /// unit sphere. `V = 10·frequency² + 2`, so it reaches sizes between the
-/// icosphere levels (frequency 45: 20,252 vertices); a power-of-two frequency has
-/// the icosphere's connectivity.
+/// icosphere levels (frequency 45: 20,252 vertices); frequency 2^L has level L's
+/// vertex and face counts.
 pub fn geodesic_sphere(frequency: u32) -> TriangleSoup {
     let f = frequency.max(1);
     let ico = icosahedron();
     let corner = |v: u32| ico.positions[v as usize];
     let mut positions = ico.positions.clone();
+    // Appends the grid point p (a flat barycentric combination) projected onto the
+    // sphere and returns its id.
+    let project = |positions: &mut Vec<Vec3>, p: Vec3| {
+        positions.push(p.normalize());
+        positions.len() as u32 - 1
+    };
     // Edge points by (lower id, higher id, steps from the lower), shared by the two
     // faces of the edge; computed from that canonical form, so the same bits either way.
     let mut edge_points: HashMap<(u32, u32, u32), u32> = HashMap::new();
@@ -121,8 +127,7 @@ pub fn geodesic_sphere(frequency: u32) -> TriangleSoup {
             };
             *edge_points.entry((lo, hi, s)).or_insert_with(|| {
                 let p = (corner(lo) * f64::from(f - s) + corner(hi) * f64::from(s)) * scale;
-                positions.push(p.normalize());
-                positions.len() as u32 - 1
+                project(positions, p)
             })
         };
         // Grid point (i, j): i steps towards b, j towards c.
@@ -142,8 +147,7 @@ pub fn geodesic_sphere(frequency: u32) -> TriangleSoup {
                             + corner(b) * f64::from(i)
                             + corner(c) * f64::from(j))
                             * scale;
-                        positions.push(p.normalize());
-                        positions.len() as u32 - 1
+                        project(&mut positions, p)
                     }
                 };
                 grid[slot(i, j)] = id;
@@ -352,10 +356,11 @@ mod tests {
                 );
             }
         }
-        // Frequency 2^L has level L's connectivity; only the projection differs.
+        // Frequency 2^L has level L's vertex and face counts.
+        let (geodesic, ico) = (geodesic_sphere(4), icosphere(2));
         assert_eq!(
-            geodesic_sphere(4).triangles.len(),
-            icosphere(2).triangles.len()
+            (geodesic.positions.len(), geodesic.triangles.len()),
+            (ico.positions.len(), ico.triangles.len())
         );
     }
 }
