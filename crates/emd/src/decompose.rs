@@ -254,6 +254,9 @@ pub struct Decomposer {
     cancel: Option<Arc<AtomicBool>>,
     /// Per-vertex scales of an ensemble's noise when it is white per unit area.
     noise_scale: Option<Arc<Vec<f64>>>,
+    /// CEEMDAN's noise modes once decomposed: they depend only on this setup
+    /// and its (fixed) options, not on the signal, so every channel reuses them.
+    noise_modes: Option<Arc<Vec<Vec<f64>>>>,
 }
 
 /// The sphere's vectors, one per vertex of the mesh. `SpherePositions` holds
@@ -528,6 +531,7 @@ impl Decomposer {
             solver_choice: None,
             cancel: None,
             noise_scale,
+            noise_modes: None,
         })
     }
 

@@ -3,7 +3,7 @@
 //! for a seed on one and two threads.
 
 use empiq_emd::{
-    Decomposition, EmdOptions, EnsembleMethod, EnsembleOptions, NoiseDensity, decompose,
+    Decomposer, Decomposition, EmdOptions, EnsembleMethod, EnsembleOptions, NoiseDensity, decompose,
 };
 use empiq_mesh::{SphereMesh, SpherePositions};
 use empiq_testkit::{geodesic_sphere, icosphere, mixing_score, mixing_signal};
@@ -31,6 +31,15 @@ fn with_noise(method: EnsembleMethod, trials: u32, seed: u64, noise: f64) -> Emd
 
 fn run(mesh: &SphereMesh, x: &[f64], options: &EmdOptions) -> Decomposition {
     decompose(mesh, &sphere_of(mesh), x, options, &mut |_| {}).unwrap()
+}
+
+/// The IMFs' and the residual's bits, for comparing decompositions exactly.
+fn bits(d: &Decomposition) -> Vec<u64> {
+    d.imfs
+        .iter()
+        .chain(&d.residual)
+        .map(|v| v.to_bits())
+        .collect()
 }
 
 fn first(d: &Decomposition) -> Option<&[f64]> {
@@ -125,13 +134,6 @@ fn an_ensemble_is_bit_identical_for_a_seed_on_any_number_of_threads() {
                 .install(|| run(&mesh, &signal.signal, &options))
         };
         let (one, two) = (on(1), on(2));
-        let bits = |d: &Decomposition| -> Vec<u64> {
-            d.imfs
-                .iter()
-                .chain(&d.residual)
-                .map(|v| v.to_bits())
-                .collect()
-        };
         assert_eq!(bits(&one), bits(&two), "{method}");
         assert_eq!(bits(&one), bits(&on(2)), "{method}: a second run");
         let other = run(&mesh, &signal.signal, &ensemble(method, 5, 12));
@@ -144,6 +146,48 @@ fn an_ensemble_is_bit_identical_for_a_seed_on_any_number_of_threads() {
             "{method}"
         );
     }
+}
+
+/// CEEMDAN's noise modes depend on the mesh, the options and the seed only, so
+/// one decomposer decomposes them for its first signal and reuses them for the
+/// next (the channels of an xyz signal): the second signal reports no noise
+/// decompositions, and its result is the same bits as on a decomposer of its own.
+#[test]
+fn ceemdan_decomposes_its_noise_once_for_every_signal_of_a_decomposer() {
+    let mesh = icosphere(4);
+    let sphere = sphere_of(&mesh);
+    let first_signal = mixing_signal(mesh.positions()).signal;
+    let second_signal: Vec<f64> = first_signal
+        .iter()
+        .zip(mesh.positions())
+        .map(|(x, p)| p.z - 2.0 * x)
+        .collect();
+    let options = ensemble(EnsembleMethod::Ceemdan, 4, 3);
+    // The stages (0: the noise's own decompositions) for which trials finished.
+    let decompose_with = |d: &mut Decomposer, x: &[f64]| {
+        let mut stages = Vec::new();
+        let result = d
+            .decompose(x, &mut |p| {
+                if p.trials_done > 0 {
+                    stages.push(p.imf);
+                }
+            })
+            .unwrap();
+        (result, stages)
+    };
+    let mut shared = Decomposer::new(&mesh, &sphere, &options).unwrap();
+    let (_, stages) = decompose_with(&mut shared, &first_signal);
+    assert!(stages.contains(&0), "the first signal decomposes the noise");
+    let (reused, stages) = decompose_with(&mut shared, &second_signal);
+    assert!(
+        !stages.contains(&0) && !stages.is_empty(),
+        "the second signal reuses the noise modes: {stages:?}"
+    );
+    let mut own = Decomposer::new(&mesh, &sphere, &options).unwrap();
+    let (alone, stages) = decompose_with(&mut own, &second_signal);
+    assert!(stages.contains(&0));
+    assert!(reused.imf_count() >= 2);
+    assert_eq!(bits(&reused), bits(&alone));
 }
 
 #[test]

@@ -23,7 +23,9 @@
 //!   result's `reconstruction_error` is the measured completeness error.
 //! - **CEEMDAN (improved).** Each trial's noise is decomposed once; its modes
 //!   Eₖ(wᵢ), divided by the standard deviation of its first, are kept for all
-//!   stages (trials × IMFs × V × 8 bytes). With M(y) = y − E₁(y), the local mean
+//!   stages (trials × IMFs × V × 8 bytes), and for every later signal of the
+//!   same decomposer (the channels of an xyz signal): they do not depend on
+//!   the signal. With M(y) = y − E₁(y), the local mean
 //!   that one IMF's sifting leaves: r₁ = ⟨M(x + ε σ(x) Ê₁(wᵢ))⟩, and for k ≥ 2
 //!   rₖ = ⟨M(rₖ₋₁ + ε σ(rₖ₋₁) Êₖ(wᵢ))⟩; IMF k = rₖ₋₁ − rₖ (r₀ = x). The stages
 //!   end by the options' extraction rule applied to rₖ, or at `max_imfs`.
@@ -226,6 +228,7 @@ impl Decomposer {
             solver_choice: self.solver_choice,
             cancel: self.cancel.clone(),
             noise_scale: None,
+            noise_modes: None,
         })
     }
 
@@ -352,16 +355,18 @@ impl Decomposer {
         Ok((imfs, residual.mean(trials, n), tallies, spread))
     }
 
-    fn ceemdan(
-        &self,
-        x: &[f64],
+    /// Every trial's noise modes, divided by the standard deviation of the
+    /// first: decomposed for the first channel, then kept for the others.
+    fn noise_modes(
+        &mut self,
         ensemble: &EnsembleOptions,
         options: &EmdOptions,
         noise: &(dyn Fn(u64) -> Vec<f64> + Sync),
         reporter: &mut Reporter<'_>,
-    ) -> Result<Averaged, EmdError> {
-        let n = x.len();
-        // Every trial's noise modes, divided by the standard deviation of the first.
+    ) -> Result<Arc<Vec<Vec<f64>>>, EmdError> {
+        if let Some(modes) = &self.noise_modes {
+            return Ok(modes.clone());
+        }
         let mut modes: Vec<Vec<f64>> = Vec::with_capacity(ensemble.trials as usize);
         let mode_work = |trial: u64, d: &mut Decomposer| {
             let mut m = d.run_once(&noise(trial), &mut |_| {})?;
@@ -385,6 +390,21 @@ impl Decomposer {
             &mode_work,
             &mut |m| modes.push(m),
         )?;
+        let modes = Arc::new(modes);
+        self.noise_modes = Some(modes.clone());
+        Ok(modes)
+    }
+
+    fn ceemdan(
+        &mut self,
+        x: &[f64],
+        ensemble: &EnsembleOptions,
+        options: &EmdOptions,
+        noise: &(dyn Fn(u64) -> Vec<f64> + Sync),
+        reporter: &mut Reporter<'_>,
+    ) -> Result<Averaged, EmdError> {
+        let n = x.len();
+        let modes = self.noise_modes(ensemble, options, noise, reporter)?;
         // One IMF's sifting: M(y) = y − E₁(y).
         let local_mean_options = EmdOptions {
             max_imfs: 1,
@@ -407,7 +427,7 @@ impl Decomposer {
             previous_extrema = extrema;
             let amplitude = ensemble.noise * std_dev(&remainder);
             let base = &remainder;
-            let modes = &modes;
+            let modes = &*modes;
             let work = |trial: u64, d: &mut Decomposer| {
                 let mode = modes[trial as usize].get(stage * n..(stage + 1) * n);
                 let y: Vec<f64> = match mode {
