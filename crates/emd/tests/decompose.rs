@@ -262,6 +262,44 @@ fn biharmonic_paths_agree() {
     }
 }
 
+/// A reset engine returns the same bits as a fresh one, whatever it fitted
+/// before: an ensemble runs its trials on reset engines (both paths: few
+/// constraints, whose cached columns are history, and the refactored system).
+#[test]
+fn a_reset_biharmonic_engine_fits_the_same_bits_as_a_fresh_one() {
+    let (mesh, sphere) = bumpy_sphere(3, 0.05);
+    let n = mesh.vertex_count();
+    let op = std::sync::Arc::new(sphere_operator(&mesh, &sphere));
+    let fit = |step: u32, count: usize| {
+        let ids: Vec<u32> = (0..n as u32).step_by(step as usize).take(count).collect();
+        let values: Vec<f64> = noise(u64::from(step), ids.len())
+            .iter()
+            .map(|v| 1.0 + v)
+            .collect();
+        (ids, values)
+    };
+    // Few constraints, then many, each sharing vertices with what came before.
+    let history = [fit(26, 25), fit(3, 500)];
+    let after = [fit(13, 50), fit(2, 700), fit(26, 20)];
+    let mut used = Biharmonic::new(op.clone(), 2);
+    let mut out = vec![0.0; n];
+    for (ids, values) in &history {
+        used.fit(ids, values, &mut out).unwrap();
+    }
+    assert!(used.reset());
+    let mut fresh = Biharmonic::new(op, 2);
+    for (ids, values) in &after {
+        let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+        used.fit(ids, values, &mut a).unwrap();
+        fresh.fit(ids, values, &mut b).unwrap();
+        let first_difference = a
+            .iter()
+            .zip(&b)
+            .position(|(x, y)| x.to_bits() != y.to_bits());
+        assert_eq!(first_difference, None, "{} constraints", ids.len());
+    }
+}
+
 /// On an icosphere (centrally symmetric) two antipodal pairs make Kriging singular:
 /// the engine detects it, adds a nugget, flags it, and stays finite.
 #[test]

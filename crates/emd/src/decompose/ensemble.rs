@@ -15,6 +15,9 @@
 //! - **Setup once.** Every trial runs on a copy of the decomposer whose engines
 //!   start afresh ([`crate::Envelope::fresh`]) over the shared operator, factor
 //!   pattern and 1-ring graph; nothing that depends only on the mesh is rebuilt.
+//!   After a trial its engines are reset in place ([`crate::Envelope::reset`],
+//!   the same bits) for the next, so their buffers are not allocated and
+//!   page-faulted again.
 //! - **Parallel, deterministic.** Trials run in parallel in batches; their
 //!   results are summed in trial order, so the output is the same bits for any
 //!   thread count.
@@ -32,6 +35,8 @@
 //! - **Spread.** For each IMF, the RMS over vertices of the standard deviation
 //!   across trials of what was averaged (EEMD: the trials' IMF k; CEEMDAN: the
 //!   local means of stage k).
+
+use std::sync::Mutex;
 
 use super::*;
 use crate::options::{EnsembleMethod, EnsembleOptions};
@@ -233,7 +238,8 @@ impl Decomposer {
     }
 
     /// Runs `work(trial, decomposer)` for every trial in parallel batches, each
-    /// on a fresh decomposer with `options`, and hands the results to `take` in
+    /// on a decomposer with `options` whose engines are fresh or reset (the same
+    /// bits, [`crate::Envelope::reset`]), and hands the results to `take` in
     /// trial order. Progress is reported after each batch.
     fn for_each_trial<T: Send>(
         &self,
@@ -245,6 +251,8 @@ impl Decomposer {
         take: &mut dyn FnMut(T),
     ) -> Result<(), EmdError> {
         let batch = (2 * rayon::current_num_threads()).max(1) as u32;
+        // Decomposers whose engines were reset after a trial, for the next one.
+        let mut pool: Mutex<Vec<Decomposer>> = Mutex::new(Vec::new());
         let mut done = 0;
         while done < trials {
             if self
@@ -255,14 +263,28 @@ impl Decomposer {
                 return Err(EmdError::Cancelled);
             }
             let end = (done + batch).min(trials);
-            // Engines are built here (they are not shared between threads), then
-            // each trial runs on its own.
-            let decomposers = (done..end)
-                .map(|trial| Ok((trial, self.fresh_with(options.clone())?)))
-                .collect::<Result<Vec<_>, EmdError>>()?;
-            let results: Vec<Result<T, EmdError>> = decomposers
+            // Engines are built here, since they are not shared between threads,
+            // one per trial of the batch; each trial takes one, and gives it back
+            // reset for the next. Engines that cannot reset are rebuilt.
+            let size = (end - done) as usize;
+            let mut idle = pool.into_inner().unwrap_or_else(|e| e.into_inner());
+            while idle.len() < size {
+                idle.push(self.fresh_with(options.clone())?);
+            }
+            pool = Mutex::new(idle);
+            let results: Vec<Result<T, EmdError>> = (done..end)
                 .into_par_iter()
-                .map(|(trial, mut decomposer)| work(u64::from(trial), &mut decomposer))
+                .map(|trial| {
+                    let taken = pool.lock().unwrap_or_else(|e| e.into_inner()).pop();
+                    let mut decomposer = taken.expect("one decomposer per trial of the batch");
+                    let result = work(u64::from(trial), &mut decomposer);
+                    if decomposer.upper.reset() && decomposer.lower.reset() {
+                        pool.lock()
+                            .unwrap_or_else(|e| e.into_inner())
+                            .push(decomposer);
+                    }
+                    result
+                })
                 .collect();
             for r in results {
                 take(r?);

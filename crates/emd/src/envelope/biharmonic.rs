@@ -626,6 +626,16 @@ impl Envelope for Biharmonic {
         Some(Box::new(engine.with_few_constraints(self.few_limit)))
     }
 
+    fn reset(&mut self) -> bool {
+        // The factor, its values, the right-hand side and the scratch are
+        // overwritten before they are read; the constraint set, the factored flag
+        // and the cached columns (whose storage order is summed in) are history.
+        self.constraints.replace(&[]);
+        self.factored = false;
+        self.green.clear();
+        true
+    }
+
     fn fit(
         &mut self,
         vertices: &[u32],

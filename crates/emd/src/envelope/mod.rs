@@ -116,6 +116,15 @@ pub trait Envelope: Send {
     fn fresh(&self) -> Option<Box<dyn Envelope>> {
         None
     }
+
+    /// Forgets every earlier fit in place, keeping the buffers, so that the
+    /// next fits return the same bits as a [`Envelope::fresh`] engine's: what
+    /// lets an ensemble run its trials one after another on the same engines
+    /// without allocating (and page-faulting) them again. Returns false (the
+    /// default) for engines that cannot; the ensemble then builds fresh ones.
+    fn reset(&mut self) -> bool {
+        false
+    }
 }
 
 /// The constrained vertices of a fit, as an ascending list and as per-vertex flags

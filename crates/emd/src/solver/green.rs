@@ -90,6 +90,13 @@ impl GreenCache {
         Ok(missing.len())
     }
 
+    /// Forgets every column, keeping the storage: the next update solves all of
+    /// its columns, as in a new cache.
+    pub(crate) fn clear(&mut self) {
+        self.ids.clear();
+        self.columns.clear();
+    }
+
     /// The cached columns (column-major, in storage order).
     pub(crate) fn columns(&self) -> &[f64] {
         &self.columns
