@@ -1,6 +1,7 @@
 //! Noise-assisted decompositions: CEEMDAN and EEMD against plain EMD on a
 //! mode-mixing signal, CEEMDAN's exact completeness, and bit-identical results
-//! for a seed on one and two threads.
+//! for a seed on one and two threads, and CEEMDAN's noise decomposed once for
+//! all the signals of a decomposer.
 
 use empiq_emd::{
     Decomposer, Decomposition, EmdOptions, EnsembleMethod, EnsembleOptions, NoiseDensity, decompose,

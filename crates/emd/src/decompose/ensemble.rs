@@ -252,7 +252,7 @@ impl Decomposer {
     ) -> Result<(), EmdError> {
         let batch = (2 * rayon::current_num_threads()).max(1) as u32;
         // Decomposers whose engines were reset after a trial, for the next one.
-        let mut pool: Mutex<Vec<Decomposer>> = Mutex::new(Vec::new());
+        let mut idle: Vec<Decomposer> = Vec::new();
         let mut done = 0;
         while done < trials {
             if self
@@ -266,12 +266,10 @@ impl Decomposer {
             // Engines are built here, since they are not shared between threads,
             // one per trial of the batch; each trial takes one, and gives it back
             // reset for the next. Engines that cannot reset are rebuilt.
-            let size = (end - done) as usize;
-            let mut idle = pool.into_inner().unwrap_or_else(|e| e.into_inner());
-            while idle.len() < size {
+            while idle.len() < (end - done) as usize {
                 idle.push(self.fresh_with(options.clone())?);
             }
-            pool = Mutex::new(idle);
+            let pool = Mutex::new(std::mem::take(&mut idle));
             let results: Vec<Result<T, EmdError>> = (done..end)
                 .into_par_iter()
                 .map(|trial| {
@@ -286,6 +284,7 @@ impl Decomposer {
                     result
                 })
                 .collect();
+            idle = pool.into_inner().unwrap_or_else(|e| e.into_inner());
             for r in results {
                 take(r?);
             }
